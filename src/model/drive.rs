@@ -1,0 +1,186 @@
+//! Current drives: terminal current i(t) in amperes, with the instants where it is discontinuous
+//! (or its slope is) so that the integrator can land on them exactly.
+
+/// A terminal-current waveform, SI (A, s).
+#[derive(Debug, Clone, PartialEq)]
+pub enum Drive {
+    /// No current at all.
+    Off,
+    /// i(t) = I for t ≥ 0.
+    Constant { current: f64 },
+    /// i(t) = I for start ≤ t < start + width, else 0.
+    Pulse { current: f64, width: f64, start: f64 },
+    /// Pulse train: i = I during the first duty·period of each period from `start`, `count` periods (None = unending).
+    Pwm {
+        current: f64,
+        period: f64,
+        duty: f64,
+        count: Option<u32>,
+        start: f64,
+    },
+    /// Piecewise-linear through (t, i) points sorted by time; held at the end values outside them.
+    Table { points: Vec<(f64, f64)> },
+}
+
+impl Drive {
+    /// Terminal current at time t, A.
+    pub fn current(&self, t: f64) -> f64 {
+        match self {
+            Drive::Off => 0.0,
+            Drive::Constant { current } => {
+                if t >= 0.0 {
+                    *current
+                } else {
+                    0.0
+                }
+            }
+            Drive::Pulse {
+                current,
+                width,
+                start,
+            } => {
+                if t >= *start && t < start + width {
+                    *current
+                } else {
+                    0.0
+                }
+            }
+            Drive::Pwm {
+                current,
+                period,
+                duty,
+                count,
+                start,
+            } => {
+                if t < *start {
+                    return 0.0;
+                }
+                let k = ((t - start) / period).floor();
+                if let Some(n) = count {
+                    if k >= *n as f64 {
+                        return 0.0;
+                    }
+                }
+                let phase = t - start - k * period;
+                if phase < duty * period {
+                    *current
+                } else {
+                    0.0
+                }
+            }
+            Drive::Table { points } => interpolate(points, t),
+        }
+    }
+
+    /// Instants in (0, t_end) where i(t) or its slope jumps, sorted, without duplicates.
+    pub fn breakpoints(&self, t_end: f64) -> Vec<f64> {
+        let mut v = Vec::new();
+        match self {
+            Drive::Off | Drive::Constant { .. } => {}
+            Drive::Pulse { width, start, .. } => {
+                v.push(*start);
+                v.push(start + width);
+            }
+            Drive::Pwm {
+                period,
+                duty,
+                count,
+                start,
+                ..
+            } => {
+                let mut k = 0u64;
+                loop {
+                    let t0 = start + k as f64 * period;
+                    if t0 >= t_end || count.is_some_and(|n| k >= n as u64) {
+                        break;
+                    }
+                    v.push(t0);
+                    v.push(t0 + duty * period);
+                    k += 1;
+                }
+            }
+            Drive::Table { points } => v.extend(points.iter().map(|p| p.0)),
+        }
+        v.retain(|&t| t > 0.0 && t < t_end);
+        v.sort_by(f64::total_cmp);
+        v.dedup_by(|a, b| (*a - *b).abs() <= 1e-15 * b.abs().max(1e-300));
+        v
+    }
+
+    /// First instant at which the current rises from zero (or 0 if it starts on), s; None if never on.
+    pub fn first_rise(&self, t_end: f64) -> Option<f64> {
+        match self {
+            Drive::Off => None,
+            Drive::Constant { current } => (*current != 0.0).then_some(0.0),
+            Drive::Pulse {
+                current,
+                start,
+                width,
+            } => (*current != 0.0 && *width > 0.0).then_some(start.max(0.0)),
+            Drive::Pwm { current, start, .. } => (*current != 0.0).then_some(start.max(0.0)),
+            Drive::Table { points } => {
+                if interpolate(points, 0.0) != 0.0 {
+                    return Some(0.0);
+                }
+                // last zero knot before the first non-zero one
+                let mut prev = 0.0;
+                for &(t, i) in points {
+                    if i != 0.0 {
+                        return (prev < t_end).then_some(prev.max(0.0));
+                    }
+                    prev = t;
+                }
+                None
+            }
+        }
+    }
+
+    /// Last instant at which the current falls to zero before t_end, s; None if it is on at the end.
+    pub fn last_fall(&self, t_end: f64) -> Option<f64> {
+        if self.current(t_end) != 0.0 {
+            return None;
+        }
+        match self {
+            Drive::Off => None,
+            Drive::Constant { .. } => None,
+            Drive::Pulse { start, width, .. } => Some(start + width),
+            Drive::Pwm { .. } | Drive::Table { .. } => {
+                // the last breakpoint after which the current stays zero
+                let bps = self.breakpoints(t_end);
+                let mut last = None;
+                for &t in bps.iter().rev() {
+                    let before = self.current(t - 1e-12 * t.max(1.0));
+                    if before != 0.0 || self.current(0.5 * (t + t_end)) != 0.0 {
+                        last = Some(t);
+                        break;
+                    }
+                }
+                last
+            }
+        }
+    }
+}
+
+/// Piecewise-linear interpolation through sorted (x, y) points, held flat outside them.
+fn interpolate(points: &[(f64, f64)], t: f64) -> f64 {
+    match points {
+        [] => 0.0,
+        [p] => p.1,
+        _ => {
+            if t <= points[0].0 {
+                return points[0].1;
+            }
+            let last = points[points.len() - 1];
+            if t >= last.0 {
+                return last.1;
+            }
+            let k = points.partition_point(|p| p.0 <= t);
+            let (t0, i0) = points[k - 1];
+            let (t1, i1) = points[k];
+            if t1 <= t0 {
+                return i1;
+            }
+            i0 + (i1 - i0) * (t - t0) / (t1 - t0)
+        }
+    }
+}

@@ -1,0 +1,129 @@
+//! Heat transfer from a fibre: natural convection (Churchill–Chu), constant or quadratic h, radiation.
+//! Temperatures in kelvin, h in W/(m²·K), diameters in m.
+
+/// Stefan–Boltzmann constant σ_SB, W/(m²·K⁴).
+pub const STEFAN_BOLTZMANN: f64 = 5.670_374_419e-8;
+/// Standard gravity g, m/s².
+pub const GRAVITY: f64 = 9.806_65;
+/// 0 °C in kelvin.
+pub const ZERO_CELSIUS: f64 = 273.15;
+
+/// A still fluid around the fibre.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Fluid {
+    Air,
+    Water,
+    Oil,
+}
+
+/// Transport properties of a fluid at one film temperature (SI).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct FluidProperties {
+    /// Thermal conductivity k, W/(m·K).
+    pub conductivity: f64,
+    /// Kinematic viscosity ν, m²/s.
+    pub kinematic_viscosity: f64,
+    /// Thermal diffusivity α, m²/s.
+    pub diffusivity: f64,
+    /// Volumetric expansion coefficient β, 1/K.
+    pub expansion: f64,
+}
+
+impl Fluid {
+    /// Fluid properties at film temperature T_film (K).
+    ///
+    /// Air: k = 0.0241 + 7.7e-5 T_C, ν = 1.33e-5 + 9.0e-8 T_C, α = 1.87e-5 + 1.3e-7 T_C, β = 1/T_film [PHYSICS §1].
+    /// Water: linear fits of k, α, β and ν = 1.79e-6/(1 + 0.0337 T_C + 2.21e-4 T_C²) to handbook tables
+    /// (Incropera & DeWitt Table A.6) over 10–90 °C [lit].
+    /// Oil: a light mineral oil (ISO VG 10-type) with constant k = 0.13 W/mK, ν = 1.5e-5 m²/s,
+    /// α = 8.0e-8 m²/s, β = 7.0e-4 1/K [lit, typical transformer-oil values].
+    pub fn properties(self, film_temperature: f64) -> FluidProperties {
+        let tc = film_temperature - ZERO_CELSIUS;
+        match self {
+            Fluid::Air => FluidProperties {
+                conductivity: 0.0241 + 7.7e-5 * tc,
+                kinematic_viscosity: 1.33e-5 + 9.0e-8 * tc,
+                diffusivity: 1.87e-5 + 1.3e-7 * tc,
+                expansion: 1.0 / film_temperature,
+            },
+            Fluid::Water => {
+                let t = tc.clamp(5.0, 99.0);
+                FluidProperties {
+                    conductivity: 0.570 + 1.4e-3 * t,
+                    kinematic_viscosity: 1.79e-6 / (1.0 + 0.0337 * t + 2.21e-4 * t * t),
+                    diffusivity: 1.37e-7 + 3.2e-10 * t,
+                    expansion: (0.6e-4 + 7.8e-6 * t).max(1.0e-5),
+                }
+            }
+            Fluid::Oil => FluidProperties {
+                conductivity: 0.13,
+                kinematic_viscosity: 1.5e-5,
+                diffusivity: 8.0e-8,
+                expansion: 7.0e-4,
+            },
+        }
+    }
+
+    /// Churchill–Chu natural convection from a horizontal cylinder, W/(m²·K) [lit, Churchill & Chu 1975]:
+    /// Nu = {0.60 + 0.387 Ra^{1/6} / [1 + (0.559/Pr)^{9/16}]^{8/27}}², Ra = g β (T − T∞) d³/(ν α), h = Nu k/d.
+    pub fn churchill_chu(self, surface: f64, ambient: f64, diameter: f64) -> f64 {
+        let film = 0.5 * (surface + ambient);
+        let p = self.properties(film);
+        let dt = (surface - ambient).abs();
+        let ra = GRAVITY * p.expansion * dt * diameter.powi(3)
+            / (p.kinematic_viscosity * p.diffusivity);
+        let pr = p.kinematic_viscosity / p.diffusivity;
+        let denom = (1.0 + (0.559 / pr).powf(9.0 / 16.0)).powf(8.0 / 27.0);
+        let root = 0.60 + 0.387 * ra.powf(1.0 / 6.0) / denom;
+        root * root * p.conductivity / diameter
+    }
+}
+
+/// How a fibre loses heat to its surroundings.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Cooling {
+    /// Natural convection in a still fluid (Churchill–Chu), plus radiation.
+    Natural(Fluid),
+    /// A constant heat-transfer coefficient h, W/(m²·K), plus radiation.
+    Constant(f64),
+    /// h = h0 + h2 T_C², W/(m²·K) with T_C the fibre temperature in °C, plus radiation.
+    Quadratic { h0: f64, h2: f64 },
+}
+
+impl Cooling {
+    /// Convective heat-transfer coefficient h(T), W/(m²·K).
+    #[inline]
+    pub fn convective_h(&self, surface: f64, ambient: f64, diameter: f64) -> f64 {
+        match self {
+            Cooling::Natural(f) => f.churchill_chu(surface, ambient, diameter),
+            Cooling::Constant(h) => *h,
+            Cooling::Quadratic { h0, h2 } => {
+                let tc = surface - ZERO_CELSIUS;
+                h0 + h2 * tc * tc
+            }
+        }
+    }
+
+    /// Heat flux leaving the surface, q = h (T − T∞) + e σ_SB (T⁴ − T∞⁴), W/m² [PHYSICS §1].
+    #[inline]
+    pub fn heat_flux(&self, surface: f64, ambient: f64, diameter: f64, emissivity: f64) -> f64 {
+        let h = self.convective_h(surface, ambient, diameter);
+        h * (surface - ambient) + radiation_flux(surface, ambient, emissivity)
+    }
+
+    /// Effective h including radiation, q/(T − T∞), W/(m²·K) (the linearised coefficient at T).
+    pub fn effective_h(&self, surface: f64, ambient: f64, diameter: f64, emissivity: f64) -> f64 {
+        let dt = surface - ambient;
+        if dt.abs() < 1e-9 {
+            let h = self.convective_h(ambient + 1e-3, ambient, diameter);
+            return h + 4.0 * emissivity * STEFAN_BOLTZMANN * ambient.powi(3);
+        }
+        self.heat_flux(surface, ambient, diameter, emissivity) / dt
+    }
+}
+
+/// Net radiation flux e σ_SB (T⁴ − T∞⁴), W/m² [lit].
+#[inline]
+pub fn radiation_flux(surface: f64, ambient: f64, emissivity: f64) -> f64 {
+    emissivity * STEFAN_BOLTZMANN * (surface.powi(4) - ambient.powi(4))
+}
