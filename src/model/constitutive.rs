@@ -97,7 +97,9 @@ impl Constitutive {
                 f64::INFINITY
             };
             if sigma <= s_hi {
-                let slope = self.stress(0.5 * (lo + hi.min(lo + 1.0)), xi).dstress_dstrain;
+                let slope = self
+                    .stress(0.5 * (lo + hi.min(lo + 1.0)), xi)
+                    .dstress_dstrain;
                 return lo + (sigma - s_lo.stress) / slope;
             }
             lo = hi;

@@ -9,7 +9,11 @@ pub enum Drive {
     /// i(t) = I for t ≥ 0.
     Constant { current: f64 },
     /// i(t) = I for start ≤ t < start + width, else 0.
-    Pulse { current: f64, width: f64, start: f64 },
+    Pulse {
+        current: f64,
+        width: f64,
+        start: f64,
+    },
     /// Pulse train: i = I during the first duty·period of each period from `start`, `count` periods (None = unending).
     Pwm {
         current: f64,

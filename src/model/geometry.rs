@@ -19,10 +19,16 @@ pub enum Memory {
 /// A geometry that cannot be built.
 #[derive(Debug, Error, Clone, PartialEq)]
 pub enum GeometryError {
-    #[error("free stroke {stroke_m} m is not shorter than the rest length allows (at most {max_m} m)")]
+    #[error(
+        "free stroke {stroke_m} m is not shorter than the rest length allows (at most {max_m} m)"
+    )]
     FreeStrokeTooLarge { stroke_m: f64, max_m: f64 },
     #[error("prestrain {0} must be in (-1, 1)")]
     BadPrestrain(f64),
+    #[error(
+        "prestrain {prestrain} leaves the fibres taut even with the disks touching (at most {max})"
+    )]
+    TautAtContact { prestrain: f64, max: f64 },
     #[error("the disks do not fit: {0}")]
     Disks(String),
 }
@@ -79,7 +85,14 @@ impl Woven {
                 if !(e > -1.0 && e < 1.0) {
                     return Err(GeometryError::BadPrestrain(e));
                 }
-                w.segment_length_at_gap(rest_gap) / (1.0 + e)
+                let la = w.segment_length_at_gap(rest_gap) / (1.0 + e);
+                if la <= w.chord() {
+                    return Err(GeometryError::TautAtContact {
+                        prestrain: e,
+                        max: w.segment_length_at_gap(rest_gap) / w.chord() - 1.0,
+                    });
+                }
+                la
             }
             Memory::FreeStroke(s) => {
                 let gap_a = rest_gap - s / w.cells() as f64;

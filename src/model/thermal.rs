@@ -70,8 +70,8 @@ impl Fluid {
         let film = 0.5 * (surface + ambient);
         let p = self.properties(film);
         let dt = (surface - ambient).abs();
-        let ra = GRAVITY * p.expansion * dt * diameter.powi(3)
-            / (p.kinematic_viscosity * p.diffusivity);
+        let ra =
+            GRAVITY * p.expansion * dt * diameter.powi(3) / (p.kinematic_viscosity * p.diffusivity);
         let pr = p.kinematic_viscosity / p.diffusivity;
         let denom = (1.0 + (0.559 / pr).powf(9.0 / 16.0)).powf(8.0 / 27.0);
         let root = 0.60 + 0.387 * ra.powf(1.0 / 6.0) / denom;

@@ -1,0 +1,203 @@
+//! Derived quantities of a scenario (what `smasim check` prints) and its physical warnings.
+
+use crate::error::Result;
+use crate::model::actuator::ActuatorSpec;
+use crate::model::constitutive::Constitutive;
+use crate::model::drive::Drive;
+use crate::model::geometry::Geometry;
+use crate::model::thermal::ZERO_CELSIUS;
+use crate::scenario::Scenario;
+use crate::sim::System;
+
+/// Long-life design stress of NiTi fibres (Dynalloy "maximum safe stress"), Pa.
+pub const LONG_LIFE_STRESS: f64 = 172e6;
+/// Strain above which fatigue life drops sharply, –.
+pub const LONG_LIFE_STRAIN: f64 = 0.04;
+/// Surface temperature at which `thermal_a` and the time constant are quoted, K (PHYSICS §1).
+pub const THERMAL_REFERENCE_TEMPERATURE: f64 = 90.0 + ZERO_CELSIUS;
+
+/// Derived quantities of one scenario, SI.
+#[allow(non_snake_case)]
+#[derive(Debug, Clone, serde::Serialize)]
+pub struct CheckReport {
+    pub name: String,
+    pub kind: &'static str,
+    pub fiber_count: u32,
+    /// One fibre of one cell at rest, m.
+    pub fiber_length_m: f64,
+    pub total_fiber_length_m: f64,
+    pub memorized_fiber_length_m: f64,
+    pub sin_alpha: f64,
+    /// Displacement gain Δd/Δl = 1/sin α at rest (LGH97 eq. 7).
+    pub gain: f64,
+    pub length_m: f64,
+    pub memorized_length_m: f64,
+    /// Extension of the rest state beyond the memorized length (the free stroke), m.
+    pub free_stroke_m: f64,
+    pub prestrain: f64,
+    pub fiber_mass_kg: f64,
+    pub paths: u32,
+    pub fibers_per_path: f64,
+    /// Cold (martensite, ambient) terminal resistance at rest, Ω.
+    pub resistance_ohm: f64,
+    /// Hot (austenite) terminal resistance at rest, Ω.
+    pub resistance_hot_ohm: f64,
+    /// C = R/(ρ c_p V) of one fibre, K/(A²·s) (LGH97 eq. 4).
+    pub thermal_C: f64,
+    /// a = h A/(ρ c_p V) at a 90 °C surface in the configured medium, radiation included, 1/s.
+    pub thermal_a: f64,
+    pub time_constant_s: f64,
+    /// h at a 90 °C surface (radiation included), W/(m²·K).
+    pub heat_transfer_W_per_m2K: f64,
+    /// Peak terminal current of the drive, A, and C i²/a for its fibre current, K.
+    pub drive_peak_current_A: f64,
+    pub steady_rise_K: f64,
+    /// Fibre stress at rest, cold (ξ = 1) and hot (ξ = 0), Pa.
+    pub cold_stress_Pa: f64,
+    pub hot_stress_Pa: f64,
+    /// Pull at the rest length, cold and hot, N.
+    pub cold_force_N: f64,
+    pub hot_force_N: f64,
+    /// Length at t = 0 against the load (cold equilibrium), m.
+    pub initial_length_m: f64,
+    pub warnings: Vec<String>,
+}
+
+/// Peak terminal current of a drive, A.
+pub fn peak_current(drive: &Drive) -> f64 {
+    match drive {
+        Drive::Off => 0.0,
+        Drive::Constant { current } | Drive::Pulse { current, .. } | Drive::Pwm { current, .. } => {
+            current.abs()
+        }
+        Drive::Table { points } => points.iter().map(|p| p.1.abs()).fold(0.0, f64::max),
+    }
+}
+
+/// C = R/(m c_p) and a = h A/(m c_p) of one fibre segment at rest, cold (LGH97 eq. 4, PHYSICS §1).
+pub fn thermal_constants(sc: &Scenario, spec: &ActuatorSpec) -> (f64, f64, f64) {
+    let m = &sc.material;
+    let mcp = spec.fiber_segment_mass(m) * m.specific_heat;
+    if let Some(l) = sc.environment.lumped {
+        return (l.c, l.a, f64::NAN);
+    }
+    let strain = spec.geometry.kinematics(spec.geometry.rest_length()).strain;
+    let r = spec.fiber_resistance(m, 1.0, sc.environment.ambient, strain);
+    let env = &sc.environment;
+    let h = env.cooling.effective_h(
+        THERMAL_REFERENCE_TEMPERATURE,
+        env.ambient,
+        spec.geometry.fiber_diameter(),
+        m.emissivity,
+    );
+    (r / mcp, h * spec.fiber_surface(strain) / mcp, h)
+}
+
+/// Computes every derived quantity and warning of a scenario.
+pub fn check(sc: &Scenario) -> Result<CheckReport> {
+    let spec = &sc.actuator;
+    let g = &spec.geometry;
+    let m = &sc.material;
+    let law = Constitutive::new(m);
+    let rest = g.rest_length();
+    let kin = g.kinematics(rest);
+    let cold = spec.mechanics(&law, rest, 1.0);
+    let hot = spec.mechanics(&law, rest, 0.0);
+    let strain = kin.strain;
+    let (c, a, h) = thermal_constants(sc, spec);
+    let i_peak = peak_current(&sc.drive);
+    let i_f = i_peak / spec.paths as f64;
+    let rise = c * i_f * i_f / a;
+    let r_cold =
+        spec.terminal_resistance(spec.fiber_resistance(m, 1.0, sc.environment.ambient, strain));
+    let r_hot =
+        spec.terminal_resistance(spec.fiber_resistance(m, 0.0, sc.environment.ambient, strain));
+    let mut sys = System::new(sc)?;
+    let y0 = sys.initial_state()?;
+    let initial_length = sys.equilibrium(y0[1], y0[3])?.length;
+    let seg_len = match g {
+        Geometry::Woven(w) => w.segment_length_at_gap(w.rest_gap),
+        Geometry::Wire(w) => w.rest_length,
+    };
+    let mut warnings = Vec::new();
+    if hot.stress > LONG_LIFE_STRESS {
+        warnings.push(format!(
+            "hot fibre stress at rest {:.0} MPa exceeds the {:.0} MPa long-life limit",
+            hot.stress / 1e6,
+            LONG_LIFE_STRESS / 1e6
+        ));
+    }
+    if strain > LONG_LIFE_STRAIN {
+        warnings.push(format!(
+            "fibre strain at rest {:.2} % exceeds {:.0} %",
+            strain * 100.0,
+            LONG_LIFE_STRAIN * 100.0
+        ));
+    }
+    if i_peak > 0.0 {
+        if !(1.0..=500.0).contains(&rise) {
+            warnings.push(format!(
+                "a steady drive of {i_peak:.3} A gives C i²/a = {rise:.3} K, outside 1–500 K"
+            ));
+        }
+        let t_steady = sc.environment.ambient + rise - ZERO_CELSIUS;
+        if t_steady > 200.0 {
+            warnings.push(format!(
+                "a steady drive of {i_peak:.3} A would heat the fibres to ≈ {t_steady:.0} °C (above 200 °C)"
+            ));
+        }
+    }
+    if sc.environment.lumped.is_some() {
+        let a_c = sc.environment.lumped.unwrap();
+        let rise1 = a_c.c / a_c.a;
+        if !(1.0..=500.0).contains(&rise1) {
+            warnings.push(format!(
+                "the entered C/a = {rise1:.3} K/A² gives C i²/a outside 1–500 K at 1 A per fibre"
+            ));
+        }
+    }
+    let biot = if h.is_finite() {
+        h * g.fiber_diameter() / 4.0 / m.thermal_conductivity
+    } else {
+        0.0
+    };
+    if biot > 0.1 {
+        warnings.push(format!(
+            "Biot number {biot:.2} > 0.1: the lumped (uniform temperature) model is doubtful"
+        ));
+    }
+    Ok(CheckReport {
+        name: sc.name.clone(),
+        kind: match g {
+            Geometry::Woven(_) => "woven",
+            Geometry::Wire(_) => "wire",
+        },
+        fiber_count: g.fiber_count(),
+        fiber_length_m: seg_len,
+        total_fiber_length_m: seg_len * g.fiber_count() as f64,
+        memorized_fiber_length_m: g.memorized_fiber_length(),
+        sin_alpha: kin.sin_alpha,
+        gain: 1.0 / kin.sin_alpha,
+        length_m: rest,
+        memorized_length_m: g.memorized_length(),
+        free_stroke_m: rest - g.memorized_length(),
+        prestrain: strain,
+        fiber_mass_kg: g.fiber_mass(m.density),
+        paths: spec.paths,
+        fibers_per_path: spec.fibers_per_path(),
+        resistance_ohm: r_cold,
+        resistance_hot_ohm: r_hot,
+        thermal_C: c,
+        thermal_a: a,
+        time_constant_s: 1.0 / a,
+        heat_transfer_W_per_m2K: h,
+        drive_peak_current_A: i_peak,
+        steady_rise_K: rise,
+        cold_stress_Pa: cold.stress,
+        hot_stress_Pa: hot.stress,
+        cold_force_N: cold.force,
+        hot_force_N: hot.force,
+        initial_length_m: initial_length,
+        warnings,
+    })
+}

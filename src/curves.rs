@@ -1,0 +1,125 @@
+//! Force–displacement curves of an actuator at fixed martensite fractions or temperatures
+//! (LGH97 Figs. 7, 10, 11). Displacement is the extension from the memorized (zero-strain) length.
+
+use crate::model::constitutive::Constitutive;
+use crate::model::phase::Kinetics;
+use crate::scenario::Scenario;
+
+/// What each curve holds fixed.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Family {
+    /// A martensite fraction ξ.
+    Fraction(f64),
+    /// A temperature (K), with ξ on the major heating branch at the fibre's own stress.
+    Temperature(f64),
+}
+
+/// One point of a curve, SI.
+#[allow(non_snake_case)]
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
+pub struct CurvePoint {
+    pub displacement_m: f64,
+    pub force_N: f64,
+    pub strain: f64,
+    pub stress_Pa: f64,
+    pub martensite_fraction: f64,
+}
+
+/// One curve.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Curve {
+    pub family: Family,
+    pub points: Vec<CurvePoint>,
+}
+
+/// Extensions from 0 to `max` in `n` points with `include` (the rest extension) always among them.
+pub fn extensions(max: f64, n: usize, include: Option<f64>) -> Vec<f64> {
+    extension_range(0.0, max, n, include)
+}
+
+/// Extensions from `a` to `b` in `n` points, plus `include` when it lies inside, sorted.
+pub fn extension_range(a: f64, b: f64, n: usize, include: Option<f64>) -> Vec<f64> {
+    let n = n.max(2);
+    let mut v: Vec<f64> = (0..n)
+        .map(|k| a + (b - a) * k as f64 / (n - 1) as f64)
+        .collect();
+    if let Some(x) = include {
+        if x >= a.min(b)
+            && x <= a.max(b)
+            && !v
+                .iter()
+                .any(|&y| (y - x).abs() <= 1e-12 * b.abs().max(1e-12))
+        {
+            v.push(x);
+        }
+    }
+    v.sort_by(f64::total_cmp);
+    v
+}
+
+/// Fraction on the major heating branch at temperature T and strain ε, solving ξ = F_A(T − SS(ε, ξ)/C_A)
+/// by bisection (the residual is monotone in ξ, PHYSICS §3).
+pub fn fraction_at_temperature(
+    law: &Constitutive,
+    kin: &Kinetics,
+    ca: f64,
+    temp: f64,
+    strain: f64,
+) -> f64 {
+    let r = |xi: f64| xi - kin.heating_branch(temp - law.stress(strain, xi).stress / ca);
+    let (mut lo, mut hi) = (0.0, 1.0);
+    if r(lo) >= 0.0 {
+        return 0.0;
+    }
+    if r(hi) <= 0.0 {
+        return 1.0;
+    }
+    for _ in 0..60 {
+        let mid = 0.5 * (lo + hi);
+        if r(mid) > 0.0 {
+            hi = mid;
+        } else {
+            lo = mid;
+        }
+    }
+    0.5 * (lo + hi)
+}
+
+/// Force–displacement curves of the scenario's actuator for each family member at the given extensions (m).
+pub fn curves(sc: &Scenario, families: &[Family], extensions: &[f64]) -> Vec<Curve> {
+    let law = Constitutive::new(&sc.material);
+    let kin = Kinetics::new(sc.simulation.kinetics, &sc.material);
+    let spec = &sc.actuator;
+    let la = spec.geometry.memorized_length();
+    families
+        .iter()
+        .map(|&family| {
+            let points = extensions
+                .iter()
+                .map(|&x| {
+                    let length = la + x;
+                    let strain = spec.geometry.kinematics(length).strain;
+                    let xi = match family {
+                        Family::Fraction(xi) => xi,
+                        Family::Temperature(t) => fraction_at_temperature(
+                            &law,
+                            &kin,
+                            sc.material.stress_slope_austenite,
+                            t,
+                            strain,
+                        ),
+                    };
+                    let m = spec.mechanics(&law, length, xi);
+                    CurvePoint {
+                        displacement_m: x,
+                        force_N: m.force,
+                        strain: m.kin.strain,
+                        stress_Pa: m.stress,
+                        martensite_fraction: xi,
+                    }
+                })
+                .collect();
+            Curve { family, points }
+        })
+        .collect()
+}

@@ -1,0 +1,244 @@
+//! Dormand–Prince 5(4) explicit Runge–Kutta with FSAL, step-size control and the order-4 continuous
+//! extension of Hairer, Nørsett & Wanner (Solving ODEs I, §II.6, code DOPRI5/CONTD5).
+//!
+//! Hand-written rather than taken from a crate because the simulator needs three things together that
+//! the small ODE crates do not offer: integration restarted exactly at drive discontinuities, dense
+//! output at arbitrary instants independent of the steps, and a right-hand side that may fail with a
+//! typed error (a lost equilibrium).
+
+use crate::error::{Error, Result};
+
+/// A first-order system y' = f(t, y) of fixed dimension N.
+pub trait OdeSystem<const N: usize> {
+    /// Evaluates f(t, y); may fail (the error aborts the integration).
+    fn rhs(&mut self, t: f64, y: &[f64; N]) -> Result<[f64; N]>;
+}
+
+/// Tolerances and limits of the integrator.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Tolerances<const N: usize> {
+    pub rtol: f64,
+    pub atol: [f64; N],
+    pub max_step: f64,
+    /// If set, take fixed steps of this size (no error control): for convergence-order tests.
+    pub fixed_step: Option<f64>,
+}
+
+/// Counters of the work done.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
+pub struct Stats {
+    pub steps: u64,
+    pub rejected: u64,
+    pub evaluations: u64,
+}
+
+const C2: f64 = 1.0 / 5.0;
+const C3: f64 = 3.0 / 10.0;
+const C4: f64 = 4.0 / 5.0;
+const C5: f64 = 8.0 / 9.0;
+const A21: f64 = 1.0 / 5.0;
+const A31: f64 = 3.0 / 40.0;
+const A32: f64 = 9.0 / 40.0;
+const A41: f64 = 44.0 / 45.0;
+const A42: f64 = -56.0 / 15.0;
+const A43: f64 = 32.0 / 9.0;
+const A51: f64 = 19372.0 / 6561.0;
+const A52: f64 = -25360.0 / 2187.0;
+const A53: f64 = 64448.0 / 6561.0;
+const A54: f64 = -212.0 / 729.0;
+const A61: f64 = 9017.0 / 3168.0;
+const A62: f64 = -355.0 / 33.0;
+const A63: f64 = 46732.0 / 5247.0;
+const A64: f64 = 49.0 / 176.0;
+const A65: f64 = -5103.0 / 18656.0;
+const A71: f64 = 35.0 / 384.0;
+const A73: f64 = 500.0 / 1113.0;
+const A74: f64 = 125.0 / 192.0;
+const A75: f64 = -2187.0 / 6784.0;
+const A76: f64 = 11.0 / 84.0;
+const E1: f64 = 71.0 / 57600.0;
+const E3: f64 = -71.0 / 16695.0;
+const E4: f64 = 71.0 / 1920.0;
+const E5: f64 = -17253.0 / 339200.0;
+const E6: f64 = 22.0 / 525.0;
+const E7: f64 = -1.0 / 40.0;
+const D1: f64 = -12715105075.0 / 11282082432.0;
+const D3: f64 = 87487479700.0 / 32700410799.0;
+const D4: f64 = -10690763975.0 / 1880347072.0;
+const D5: f64 = 701980252875.0 / 199316789632.0;
+const D6: f64 = -1453857185.0 / 822651844.0;
+const D7: f64 = 69997945.0 / 29380423.0;
+
+/// One accepted step with its continuous extension: y(t0 + θh) for θ in [0, 1].
+#[derive(Debug, Clone, Copy)]
+pub struct DenseStep<const N: usize> {
+    pub t0: f64,
+    pub h: f64,
+    r: [[f64; N]; 5],
+}
+
+impl<const N: usize> DenseStep<N> {
+    /// Order-4 interpolant y(t) inside the step [Hairer CONTD5].
+    pub fn eval(&self, t: f64) -> [f64; N] {
+        let th = ((t - self.t0) / self.h).clamp(0.0, 1.0);
+        let th1 = 1.0 - th;
+        let mut y = [0.0; N];
+        for i in 0..N {
+            let r = &self.r;
+            y[i] = r[0][i] + th * (r[1][i] + th1 * (r[2][i] + th * (r[3][i] + th1 * r[4][i])));
+        }
+        y
+    }
+
+    /// End of the step.
+    pub fn t1(&self) -> f64 {
+        self.t0 + self.h
+    }
+}
+
+#[inline]
+fn axpy<const N: usize>(y: &[f64; N], h: f64, terms: &[(f64, &[f64; N])]) -> [f64; N] {
+    let mut out = *y;
+    for (c, k) in terms {
+        let hc = h * c;
+        for i in 0..N {
+            out[i] += hc * k[i];
+        }
+    }
+    out
+}
+
+/// Integrates from (t0, y0) to t1 without crossing t1, calling `on_step` after every accepted step.
+/// `h` is the proposed first step (0 = choose); returns the state at t1 and the last step size used.
+pub fn integrate<const N: usize, S: OdeSystem<N>>(
+    sys: &mut S,
+    t0: f64,
+    y0: [f64; N],
+    t1: f64,
+    h_guess: f64,
+    tol: &Tolerances<N>,
+    stats: &mut Stats,
+    mut on_step: impl FnMut(&DenseStep<N>) -> Result<()>,
+) -> Result<([f64; N], f64)> {
+    let mut t = t0;
+    let mut y = y0;
+    let span = t1 - t0;
+    if span <= 0.0 {
+        return Ok((y, h_guess));
+    }
+    let mut k1 = sys.rhs(t, &y)?;
+    stats.evaluations += 1;
+    let mut h = match tol.fixed_step {
+        Some(hf) => hf,
+        None if h_guess > 0.0 => h_guess,
+        None => initial_step(&y, &k1, tol, span),
+    }
+    .min(tol.max_step)
+    .min(span);
+    let min_step = 1e-14 * t1.abs().max(span);
+    let mut last_h = h;
+    loop {
+        let remaining = t1 - t;
+        if remaining <= 1e-15 * t1.abs().max(1e-300) {
+            break;
+        }
+        let last = h >= remaining * (1.0 - 1e-12);
+        if last {
+            h = remaining;
+        }
+        let y2 = axpy(&y, h, &[(A21, &k1)]);
+        let k2 = sys.rhs(t + C2 * h, &y2)?;
+        let y3 = axpy(&y, h, &[(A31, &k1), (A32, &k2)]);
+        let k3 = sys.rhs(t + C3 * h, &y3)?;
+        let y4 = axpy(&y, h, &[(A41, &k1), (A42, &k2), (A43, &k3)]);
+        let k4 = sys.rhs(t + C4 * h, &y4)?;
+        let y5 = axpy(&y, h, &[(A51, &k1), (A52, &k2), (A53, &k3), (A54, &k4)]);
+        let k5 = sys.rhs(t + C5 * h, &y5)?;
+        let y6 = axpy(
+            &y,
+            h,
+            &[(A61, &k1), (A62, &k2), (A63, &k3), (A64, &k4), (A65, &k5)],
+        );
+        let t_new = if last { t1 } else { t + h };
+        let k6 = sys.rhs(t_new, &y6)?;
+        let y_new = axpy(
+            &y,
+            h,
+            &[(A71, &k1), (A73, &k3), (A74, &k4), (A75, &k5), (A76, &k6)],
+        );
+        let k7 = sys.rhs(t_new, &y_new)?;
+        stats.evaluations += 6;
+        let mut err = 0.0;
+        for i in 0..N {
+            let e =
+                h * (E1 * k1[i] + E3 * k3[i] + E4 * k4[i] + E5 * k5[i] + E6 * k6[i] + E7 * k7[i]);
+            let sc = tol.atol[i] + tol.rtol * y[i].abs().max(y_new[i].abs());
+            err += (e / sc) * (e / sc);
+        }
+        let err = (err / N as f64).sqrt();
+        if !err.is_finite() {
+            return Err(Error::Run(format!(
+                "integrator produced a non-finite state at t = {t:.6e} s"
+            )));
+        }
+        if tol.fixed_step.is_some() || err <= 1.0 {
+            let mut r = [[0.0; N]; 5];
+            for i in 0..N {
+                let ydiff = y_new[i] - y[i];
+                let bspl = h * k1[i] - ydiff;
+                r[0][i] = y[i];
+                r[1][i] = ydiff;
+                r[2][i] = bspl;
+                r[3][i] = ydiff - h * k7[i] - bspl;
+                r[4][i] = h
+                    * (D1 * k1[i] + D3 * k3[i] + D4 * k4[i] + D5 * k5[i] + D6 * k6[i] + D7 * k7[i]);
+            }
+            let step = DenseStep { t0: t, h, r };
+            stats.steps += 1;
+            t = t_new;
+            y = y_new;
+            k1 = k7;
+            on_step(&step)?;
+            last_h = h;
+            if last {
+                break;
+            }
+            if tol.fixed_step.is_none() {
+                let fac = if err == 0.0 {
+                    5.0
+                } else {
+                    (0.9 * err.powf(-0.2)).clamp(0.2, 5.0)
+                };
+                h = (h * fac).min(tol.max_step);
+            }
+        } else {
+            stats.rejected += 1;
+            h *= (0.9 * err.powf(-0.2)).clamp(0.1, 0.9);
+            if h < min_step {
+                return Err(Error::Run(format!(
+                    "integrator step fell below {min_step:.3e} s at t = {t:.6e} s (the model is too stiff or discontinuous there)"
+                )));
+            }
+        }
+    }
+    Ok((y, last_h))
+}
+
+/// Hairer's starting-step heuristic from the first derivative alone.
+fn initial_step<const N: usize>(y: &[f64; N], f: &[f64; N], tol: &Tolerances<N>, span: f64) -> f64 {
+    let mut d0 = 0.0;
+    let mut d1 = 0.0;
+    for i in 0..N {
+        let sc = tol.atol[i] + tol.rtol * y[i].abs();
+        d0 += (y[i] / sc).powi(2);
+        d1 += (f[i] / sc).powi(2);
+    }
+    let d0 = (d0 / N as f64).sqrt();
+    let d1 = (d1 / N as f64).sqrt();
+    let h = if d0 < 1e-5 || d1 < 1e-5 {
+        1e-6 * span
+    } else {
+        0.01 * d0 / d1
+    };
+    h.min(span).min(tol.max_step)
+}

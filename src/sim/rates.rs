@@ -1,0 +1,187 @@
+//! The exact solve of the rate coupling dξ/dt ↔ dT/dt, dσ/dt at one instant [PHYSICS §2–3].
+//!
+//! For each unit j: ξ̇_j = −p_j max(u̇_A,j, 0) − q_j min(u̇_M,j, 0), with u̇_X,j = a0_j + Σ_k K^X_jk ξ̇_k,
+//! K^X_jk = (ΔH/c_p) δ_jk − M_jk / C_X and M_jk = dσ_j/dξ_k along the force balance. The map is
+//! piecewise linear in ξ̇; it is solved by trying each active set (heating / cooling / neither per
+//! unit) and keeping the consistent one, with no lag and no extra σ–ξ iteration.
+
+use super::{Equilibrium, System};
+use crate::model::actuator::Mechanics;
+
+impl System {
+    /// dξ/dt of each unit at the current state; `a0` is each unit's dT/dt without latent heat (K/s).
+    pub(crate) fn fraction_rates(
+        &self,
+        eq: &Equilibrium,
+        mech: &[Option<Mechanics>; 2],
+        a0: [f64; 2],
+        xi: [f64; 2],
+        temp: [f64; 2],
+    ) -> [f64; 2] {
+        let n = self.units.len();
+        let mat = &self.material;
+        let (ca, cm) = (mat.stress_slope_austenite, mat.stress_slope_martensite);
+        let b0 = mat.latent_heat / mat.specific_heat;
+        // dL/dt = Σ_k w_k ξ̇_k
+        let w = if eq.stiffness > 0.0 {
+            [-eq.dg_dxi[0] / eq.stiffness, -eq.dg_dxi[1] / eq.stiffness]
+        } else {
+            [0.0, 0.0]
+        };
+        let mut p = [0.0; 2];
+        let mut q = [0.0; 2];
+        let mut ka = [[0.0; 2]; 2];
+        let mut km = [[0.0; 2]; 2];
+        for j in 0..n {
+            let m = mech[j].as_ref().expect("unit mechanics");
+            let sigma = m.stress;
+            let r = self
+                .kinetics
+                .rates(temp[j] - sigma / ca, temp[j] - sigma / cm, xi[j]);
+            p[j] = r.heating;
+            q[j] = r.cooling;
+            // dσ_j/dL for unit j's own length; the antagonist's length moves opposite.
+            let sign = if j == 0 { 1.0 } else { -1.0 };
+            let s_len = m.dstress_dstrain * m.kin.dstrain_dlength * sign;
+            for k in 0..n {
+                let mut mjk = s_len * w[k];
+                if j == k {
+                    mjk += m.dstress_dxi;
+                }
+                let diag = if j == k { b0 } else { 0.0 };
+                ka[j][k] = diag - mjk / ca;
+                km[j][k] = diag - mjk / cm;
+            }
+        }
+        solve_active_set(n, a0, p, q, ka, km)
+    }
+}
+
+/// Solves ξ̇_j = −p_j [a0_j + (K^A ξ̇)_j]₊ − q_j [a0_j + (K^M ξ̇)_j]₋ for n ≤ 2 units by enumerating active sets.
+pub(crate) fn solve_active_set(
+    n: usize,
+    a0: [f64; 2],
+    p: [f64; 2],
+    q: [f64; 2],
+    ka: [[f64; 2]; 2],
+    km: [[f64; 2]; 2],
+) -> [f64; 2] {
+    let options = |j: usize| -> Vec<(bool, bool)> {
+        let mut v = vec![(false, false)];
+        if p[j] > 0.0 {
+            v.push((true, false));
+        }
+        if q[j] > 0.0 {
+            v.push((false, true));
+        }
+        if p[j] > 0.0 && q[j] > 0.0 {
+            v.push((true, true));
+        }
+        v
+    };
+    let o0 = options(0);
+    let o1 = if n > 1 {
+        options(1)
+    } else {
+        vec![(false, false)]
+    };
+    let mut best = ([0.0; 2], f64::INFINITY);
+    for s0 in &o0 {
+        for s1 in &o1 {
+            let set = [*s0, *s1];
+            // (I + D) x = r with D_jk = [A_j] p_j K^A_jk + [M_j] q_j K^M_jk, r_j = −([A_j] p_j + [M_j] q_j) a0_j
+            let mut a = [[0.0; 2]; 2];
+            let mut r = [0.0; 2];
+            for j in 0..n {
+                let (ha, hm) = set[j];
+                let pa = if ha { p[j] } else { 0.0 };
+                let qm = if hm { q[j] } else { 0.0 };
+                for k in 0..n {
+                    a[j][k] = pa * ka[j][k] + qm * km[j][k] + if j == k { 1.0 } else { 0.0 };
+                }
+                r[j] = -(pa + qm) * a0[j];
+            }
+            let x = if n == 1 {
+                if a[0][0] == 0.0 {
+                    continue;
+                }
+                [r[0] / a[0][0], 0.0]
+            } else {
+                let det = a[0][0] * a[1][1] - a[0][1] * a[1][0];
+                if det == 0.0 {
+                    continue;
+                }
+                [
+                    (r[0] * a[1][1] - a[0][1] * r[1]) / det,
+                    (a[0][0] * r[1] - a[1][0] * r[0]) / det,
+                ]
+            };
+            // consistency of the guessed signs of u̇_A, u̇_M
+            let mut violation: f64 = 0.0;
+            for j in 0..n {
+                let ua = a0[j] + (0..n).map(|k| ka[j][k] * x[k]).sum::<f64>();
+                let um = a0[j] + (0..n).map(|k| km[j][k] * x[k]).sum::<f64>();
+                let (ha, hm) = set[j];
+                if p[j] > 0.0 {
+                    violation += if ha { (-ua).max(0.0) } else { ua.max(0.0) };
+                }
+                if q[j] > 0.0 {
+                    violation += if hm { um.max(0.0) } else { (-um).max(0.0) };
+                }
+            }
+            let scale = a0[..n].iter().map(|v| v.abs()).fold(0.0, f64::max);
+            if violation <= 1e-12 * scale {
+                return x;
+            }
+            if violation < best.1 {
+                best = (x, violation);
+            }
+        }
+    }
+    best.0
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn single_unit_heating_closed_form() {
+        // ξ̇ = −p (a0 + k ξ̇) → ξ̇ = −p a0 / (1 + p k)
+        let x = solve_active_set(
+            1,
+            [10.0, 0.0],
+            [0.5, 0.0],
+            [0.2, 0.0],
+            [[3.0, 0.0], [0.0, 0.0]],
+            [[3.0, 0.0], [0.0, 0.0]],
+        );
+        assert!((x[0] - (-0.5 * 10.0 / (1.0 + 0.5 * 3.0))).abs() < 1e-15);
+    }
+
+    #[test]
+    fn single_unit_cooling_closed_form() {
+        let x = solve_active_set(
+            1,
+            [-10.0, 0.0],
+            [0.5, 0.0],
+            [0.2, 0.0],
+            [[3.0, 0.0], [0.0, 0.0]],
+            [[2.0, 0.0], [0.0, 0.0]],
+        );
+        assert!((x[0] - (0.2 * 10.0 / (1.0 + 0.2 * 2.0))).abs() < 1e-15);
+    }
+
+    #[test]
+    fn no_drive_no_change() {
+        let x = solve_active_set(
+            1,
+            [0.0, 0.0],
+            [0.5, 0.0],
+            [0.2, 0.0],
+            [[3.0, 0.0], [0.0, 0.0]],
+            [[2.0, 0.0], [0.0, 0.0]],
+        );
+        assert_eq!(x[0], 0.0);
+    }
+}

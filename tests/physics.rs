@@ -1,0 +1,455 @@
+//! Reference tests of the physics and the integrator against closed forms and hand calculations.
+mod common;
+
+use common::*;
+use smasim::model::actuator::ActuatorSpec;
+use smasim::model::constitutive::Constitutive;
+use smasim::model::drive::Drive;
+use smasim::model::geometry::{Geometry, Memory, Woven};
+use smasim::model::load::Load;
+use smasim::model::phase::{Kinetics, KineticsKind, IKUTA_KAPPA};
+use smasim::model::thermal::{Cooling, Fluid};
+use smasim::scenario::{LumpedThermal, Scenario};
+use smasim::sim::{simulate, simulate_with};
+use std::f64::consts::PI;
+
+const AMB: f64 = 293.15;
+
+/// A 100 µm wire held at zero strain with constant h, no radiation, no latent heat and one
+/// resistivity: LGH97 eq. 2 with constant coefficients.
+fn constant_coefficient_wire(drive: Drive, duration: f64) -> (Scenario, f64, f64) {
+    let mut sc = scenario(wire(100e-6, 0.1, 0.0), Load::Blocked, drive, duration);
+    sc.material.latent_heat = 0.0;
+    sc.material.emissivity = 0.0;
+    sc.material.resistivity_austenite = 1.0e-6;
+    sc.material.resistivity_martensite = 1.0e-6;
+    sc.environment.cooling = Cooling::Constant(150.0);
+    sc.simulation.rtol = 1e-12;
+    sc.simulation.atol_temperature = 1e-10;
+    // C = ρ_e/(ρ c_p s²), a = 4h/(ρ c_p d) (PHYSICS §1), by hand:
+    let s = PI * 1e-4 * 1e-4 / 4.0;
+    let c = 1.0e-6 / (6450.0 * 837.0 * s * s);
+    let a = 4.0 * 150.0 / (6450.0 * 837.0 * 1e-4);
+    (sc, c, a)
+}
+
+/// T(t) of eq. 3 for a pulse of current i from 0 to w.
+fn pulse_closed_form(c: f64, a: f64, i: f64, w: f64, t: f64) -> f64 {
+    let rise = c * i * i / a;
+    if t <= w {
+        AMB + rise * (1.0 - (-a * t).exp())
+    } else {
+        AMB + rise * (1.0 - (-a * w).exp()) * (-a * (t - w)).exp()
+    }
+}
+
+#[test]
+fn thermal_closed_form_lgh97_eq3_pulse() {
+    let (sc, c, a) = constant_coefficient_wire(
+        Drive::Pulse {
+            current: 0.8,
+            width: 0.05,
+            start: 0.0,
+        },
+        0.5,
+    );
+    assert!((c - 3003.4).abs() < 1.0, "C = {c}");
+    let out = simulate(&sc).unwrap();
+    let mut worst: f64 = 0.0;
+    for s in &out.samples {
+        let exact = pulse_closed_form(c, a, 0.8, 0.05, s.time);
+        let rel = (s.temperature - exact).abs() / (exact - AMB).abs().max(1e-300);
+        if s.time > 0.0 {
+            worst = worst.max(rel);
+        }
+    }
+    assert!(worst < 1e-9, "worst relative error of T − T∞: {worst:e}");
+    assert_eq!(out.samples.len(), 501);
+}
+
+#[test]
+fn thermal_closed_form_with_entered_constants() {
+    let (mut sc, _, _) = constant_coefficient_wire(Drive::Constant { current: 1.0 }, 2.0);
+    sc.environment.lumped = Some(LumpedThermal {
+        c: 0.66 * 4500.0,
+        a: 1.1,
+    });
+    let out = simulate(&sc).unwrap();
+    for s in out.samples.iter().skip(1) {
+        let exact = AMB + 2970.0 / 1.1 * (1.0 - (-1.1 * s.time).exp());
+        assert!(
+            ((s.temperature - exact) / (exact - AMB)).abs() < 1e-9,
+            "t = {}",
+            s.time
+        );
+    }
+}
+
+#[test]
+fn energy_is_conserved_with_latent_heat_and_antagonist() {
+    let cases = vec![
+        scenario(
+            prototype(),
+            Load::Antagonist,
+            Drive::Pulse {
+                current: 6.0,
+                width: 0.05,
+                start: 0.01,
+            },
+            1.0,
+        ),
+        scenario(
+            wire(150e-6, 0.1, 0.03),
+            Load::Force { force: 1.0 },
+            Drive::Pwm {
+                current: 0.9,
+                period: 0.2,
+                duty: 0.4,
+                count: Some(4),
+                start: 0.0,
+            },
+            1.5,
+        ),
+        scenario(
+            wire(100e-6, 0.1, 0.02),
+            Load::Spring {
+                stiffness: 200.0,
+                preload: 0.3,
+            },
+            Drive::Table {
+                points: vec![(0.0, 0.0), (0.2, 0.4), (0.5, 0.4), (0.6, 0.0)],
+            },
+            1.2,
+        ),
+    ];
+    for (k, sc) in cases.into_iter().enumerate() {
+        let out = simulate(&sc).unwrap();
+        println!("case {k}: {:?}", out.summary);
+        assert!(out.summary.energy_J > 0.0);
+        assert!(
+            out.summary.energy_balance_error < 1e-3,
+            "balance error {}",
+            out.summary.energy_balance_error
+        );
+        // the run transformed: latent heat mattered
+        assert!(out.summary.min_martensite_fraction < 0.9);
+    }
+}
+
+#[test]
+fn fixed_steps_converge_at_fifth_order() {
+    // smooth problem: constant current through the transformation (no drive discontinuity)
+    let mut sc = scenario(
+        wire(100e-6, 0.1, 0.02),
+        Load::Force { force: 0.5 },
+        Drive::Constant { current: 0.45 },
+        0.4,
+    );
+    sc.simulation.output_interval = 0.4;
+    // a linear martensite branch keeps SS smooth along the path (its kinks would cap the order at 1)
+    sc.material.detwinning_stress = 1e9;
+    // and a constant h: Churchill–Chu's Ra^(1/6) is not smooth at T = T∞
+    sc.environment.cooling = Cooling::Constant(150.0);
+    let reference = {
+        let mut s = sc.clone();
+        s.simulation.rtol = 1e-12;
+        s.simulation.atol_temperature = 1e-10;
+        simulate(&s).unwrap().samples.last().unwrap().temperature
+    };
+    let err = |h: f64| {
+        (simulate_with(&sc, Some(h))
+            .unwrap()
+            .samples
+            .last()
+            .unwrap()
+            .temperature
+            - reference)
+            .abs()
+    };
+    let e1 = err(0.0025);
+    let e2 = err(0.00125);
+    let e3 = err(0.000625);
+    let p1 = (e1 / e2).log2();
+    let p2 = (e2 / e3).log2();
+    assert!(
+        p1 > 4.0 && p1 < 7.0,
+        "observed orders {p1}, {p2} (errors {e1:e} {e2:e} {e3:e})"
+    );
+    assert!(
+        p2 > 4.0 && p2 < 7.0,
+        "observed orders {p1}, {p2} (errors {e1:e} {e2:e} {e3:e})"
+    );
+}
+
+#[test]
+fn adaptive_error_falls_as_tolerance_tightens() {
+    let sc0 = scenario(
+        prototype(),
+        Load::Antagonist,
+        Drive::Pulse {
+            current: 6.0,
+            width: 0.05,
+            start: 0.0,
+        },
+        0.5,
+    );
+    let run = |rtol: f64| {
+        let mut s = sc0.clone();
+        s.simulation.rtol = rtol;
+        s.simulation.atol_temperature = rtol * 100.0;
+        let out = simulate(&s).unwrap();
+        (
+            out.samples.iter().map(|x| x.stroke).collect::<Vec<_>>(),
+            out.stats.steps,
+        )
+    };
+    let (reference, _) = run(1e-12);
+    let mut last = f64::INFINITY;
+    let mut last_steps = 0;
+    for rtol in [1e-4, 1e-6, 1e-8, 1e-10] {
+        let (v, steps) = run(rtol);
+        let e = v
+            .iter()
+            .zip(&reference)
+            .map(|(a, b)| (a - b).abs())
+            .fold(0.0, f64::max);
+        assert!(e < last, "rtol {rtol}: error {e:e} not below {last:e}");
+        assert!(steps >= last_steps);
+        last = e;
+        last_steps = steps;
+    }
+    assert!(last < 1e-9, "stroke error at rtol 1e-10: {last:e} m");
+}
+
+#[test]
+fn minor_loops_follow_the_reversal_anchored_branches() {
+    // a wire under a dead weight has constant stress, so u = T − σ/C is a shifted temperature
+    let d = 100e-6;
+    let force = 0.5;
+    let mut sc = scenario(
+        wire(d, 0.1, 0.03),
+        Load::Force { force },
+        Drive::Table {
+            points: vec![
+                (0.0, 0.2),
+                (1.2, 0.2),
+                (1.2 + 1e-9, 0.0),
+                (1.75, 0.0),
+                (1.75 + 1e-9, 0.2),
+                (3.0, 0.2),
+            ],
+        },
+        3.0,
+    );
+    sc.simulation.rtol = 1e-10;
+    sc.simulation.atol_temperature = 1e-8;
+    let out = simulate(&sc).unwrap();
+    let sigma = force / (PI * d * d / 4.0);
+    assert!(out
+        .samples
+        .iter()
+        .all(|s| (s.stress - sigma).abs() < 1e-6 * sigma));
+    let kin = Kinetics::new(KineticsKind::Ikuta { kappa: IKUTA_KAPPA }, &sc.material);
+    let ca = sc.material.stress_slope_austenite;
+    let u = |t: f64| t - sigma / ca;
+    let at = |time: f64| {
+        out.samples
+            .iter()
+            .min_by(|a, b| (a.time - time).abs().total_cmp(&(b.time - time).abs()))
+            .unwrap()
+    };
+    let s0 = out.samples[0];
+    let r1 = at(1.2); // heating → cooling reversal
+    let r2 = at(1.75); // cooling → heating reversal
+    assert!(
+        r1.martensite_fraction < 0.9 && r1.martensite_fraction > 0.1,
+        "partial heating: ξ = {}",
+        r1.martensite_fraction
+    );
+    assert!(
+        r2.martensite_fraction < 0.95 && r2.martensite_fraction > r1.martensite_fraction + 0.05,
+        "partial cooling: ξ = {}",
+        r2.martensite_fraction
+    );
+    let mut worst: f64 = 0.0;
+    let mut max_jump: f64 = 0.0;
+    for w in out.samples.windows(2) {
+        max_jump = max_jump.max((w[1].martensite_fraction - w[0].martensite_fraction).abs());
+    }
+    for s in &out.samples {
+        let expect = if s.time <= 1.2 {
+            kin.heating_from(u(s0.temperature), s0.martensite_fraction, u(s.temperature))
+        } else if s.time <= 1.75 {
+            kin.cooling_from(u(r1.temperature), r1.martensite_fraction, u(s.temperature))
+        } else {
+            kin.heating_from(u(r2.temperature), r2.martensite_fraction, u(s.temperature))
+        };
+        worst = worst.max((s.martensite_fraction - expect).abs());
+    }
+    assert!(worst < 1e-5, "rate form vs algebraic branches: {worst:e}");
+    // continuity at a reversal: the largest jump between 1 ms samples is a small fraction of the loop
+    assert!(
+        max_jump < 0.05,
+        "largest step of ξ between samples {max_jump}"
+    );
+    // ξ stays put just after the heating→cooling reversal (cooling branch is flat above M_s)
+    assert!((at(1.25).martensite_fraction - r1.martensite_fraction).abs() < 1e-4);
+}
+
+#[test]
+fn held_fibre_recovery_stress_saturates_near_ca_times_t_minus_af() {
+    // a blocked wire at 3 % prestrain could hold E_A ε = 510 MPa; heated to a steady 110 °C it stops near C_A (T − A_f)
+    let mut sc = scenario(
+        wire(100e-6, 0.1, 0.03),
+        Load::Blocked,
+        Drive::Constant { current: 0.0 },
+        3.0,
+    );
+    sc.environment.cooling = Cooling::Constant(150.0);
+    sc.material.emissivity = 0.0;
+    let (c, a, _) = smasim::check::thermal_constants(&sc, &sc.actuator);
+    // current for a steady 110 °C, austenite resistance (ρ_A = 1e-6 vs C computed with ρ_M: scale)
+    let target = 90.0;
+    let i = (target * a / c * 0.8).sqrt();
+    sc.drive = Drive::Constant { current: i };
+    let out = simulate(&sc).unwrap();
+    let last = out.samples.last().unwrap();
+    let t_c = last.temperature - 273.15;
+    let shift = last.stress / sc.material.stress_slope_austenite;
+    let af = sc.material.austenite_finish - 273.15;
+    let as_ = sc.material.austenite_start - 273.15;
+    assert!(t_c > af + 10.0, "steady temperature {t_c}");
+    assert!(
+        last.stress < 0.9 * 17e9 * 0.03,
+        "stress {} MPa did not saturate",
+        last.stress / 1e6
+    );
+    assert!(
+        shift > t_c - af - 3.0 && shift < t_c - as_,
+        "σ/C_A = {shift} K, T − A_f = {} K",
+        t_c - af
+    );
+}
+
+#[test]
+fn churchill_chu_gives_the_quoted_coefficients() {
+    let air = Fluid::Air.churchill_chu(363.15, AMB, 100e-6);
+    assert!(air > 130.0 && air < 170.0, "air h = {air}");
+    let water = Fluid::Water.churchill_chu(363.15, AMB, 100e-6);
+    let oil = Fluid::Oil.churchill_chu(363.15, AMB, 100e-6);
+    let rad = 4.0 * 0.4 * 5.67e-8 * 330f64.powi(3);
+    let ratio_w = water / (air + rad);
+    let ratio_o = oil / (air + rad);
+    assert!(ratio_w > 25.0 && ratio_w < 60.0, "water/air {ratio_w}");
+    assert!(ratio_o > 4.0 && ratio_o < 12.0, "oil/air {ratio_o}");
+    // the physical a of a 100 µm fibre, ≈ 1.1 1/s (PHYSICS §1)
+    let a = 4.0 * (air + rad) / (6450.0 * 837.0 * 1e-4);
+    assert!(a > 1.0 && a < 1.3, "a = {a}");
+}
+
+#[test]
+fn fig2_temperature_rises_of_a_100um_fibre() {
+    // LGH97 Fig. 2: 50 ms pulses of 0.6 and 1.1 A, ρ_e = 1.0e-6 Ω·m, before latent heat: ≈ 53 K and ≈ 176 K
+    for (i, paper) in [(0.6, 53.0), (1.1, 176.0)] {
+        let mut sc = scenario(
+            wire(100e-6, 0.1, 0.0),
+            Load::Blocked,
+            Drive::Pulse {
+                current: i,
+                width: 0.05,
+                start: 0.0,
+            },
+            0.05,
+        );
+        sc.material.latent_heat = 0.0;
+        sc.material.resistivity_austenite = 1e-6;
+        sc.material.resistivity_martensite = 1e-6;
+        let out = simulate(&sc).unwrap();
+        let rise = out.summary.peak_temperature_C - 20.0;
+        assert!(
+            (rise - paper).abs() / paper < 0.05,
+            "{i} A: ΔT = {rise} K vs the paper's {paper} K"
+        );
+    }
+}
+
+/// Hand-computed geometry of the paper's cases (PHYSICS §4, §8; arithmetic done on a calculator).
+#[test]
+fn paper_geometry_by_hand() {
+    let law = Constitutive::new(&material());
+    let case = |disks, notches, beta: f64, dn, t, length: f64, stroke, df| {
+        let ns = (disks - 1) as f64;
+        let gap = (length - disks as f64 * t) / ns;
+        let w = Woven::new(
+            df,
+            disks,
+            notches,
+            beta.to_radians(),
+            dn,
+            t,
+            gap,
+            Memory::FreeStroke(stroke),
+        )
+        .unwrap();
+        let spec = ActuatorSpec {
+            geometry: Geometry::Woven(w),
+            paths: 1,
+            springs: None,
+        };
+        let m = spec.mechanics(&law, spec.geometry.rest_length(), 0.0);
+        let Geometry::Woven(w) = &spec.geometry else {
+            unreachable!()
+        };
+        (
+            w.segment_length_at_gap(gap),
+            m.kin.sin_alpha,
+            m.kin.strain,
+            m.force,
+            spec.geometry.rest_length(),
+        )
+    };
+    let close = |a: f64, b: f64, tol: f64| (a - b).abs() <= tol * b.abs();
+    // prototype: d = 2 mm, c = 7.5 mm, l = √(4 + 56.25) = 7.76209 mm, sin α = 0.25766, d_A = 2 − 2.5/7 mm
+    let (l, sa, e, f, len) = case(8, 6, 60.0, 15e-3, 2e-3, 30e-3, 2.5e-3, 100e-6);
+    assert!(close(l, 7.762087e-3, 1e-6) && close(sa, 0.257663, 1e-5) && close(e, 0.010975, 1e-3));
+    assert!(close(f, 4.5308, 1e-3) && close(len, 30e-3, 1e-12));
+    // microgripper A: d = 3.25 mm, c = 6 sin 45° = 4.24264 mm, l = 5.34439 mm, gain 1.64443, ε = 0.8544 % (< 1 %)
+    let (l, sa, e, f, _) = case(5, 4, 90.0, 6e-3, 0.0, 13e-3, 0.3e-3, 100e-6);
+    assert!(
+        close(l, 5.344390e-3, 1e-6) && close(1.0 / sa, 1.644428, 1e-5) && close(e, 0.008544, 1e-3)
+    );
+    assert!(f > 5.0 && close(f, 5.5496, 1e-3));
+    // microgripper B: d = 6.5 mm, c = 5 sin 54° = 4.04508 mm, ε = 1.686 % (paper ≈ 1.7 %), F = 19.11 N (> 15 N)
+    let (_, _, e, f, _) = case(3, 5, 108.0, 5e-3, 0.0, 13e-3, 0.3e-3, 100e-6);
+    assert!(close(e, 0.016860, 1e-3) && close(f, 19.112, 1e-3));
+    // muscle: d = (147 − 35·1.03)/34 = 3.26324 mm, c = 10.6066 mm, gain 3.4007, exact ε = 1.775 %, F = 33.45 N
+    let (_, sa, e, f, _) = case(35, 24, 90.0, 15e-3, 1.03e-3, 147e-3, 25e-3, 100e-6);
+    assert!(close(1.0 / sa, 3.400686, 1e-5) && close(e, 0.017751, 1e-3) && close(f, 33.4524, 1e-3));
+    let (_, _, _, f200, _) = case(35, 24, 90.0, 15e-3, 1.03e-3, 147e-3, 25e-3, 200e-6);
+    assert!(close(f200, 133.8095, 1e-3));
+}
+
+#[test]
+fn woven_kinematic_derivatives_match_finite_differences() {
+    let spec = prototype();
+    let law = Constitutive::new(&material());
+    for &xi in &[0.0, 0.3, 1.0] {
+        for &len in &[29.0e-3, 30.0e-3, 31.5e-3] {
+            let h = 1e-9;
+            let m = spec.mechanics(&law, len, xi);
+            let mp = spec.mechanics(&law, len + h, xi);
+            let mm = spec.mechanics(&law, len - h, xi);
+            let fd = (mp.force - mm.force) / (2.0 * h);
+            assert!(
+                (fd - m.dforce_dlength).abs() < 1e-4 * m.dforce_dlength.abs(),
+                "dF/dL {fd} vs {}",
+                m.dforce_dlength
+            );
+            let dx = 1e-6;
+            let fx = (spec.mechanics(&law, len, (xi + dx).min(1.0)).force
+                - spec.mechanics(&law, len, (xi - dx).max(0.0)).force)
+                / ((xi + dx).min(1.0) - (xi - dx).max(0.0));
+            assert!((fx - m.dforce_dxi).abs() < 1e-6 * m.dforce_dxi.abs().max(1e-9));
+        }
+    }
+}
