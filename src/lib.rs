@@ -4,6 +4,7 @@
 //! Data flows one way: configuration file → validated [`scenario::Scenario`] → [`sim`] → trace → outputs.
 pub mod check;
 pub mod curves;
+pub mod design;
 pub mod error;
 pub mod model;
 pub mod scenario;

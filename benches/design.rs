@@ -1,0 +1,114 @@
+//! Design-search benchmarks: the exhaustive discrete search (notches 2–32 × disks 2–60 × offset
+//! angles 10°–170° in 1° steps × the 12 catalogue diameters ≈ 3.5 M candidates) and the paper's
+//! microgripper and muscle searches (LGH97 §4.3–4.4), with the LGH97-calibrated material.
+//!
+//! `cargo bench --bench design`; the candidates/s figure is printed once per exhaustive objective.
+
+use criterion::{criterion_group, criterion_main, Criterion, Throughput};
+use smasim::design::{search, Angles, Objective, Requirement, SearchSpace, CATALOGUE_DIAMETERS};
+use smasim::model::material::Material;
+use std::hint::black_box;
+use std::time::Duration;
+
+/// LGH97-calibrated NiTi: E_A = E_M = 17 GPa, σ_y 50 MPa, E_T 0.83 GPa, ε_L 4 %, E_D 16.8 GPa [PHYSICS §7].
+fn lgh97() -> Material {
+    let c = 273.15;
+    Material {
+        name: "lgh97".into(),
+        density: 6450.0,
+        specific_heat: 837.0,
+        latent_heat: 24.2e3,
+        resistivity_martensite: 80e-8,
+        resistivity_austenite: 100e-8,
+        resistivity_temperature_coefficient: 0.0,
+        resistivity_reference_temperature: 293.15,
+        austenite_start: 68.0 + c,
+        austenite_finish: 78.0 + c,
+        martensite_start: 52.0 + c,
+        martensite_finish: 42.0 + c,
+        stress_slope_austenite: 10.3e6,
+        stress_slope_martensite: 10.3e6,
+        austenite_modulus: 17e9,
+        martensite_modulus: 17e9,
+        detwinning_stress: 50e6,
+        plateau_modulus: 0.83e9,
+        transformation_strain: 0.04,
+        detwinned_modulus: 16.8e9,
+        emissivity: 0.4,
+        thermal_conductivity: 18.0,
+    }
+}
+
+/// The muscle envelope (Ø15 × 147 mm, 25 mm stroke, t = 1.03 mm) at 30 N over the exhaustive grid.
+fn exhaustive() -> (Requirement, SearchSpace) {
+    let req = Requirement::new(30.0, 25e-3, 15e-3, 147e-3);
+    let space = SearchSpace {
+        fiber_diameters: CATALOGUE_DIAMETERS.to_vec(),
+        disk_thickness: 1.03e-3,
+        notches: Some((2, 32)),
+        disks: Some((2, 60)),
+        angles: Angles::range(10f64.to_radians(), 170f64.to_radians(), 1f64.to_radians())
+            .expect("angle range"),
+        ..SearchSpace::default()
+    };
+    (req, space)
+}
+
+fn microgripper() -> (Requirement, SearchSpace) {
+    let req = Requirement::new(5.0, 0.3e-3, 6e-3, 13e-3);
+    let space = SearchSpace {
+        fiber_diameters: vec![100e-6],
+        ..SearchSpace::default()
+    };
+    (req, space)
+}
+
+fn muscle() -> (Requirement, SearchSpace) {
+    let req = Requirement::new(30.0, 25e-3, 15e-3, 147e-3);
+    let space = SearchSpace {
+        fiber_diameters: vec![100e-6],
+        disk_thickness: 1.03e-3,
+        ..SearchSpace::default()
+    };
+    (req, space)
+}
+
+fn bench(c: &mut Criterion) {
+    let m = lgh97();
+    let (req, space) = exhaustive();
+    let mut g = c.benchmark_group("design/exhaustive-3.5M");
+    g.sample_size(20).measurement_time(Duration::from_secs(4));
+    for obj in [Objective::Mass, Objective::Margin, Objective::Strain] {
+        let o = search(&m, &req, &space, obj, None).expect("search");
+        let t = std::time::Instant::now();
+        let runs = 10;
+        for _ in 0..runs {
+            black_box(search(&m, &req, &space, obj, None).expect("search"));
+        }
+        let dt = t.elapsed().as_secs_f64() / runs as f64;
+        eprintln!(
+            "exhaustive {obj}: {} candidates in {:.2} ms = {:.0} M candidates/s; {:?}",
+            o.evaluated,
+            dt * 1e3,
+            o.evaluated as f64 / dt / 1e6,
+            o.stats
+        );
+        g.throughput(Throughput::Elements(o.evaluated));
+        g.bench_function(obj.to_string(), |b| {
+            b.iter(|| search(&m, black_box(&req), &space, obj, None).expect("search"))
+        });
+    }
+    g.finish();
+    let mut g = c.benchmark_group("design/paper");
+    for (name, (req, space)) in [("microgripper", microgripper()), ("muscle", muscle())] {
+        let o = search(&m, &req, &space, Objective::Mass, None).expect("search");
+        g.throughput(Throughput::Elements(o.evaluated));
+        g.bench_function(name, |b| {
+            b.iter(|| search(&m, black_box(&req), &space, Objective::Mass, None).expect("search"))
+        });
+    }
+    g.finish();
+}
+
+criterion_group!(benches, bench);
+criterion_main!(benches);

@@ -1,0 +1,857 @@
+//! The enumeration. Candidates are grouped in classes that share the stroke per cell, the gap range
+//! and the chord range (disks × angle × notch diameter; disks alone for a continuous angle); the
+//! class's exact breakpoint analysis (kernel) is done once and serves all its notches × fibres.
+//!
+//! Every candidate is examined and counted, and passes through exact checks in this order:
+//! the class has an admissible gap (length, strain) → notch pitch → force (2 N_n s · max M ≥ F,
+//! exact because M is the class's best hot pull at every gap) → rise-time lower bound. A feasible
+//! candidate's objective is then either computed, or skipped when a lower bound of it cannot enter
+//! the current top N (the threshold is shared between threads; ties are never pruned, and the
+//! ranking breaks them by enumeration index, so the result does not depend on scheduling).
+
+use super::curves::roots_in_gap;
+use super::kernel::{point, Class, ClassReject, Hot, MIN_MEMORIZED_GAP};
+use super::speed;
+use super::*;
+use crate::model::constitutive::Constitutive;
+use crate::model::material::Material;
+use rayon::prelude::*;
+use std::cmp::Ordering as CmpOrdering;
+use std::collections::BinaryHeap;
+use std::sync::atomic::{AtomicU64, Ordering};
+
+/// Total order key of an f64 that `AtomicU64::fetch_min` respects.
+fn key(x: f64) -> u64 {
+    let b = x.to_bits();
+    if b >> 63 == 1 {
+        !b
+    } else {
+        b | (1 << 63)
+    }
+}
+
+fn unkey(k: u64) -> f64 {
+    if k >> 63 == 1 {
+        f64::from_bits(k & !(1 << 63))
+    } else {
+        f64::from_bits(!k)
+    }
+}
+
+/// One fibre diameter with what the search needs of it.
+struct Fiber {
+    d: f64,
+    area: f64,
+    pitch: f64,
+    t_lb: f64,
+    speed_ok: bool,
+    heat: Option<(f64, f64)>,
+}
+
+/// A class: disks, and either a continuous chord range (angle None) or one angle and diameter.
+#[derive(Clone, Copy)]
+struct ClassSpec {
+    disks: u32,
+    angle: Option<f64>,
+    notch_diameter: f64,
+    c_lo: f64,
+    c_hi: f64,
+}
+
+struct Ctx<'a> {
+    material: &'a Material,
+    hot: Hot,
+    req: &'a Requirement,
+    space: &'a SearchSpace,
+    objective: Objective,
+    eps_cap: f64,
+    cap_is_stress: bool,
+    g_min: f64,
+    fibers: Vec<Fiber>,
+    notches: Vec<u32>,
+    /// (notch index, fibre index, 2 N_n s) in the order candidates are visited inside a class:
+    /// increasing force factor for mass (light first), decreasing otherwise (strong first).
+    order: Vec<(usize, usize, f64)>,
+    disks: (u32, u32),
+    angles: Vec<f64>,
+    diameters: Vec<f64>,
+    n_classes: usize,
+}
+
+impl Ctx<'_> {
+    fn class_spec(&self, ci: usize) -> ClassSpec {
+        let nd = self.diameters.len();
+        match &self.space.angles {
+            Angles::Continuous { min, max } => {
+                let dd = self.diameters[ci % nd];
+                ClassSpec {
+                    disks: self.disks.0 + (ci / nd) as u32,
+                    angle: None,
+                    notch_diameter: dd,
+                    c_lo: dd * (0.5 * min).sin(),
+                    c_hi: dd * (0.5 * max).sin(),
+                }
+            }
+            Angles::List(_) => {
+                let na = self.angles.len();
+                let ai = ci % na;
+                let di = (ci / na) % nd;
+                let disks = self.disks.0 + (ci / (na * nd)) as u32;
+                let b = self.angles[ai];
+                let dd = self.diameters[di];
+                let c = dd * (0.5 * b).sin();
+                ClassSpec {
+                    disks,
+                    angle: Some(b),
+                    notch_diameter: dd,
+                    c_lo: c,
+                    c_hi: c,
+                }
+            }
+        }
+    }
+
+    fn per_class(&self) -> u64 {
+        (self.notches.len() * self.fibers.len()) as u64
+    }
+
+    fn class(&self, spec: &ClassSpec) -> Result<Class, ClassReject> {
+        let ns = (spec.disks - 1) as f64;
+        let delta = self.req.stroke / ns;
+        let d_lo = delta + self.g_min;
+        let d_max = (self.req.length - spec.disks as f64 * self.space.disk_thickness) / ns;
+        Class::new(
+            &self.hot,
+            delta,
+            d_lo,
+            d_max,
+            spec.c_lo,
+            spec.c_hi,
+            self.eps_cap,
+        )
+    }
+}
+
+/// A ranked candidate: what is needed to rebuild its design.
+#[derive(Clone, Copy, Debug)]
+struct Entry {
+    score: f64,
+    idx: u64,
+    class: usize,
+    notches: u32,
+    fiber: usize,
+    d: f64,
+    c: f64,
+}
+
+impl PartialEq for Entry {
+    fn eq(&self, o: &Self) -> bool {
+        self.cmp(o) == CmpOrdering::Equal
+    }
+}
+impl Eq for Entry {}
+impl PartialOrd for Entry {
+    fn partial_cmp(&self, o: &Self) -> Option<CmpOrdering> {
+        Some(self.cmp(o))
+    }
+}
+impl Ord for Entry {
+    fn cmp(&self, o: &Self) -> CmpOrdering {
+        self.score.total_cmp(&o.score).then(self.idx.cmp(&o.idx))
+    }
+}
+
+/// The best infeasible candidate so far: later stage first, then larger metric, then lower index.
+#[derive(Clone, Copy, Debug)]
+struct Closest {
+    stage: u8,
+    metric: f64,
+    idx: u64,
+    class: usize,
+    notches: u32,
+    fiber: usize,
+}
+
+impl Closest {
+    fn better(&self, o: &Closest) -> bool {
+        match self.stage.cmp(&o.stage) {
+            CmpOrdering::Greater => true,
+            CmpOrdering::Less => false,
+            CmpOrdering::Equal => {
+                self.metric > o.metric || self.metric == o.metric && self.idx < o.idx
+            }
+        }
+    }
+}
+
+const STAGE_LENGTH: u8 = 0;
+const STAGE_STRAIN: u8 = 1;
+const STAGE_PITCH: u8 = 2;
+const STAGE_FORCE: u8 = 3;
+const STAGE_RISE: u8 = 4;
+
+struct Local {
+    heap: BinaryHeap<Entry>,
+    stats: SearchStats,
+    closest: Option<Closest>,
+}
+
+impl Local {
+    fn new() -> Self {
+        Local {
+            heap: BinaryHeap::new(),
+            stats: SearchStats::default(),
+            closest: None,
+        }
+    }
+
+    fn near(&mut self, c: Closest) {
+        if self.closest.is_none_or(|o| c.better(&o)) {
+            self.closest = Some(c);
+        }
+    }
+
+    fn threshold(&self, shared: &AtomicU64, top: usize) -> f64 {
+        let t = unkey(shared.load(Ordering::Relaxed));
+        if self.heap.len() >= top {
+            t.min(self.heap.peek().map_or(f64::INFINITY, |e| e.score))
+        } else {
+            t
+        }
+    }
+
+    fn offer(&mut self, e: Entry, top: usize, shared: &AtomicU64) {
+        if self.heap.len() < top {
+            self.heap.push(e);
+        } else if self.heap.peek().is_some_and(|w| e < *w) {
+            self.heap.pop();
+            self.heap.push(e);
+        } else {
+            return;
+        }
+        if self.heap.len() >= top {
+            if let Some(w) = self.heap.peek() {
+                shared.fetch_min(key(w.score), Ordering::Relaxed);
+            }
+        }
+    }
+
+    fn merge(mut self, o: Local, top: usize) -> Local {
+        for e in o.heap {
+            if self.heap.len() < top {
+                self.heap.push(e);
+            } else if self.heap.peek().is_some_and(|w| e < *w) {
+                self.heap.pop();
+                self.heap.push(e);
+            }
+        }
+        let s = &mut self.stats;
+        let t = &o.stats;
+        s.candidates += t.candidates;
+        s.rejected_length += t.rejected_length;
+        s.rejected_strain += t.rejected_strain;
+        s.rejected_pitch += t.rejected_pitch;
+        s.rejected_force += t.rejected_force;
+        s.rejected_rise_time += t.rejected_rise_time;
+        s.feasible += t.feasible;
+        s.pruned_by_objective += t.pruned_by_objective;
+        s.solved += t.solved;
+        if let Some(c) = o.closest {
+            self.near(c);
+        }
+        self
+    }
+}
+
+/// Searches the space for designs that meet the requirement, best first by `objective`.
+///
+/// `progress`, if given, is called with the number of candidates just examined (one call per
+/// class), from worker threads; the sum of its arguments is `evaluated`. Nothing is printed.
+pub fn search(
+    material: &Material,
+    req: &Requirement,
+    space: &SearchSpace,
+    objective: Objective,
+    progress: Option<&(dyn Fn(u64) + Sync)>,
+) -> Result<SearchOutcome, DesignError> {
+    let ctx = prepare(material, req, space, objective)?;
+    let top = space.top;
+    let shared = AtomicU64::new(key(f64::INFINITY));
+    let local = (0..ctx.n_classes)
+        .into_par_iter()
+        .fold(Local::new, |mut local, ci| {
+            examine(&ctx, &mut local, ci, &shared);
+            if let Some(p) = progress {
+                p(ctx.per_class());
+            }
+            local
+        })
+        .reduce(Local::new, |a, b| a.merge(b, top));
+    let mut entries = local.heap.into_vec();
+    entries.sort();
+    let designs = entries.iter().map(|e| make_design(&ctx, e)).collect();
+    let infeasible = if local.stats.feasible == 0 {
+        local.closest.map(|c| shortfall(&ctx, &c))
+    } else {
+        None
+    };
+    Ok(SearchOutcome {
+        designs,
+        evaluated: local.stats.candidates,
+        stats: local.stats,
+        objective,
+        infeasible,
+    })
+}
+
+fn prepare<'a>(
+    material: &'a Material,
+    req: &'a Requirement,
+    space: &'a SearchSpace,
+    objective: Objective,
+) -> Result<Ctx<'a>, DesignError> {
+    req.validate()?;
+    space.angles.validate()?;
+    let d_notch_max = req.max_notch_diameter();
+    if space.fiber_diameters.is_empty() {
+        return Err(invalid("fiber_diameters", "the list is empty"));
+    }
+    if let Some(d) = space
+        .fiber_diameters
+        .iter()
+        .find(|d| !(d.is_finite() && **d > 0.0))
+    {
+        return Err(invalid("fiber_diameters", format!("{d} m is not > 0")));
+    }
+    if !(space.disk_thickness.is_finite() && space.disk_thickness >= 0.0) {
+        return Err(invalid("disk_thickness", "must be ≥ 0 m"));
+    }
+    if !(space.min_memorized_gap.is_finite() && space.min_memorized_gap >= 0.0) {
+        return Err(invalid("min_memorized_gap", "must be ≥ 0 m"));
+    }
+    if space.top == 0 {
+        return Err(invalid("top", "must be at least 1"));
+    }
+    let diameters = match &space.notch_diameters {
+        NotchDiameters::Envelope => vec![d_notch_max],
+        NotchDiameters::List(v) => {
+            if v.is_empty() {
+                return Err(invalid("notch_diameters", "the list is empty"));
+            }
+            if let Some(d) = v
+                .iter()
+                .find(|d| !(d.is_finite() && **d > 0.0 && **d <= d_notch_max * (1.0 + 1e-12)))
+            {
+                return Err(invalid(
+                    "notch_diameters",
+                    format!("{d} m is not in (0, {d_notch_max}] (envelope less clearance)"),
+                ));
+            }
+            v.clone()
+        }
+    };
+    if let Some(sp) = &space.speed {
+        if !(sp.current_per_fiber.is_finite() && sp.current_per_fiber > 0.0) {
+            return Err(invalid("current_per_fiber", "must be > 0 A"));
+        }
+        if !(sp.ambient.is_finite() && sp.ambient > 0.0) {
+            return Err(invalid("ambient", "must be > 0 K"));
+        }
+    } else if objective == Objective::RiseTime {
+        return Err(invalid(
+            "objective",
+            "rise-time needs a current per fibre (SearchSpace::speed)",
+        ));
+    }
+    let law = Constitutive::new(material);
+    let hot = Hot::new(law);
+    let mut eps_cap = req.max_strain;
+    let mut cap_is_stress = false;
+    if let Some(s) = req.max_stress {
+        let e = hot.strain_at(s);
+        if e < eps_cap {
+            eps_cap = e;
+            cap_is_stress = true;
+        }
+    }
+    if !(eps_cap > 0.0 && eps_cap.is_finite()) {
+        return Err(invalid("max_stress", "allows no strain at all"));
+    }
+    let fibers: Vec<Fiber> = space
+        .fiber_diameters
+        .iter()
+        .map(|&d| {
+            let (t_lb, heat) = match &space.speed {
+                Some(sp) => (
+                    speed::rise_time_lower_bound(material, d, sp),
+                    Some(speed::heating_constants(material, d, sp)),
+                ),
+                None => (0.0, None),
+            };
+            let speed_ok = match (req.max_rise_time, &space.speed) {
+                (Some(t), Some(_)) => t_lb <= t,
+                _ => true,
+            };
+            Fiber {
+                d,
+                area: PI * d * d / 4.0,
+                pitch: req.min_pitch(d),
+                t_lb,
+                speed_ok,
+                heat,
+            }
+        })
+        .collect();
+    let d_big = diameters.iter().cloned().fold(0.0, f64::max);
+    let notches = match space.notches {
+        Some((a, b)) => {
+            if !(2 <= a && a <= b && b <= 100_000) {
+                return Err(invalid(
+                    "notches",
+                    format!("range {a}..={b} must satisfy 2 ≤ min ≤ max ≤ 100000"),
+                ));
+            }
+            (a, b)
+        }
+        None => {
+            let p = fibers.iter().map(|f| f.pitch).fold(f64::INFINITY, f64::min);
+            let n = ((PI * d_big / p) * (1.0 + 1e-12)).floor();
+            (2, (n.min(DEFAULT_MAX_NOTCHES as f64) as u32).max(2))
+        }
+    };
+    let disks = match space.disks {
+        Some((a, b)) => {
+            if !(2 <= a && a <= b && b <= 100_000) {
+                return Err(invalid(
+                    "disks",
+                    format!("range {a}..={b} must satisfy 2 ≤ min ≤ max ≤ 100000"),
+                ));
+            }
+            (a, b)
+        }
+        None => (2, default_max_disks(req, space.disk_thickness)),
+    };
+    let angles = match &space.angles {
+        Angles::List(v) => v.clone(),
+        Angles::Continuous { .. } => Vec::new(),
+    };
+    let n_disks = (disks.1 - disks.0 + 1) as usize;
+    let n_classes = match &space.angles {
+        Angles::Continuous { .. } => n_disks * diameters.len(),
+        Angles::List(_) => n_disks * angles.len() * diameters.len(),
+    };
+    let total = n_classes as u128 * (notches.1 - notches.0 + 1) as u128 * fibers.len() as u128;
+    if total > 1u128 << 40 {
+        return Err(invalid(
+            "search space",
+            format!("{total} candidates is more than this search handles"),
+        ));
+    }
+    let notches: Vec<u32> = (notches.0..=notches.1).collect();
+    let mut order: Vec<(usize, usize, f64)> = notches
+        .iter()
+        .enumerate()
+        .flat_map(|(ni, &nn)| {
+            fibers
+                .iter()
+                .enumerate()
+                .map(move |(fi, f)| (ni, fi, 2.0 * nn as f64 * f.area))
+        })
+        .collect();
+    if objective == Objective::Mass {
+        order.sort_by(|a, b| a.2.total_cmp(&b.2));
+    } else {
+        order.sort_by(|a, b| b.2.total_cmp(&a.2));
+    }
+    Ok(Ctx {
+        material,
+        hot,
+        req,
+        space,
+        objective,
+        eps_cap,
+        cap_is_stress,
+        g_min: space.min_memorized_gap.max(MIN_MEMORIZED_GAP),
+        fibers,
+        notches,
+        order,
+        disks,
+        angles,
+        diameters,
+        n_classes,
+    })
+}
+
+/// Most disks the envelope allows: rest gaps of at least max(0.5 mm, S/N_s), at most 200.
+fn default_max_disks(req: &Requirement, t: f64) -> u32 {
+    let mut best = 2;
+    for n in 2..=DEFAULT_MAX_DISKS {
+        let room = req.length - n as f64 * t;
+        if room > req.stroke && room >= DEFAULT_MIN_REST_GAP * (n - 1) as f64 {
+            best = n;
+        }
+    }
+    best
+}
+
+/// Examines every candidate of class `ci`.
+fn examine(ctx: &Ctx, local: &mut Local, ci: usize, shared: &AtomicU64) {
+    let spec = ctx.class_spec(ci);
+    let per = ctx.per_class();
+    local.stats.candidates += per;
+    let n_f = ctx.fibers.len();
+    let idx0 = ci as u64 * per;
+    let first = |stage, metric| Closest {
+        stage,
+        metric,
+        idx: idx0,
+        class: ci,
+        notches: ctx.notches[0],
+        fiber: 0,
+    };
+    let class = match ctx.class(&spec) {
+        Ok(c) => c,
+        Err(ClassReject::Envelope) => {
+            local.stats.rejected_length += per;
+            let ns = (spec.disks - 1) as f64;
+            let need =
+                spec.disks as f64 * ctx.space.disk_thickness + ctx.req.stroke + ns * ctx.g_min;
+            local.near(first(STAGE_LENGTH, ctx.req.length - need));
+            return;
+        }
+        Err(ClassReject::Strain(least)) => {
+            local.stats.rejected_strain += per;
+            local.near(first(STAGE_STRAIN, -least));
+            return;
+        }
+    };
+    let ns = (spec.disks - 1) as f64;
+    let force = ctx.req.force;
+    let top = ctx.space.top;
+    let strain_bound = if ctx.objective == Objective::Strain {
+        class.least_strain_bound()
+    } else {
+        0.0
+    };
+    let hot = &ctx.hot;
+    // Strain objective: the least strain of a class depends on ψ_req = F/K alone and does not
+    // decrease as ψ_req grows, so (candidates visited by decreasing K) the last strain solved in
+    // this class bounds every later candidate's from below.
+    let mut strain_seen = 0.0f64;
+    for &(ni, fi, k) in &ctx.order {
+        let nn = ctx.notches[ni];
+        let fib = &ctx.fibers[fi];
+        let pitch = PI * spec.notch_diameter / nn as f64;
+        let idx = idx0 + (ni * n_f + fi) as u64;
+        let near = |stage, metric| Closest {
+            stage,
+            metric,
+            idx,
+            class: ci,
+            notches: nn,
+            fiber: fi,
+        };
+        if pitch < fib.pitch {
+            local.stats.rejected_pitch += 1;
+            local.near(near(STAGE_PITCH, pitch / fib.pitch));
+            continue;
+        }
+        let f_max = k * class.psi_max;
+        if f_max < force {
+            local.stats.rejected_force += 1;
+            local.near(near(STAGE_FORCE, f_max / force));
+            continue;
+        }
+        if !fib.speed_ok {
+            local.stats.rejected_rise_time += 1;
+            local.near(near(STAGE_RISE, -fib.t_lb));
+            continue;
+        }
+        local.stats.feasible += 1;
+        let psi_req = force / k;
+        let thr = local.threshold(shared, top);
+        let entry = |score, d, c| Entry {
+            score,
+            idx,
+            class: ci,
+            notches: nn,
+            fiber: fi,
+            d,
+            c,
+        };
+        match ctx.objective {
+            Objective::Margin => {
+                let score = -(f_max / force - 1.0);
+                if score > thr {
+                    local.stats.pruned_by_objective += 1;
+                    continue;
+                }
+                local.stats.solved += 1;
+                let d = class.d_psi_max;
+                local.offer(entry(score, d, class.chord_hat(d)), top, shared);
+            }
+            Objective::Mass => {
+                let per_la = ctx.material.density * fib.area * 2.0 * nn as f64 * ns;
+                if per_la * class.la_min > thr {
+                    local.stats.pruned_by_objective += 1;
+                    continue;
+                }
+                local.stats.solved += 1;
+                let d = class
+                    .first_feasible(hot, psi_req)
+                    .unwrap_or(class.d_psi_max);
+                let c = class.chord_hat(d);
+                let score = per_la * point(d, c, class.delta).la;
+                local.offer(entry(score, d, c), top, shared);
+            }
+            Objective::Strain => {
+                let lb = strain_bound
+                    .max(strain_seen)
+                    .max(hot.strain_at(psi_req / class.sin_max));
+                if lb > thr {
+                    local.stats.pruned_by_objective += 1;
+                    continue;
+                }
+                local.stats.solved += 1;
+                let (d, c, e) = class.least_strain(hot, psi_req).unwrap_or_else(|| {
+                    let d = class.d_psi_max;
+                    let c = class.chord_hat(d);
+                    (d, c, point(d, c, class.delta).strain)
+                });
+                strain_seen = strain_seen.max(e);
+                local.offer(entry(e, d, c), top, shared);
+            }
+            Objective::RiseTime => {
+                local.stats.solved += 1;
+                let d = class.d_psi_max;
+                let c = class.chord_hat(d);
+                let score = match (&ctx.space.speed, fib.heat) {
+                    (Some(sp), Some(h)) => {
+                        let sin_a = point(d, c, class.delta).sin_alpha;
+                        speed::heating_time_estimate(ctx.material, h, force / (k * sin_a), sp)
+                    }
+                    _ => f64::INFINITY,
+                };
+                local.offer(entry(score, d, c), top, shared);
+            }
+        }
+    }
+}
+
+/// Offset angle and notch diameter of a class at chord c (continuous: β = 2 asin(c/D)).
+fn angle_and_diameter(spec: &ClassSpec, c: f64) -> (f64, f64) {
+    let dd = spec.notch_diameter;
+    match spec.angle {
+        Some(b) => (b, dd),
+        None => (2.0 * (c / dd).clamp(0.0, 1.0).asin(), dd),
+    }
+}
+
+/// The full report of one candidate at gap d and chord c.
+fn design_at(ctx: &Ctx, ci: usize, nn: u32, fi: usize, d: f64, c: f64) -> Design {
+    let spec = ctx.class_spec(ci);
+    let fib = &ctx.fibers[fi];
+    let hot = &ctx.hot;
+    let ns = spec.disks - 1;
+    let t = ctx.space.disk_thickness;
+    let delta = ctx.req.stroke / ns as f64;
+    let (beta, dn) = angle_and_diameter(&spec, c);
+    let k = 2.0 * nn as f64 * fib.area;
+    let p = point(d, c, delta);
+    let stress = hot.stress(p.strain);
+    let force = k * p.sin_alpha * stress;
+    let len = |gap: f64| ns as f64 * gap + spec.disks as f64 * t;
+    let length = len(d);
+    let roots = roots_in_gap(hot, k, c, delta, ctx.g_min, ctx.req.force);
+    // Feasible interval at this chord: force, strain cap and envelope.
+    let d_max = (ctx.req.length - spec.disks as f64 * t) / ns as f64;
+    let (lo, hi) = Class::new(hot, delta, delta + ctx.g_min, d_max, c, c, ctx.eps_cap)
+        .ok()
+        .map(|cl| cl.feasible_intervals(hot, ctx.req.force / k))
+        .and_then(|iv| {
+            iv.as_slice().iter().copied().min_by(|a, b| {
+                let da = if d < a.0 { a.0 - d } else { (d - a.1).max(0.0) };
+                let db = if d < b.0 { b.0 - d } else { (d - b.1).max(0.0) };
+                da.total_cmp(&db)
+            })
+        })
+        .map_or((d, d), |(a, b)| (a.min(d), b.max(d)));
+    let heating = match (&ctx.space.speed, fib.heat) {
+        (Some(sp), Some(h)) => {
+            let e = speed::heating_time_estimate(
+                ctx.material,
+                h,
+                ctx.req.force / (k * p.sin_alpha),
+                sp,
+            );
+            e.is_finite().then_some(e)
+        }
+        _ => None,
+    };
+    Design {
+        disks: spec.disks,
+        notches: nn,
+        offset_angle_deg: beta.to_degrees(),
+        notch_diameter_m: dn,
+        fiber_diameter_m: fib.d,
+        disk_thickness_m: t,
+        gap_m: d,
+        length_m: length,
+        memorized_length_m: length - ctx.req.stroke,
+        stroke_m: ctx.req.stroke,
+        force_N: force,
+        margin: force / ctx.req.force - 1.0,
+        fiber_strain: p.strain,
+        fiber_stress_Pa: stress,
+        gain: 1.0 / p.sin_alpha,
+        fiber_mass_kg: ctx.material.density * fib.area * p.la * (2 * nn * ns) as f64,
+        fiber_count: 2 * nn * ns,
+        notch_pitch_m: PI * dn / nn as f64,
+        short_lived: stress > LONG_LIFE_STRESS,
+        force_root_short_m: roots.short.map(len),
+        force_root_long_m: roots.long.map(len),
+        max_force_N: roots.max_force,
+        max_force_length_m: len(roots.d_max_force),
+        feasible_length_min_m: len(lo),
+        feasible_length_max_m: len(hi),
+        heating_time_estimate_s: heating,
+        rise_time_s: None,
+    }
+}
+
+fn make_design(ctx: &Ctx, e: &Entry) -> Design {
+    design_at(ctx, e.class, e.notches, e.fiber, e.d, e.c)
+}
+
+fn shortfall(ctx: &Ctx, c: &Closest) -> Shortfall {
+    let spec = ctx.class_spec(c.class);
+    let fib = &ctx.fibers[c.fiber];
+    let candidate = Candidate {
+        disks: spec.disks,
+        notches: c.notches,
+        offset_angle_deg: spec.angle.map(f64::to_degrees),
+        notch_diameter_m: spec.notch_diameter,
+        fiber_diameter_m: fib.d,
+    };
+    let mm = |x: f64| x * 1e3;
+    let req = ctx.req;
+    let limit_name = if ctx.cap_is_stress {
+        "stress"
+    } else {
+        "strain"
+    };
+    match c.stage {
+        STAGE_LENGTH => {
+            let need = req.length - c.metric;
+            Shortfall {
+                requirement: Failing::Length,
+                required: need,
+                achieved: req.length,
+                limited_by: None,
+                message: format!(
+                    "length: the {:.3} mm envelope leaves no room for the {:.3} mm stroke with {} disks of {:.3} mm: that needs more than {:.3} mm ({:.3} mm short)",
+                    mm(req.length), mm(req.stroke), spec.disks, mm(ctx.space.disk_thickness), mm(need), mm(need - req.length)
+                ),
+                candidate,
+                design: None,
+            }
+        }
+        STAGE_STRAIN => {
+            let least = -c.metric;
+            Shortfall {
+                requirement: Failing::Strain,
+                required: ctx.eps_cap,
+                achieved: least,
+                limited_by: None,
+                message: format!(
+                    "{limit_name}: with {} disks the least fibre strain at this stroke is {:.3} %, above the {:.3} % the {limit_name} limit allows ({:.3} points over)",
+                    spec.disks, least * 100.0, ctx.eps_cap * 100.0, (least - ctx.eps_cap) * 100.0
+                ),
+                candidate,
+                design: None,
+            }
+        }
+        STAGE_PITCH => {
+            let pitch = PI * spec.notch_diameter / c.notches as f64;
+            Shortfall {
+                requirement: Failing::NotchPitch,
+                required: fib.pitch,
+                achieved: pitch,
+                limited_by: None,
+                message: format!(
+                    "notch pitch: {} notches on a {:.3} mm circle are {:.3} mm apart, below the {:.3} mm minimum for {:.0} µm fibre ({:.0} % short)",
+                    c.notches, mm(spec.notch_diameter), mm(pitch), mm(fib.pitch), fib.d * 1e6, (1.0 - pitch / fib.pitch) * 100.0
+                ),
+                candidate,
+                design: None,
+            }
+        }
+        _ => {
+            // Force or rise time: the candidate at its strongest point.
+            let class = ctx.class(&spec).ok();
+            let (design, limited_by) = match &class {
+                Some(cl) => {
+                    let d = cl.d_psi_max;
+                    let chord = cl.chord_hat(d);
+                    let lim = if d >= cl.d_max {
+                        Limit::Length
+                    } else if d <= cl.d_lo {
+                        Limit::MemorizedGap
+                    } else if chord > cl.c_lo
+                        || point(d, chord, cl.delta).strain >= cl.eps_cap * (1.0 - 1e-9)
+                    {
+                        if ctx.cap_is_stress {
+                            Limit::Stress
+                        } else {
+                            Limit::Strain
+                        }
+                    } else {
+                        Limit::Peak
+                    };
+                    (
+                        Some(design_at(ctx, c.class, c.notches, c.fiber, d, chord)),
+                        Some(lim),
+                    )
+                }
+                None => (None, None),
+            };
+            if c.stage == STAGE_RISE {
+                let t = req.max_rise_time.unwrap_or(f64::NAN);
+                Shortfall {
+                    requirement: Failing::RiseTime,
+                    required: t,
+                    achieved: fib.t_lb,
+                    limited_by: None,
+                    message: format!(
+                        "rise time: the candidates that pull {:.3} N use {:.0} µm fibre or thicker, which cannot heat to A_s in under {:.1} ms at this current (needs ≥ {:.1} ms)",
+                        req.force, fib.d * 1e6, t * 1e3, fib.t_lb * 1e3
+                    ),
+                    candidate,
+                    design,
+                }
+            } else {
+                let achieved = c.metric * req.force;
+                let why = match limited_by {
+                    Some(Limit::Length) => "limited by the envelope length",
+                    Some(Limit::Strain) => "limited by the fibre strain limit",
+                    Some(Limit::Stress) => "limited by the fibre stress limit",
+                    Some(Limit::Peak) => "at the peak of its force-length curve",
+                    Some(Limit::MemorizedGap) => "limited by the least memorized gap",
+                    None => "",
+                };
+                Shortfall {
+                    requirement: Failing::Force,
+                    required: req.force,
+                    achieved,
+                    limited_by,
+                    message: format!(
+                        "force: the strongest buildable candidate ({} disks, {} notches, {:.0} µm fibre) pulls {:.3} N at {:.3} mm stroke, {:.3} N ({:.1} %) short of {:.3} N, {why}",
+                        spec.disks, c.notches, fib.d * 1e6, achieved, mm(req.stroke), req.force - achieved, (1.0 - c.metric) * 100.0, req.force
+                    ),
+                    candidate,
+                    design,
+                }
+            }
+        }
+    }
+}
