@@ -442,9 +442,24 @@ fn every_reported_design_meets_every_requirement() {
 #[test]
 fn search_is_exact_against_brute_force() {
     let m = lgh97();
-    let req = Requirement::new(4.0, 0.3e-3, 6e-3, 13e-3);
-    for continuous in [false, true] {
+    let loose = (Requirement::new(4.0, 0.3e-3, 6e-3, 13e-3), 0.0, 0.0);
+    let capped = (
+        Requirement {
+            max_strain: 0.015,
+            ..Requirement::new(2.0, 1e-3, 6e-3, 13e-3)
+        },
+        0.3e-3,
+        0.05e-3,
+    );
+    for ((req, t, g_min), continuous) in [
+        (loose.clone(), false),
+        (loose, true),
+        (capped.clone(), false),
+        (capped, true),
+    ] {
         let space = SearchSpace {
+            disk_thickness: t,
+            min_memorized_gap: g_min,
             fiber_diameters: vec![50e-6, 100e-6],
             notches: Some((2, 6)),
             disks: Some((2, 7)),
@@ -476,8 +491,11 @@ fn search_is_exact_against_brute_force() {
             for disks in 2..=7u32 {
                 let ns = (disks - 1) as f64;
                 let delta = req.stroke / ns;
-                let d_lo = delta + kernel::MIN_MEMORIZED_GAP;
-                let d_max = req.length / ns;
+                let d_lo = delta + g_min.max(kernel::MIN_MEMORIZED_GAP);
+                let d_max = (req.length - disks as f64 * t) / ns;
+                if d_max <= d_lo {
+                    continue;
+                }
                 let gaps: Vec<f64> = (0..=1500)
                     .map(|i| d_lo * (d_max / d_lo).powf(i as f64 / 1500.0))
                     .collect();
@@ -523,16 +541,22 @@ fn search_is_exact_against_brute_force() {
                             if best.is_finite() {
                                 n_brute_feasible += 1;
                                 let d = found.unwrap_or_else(|| {
-                                    panic!("{obj} {continuous}: brute force finds {disks}/{notches}/{fiber}/{ang:?} feasible, the search does not")
+                                    panic!("{obj} {continuous} {req:?}: brute force finds {disks}/{notches}/{fiber}/{ang:?} feasible, the search does not")
                                 });
-                                let v = objective_value(obj, d);
+                                // Minimised values, all positive: margin as F_req/F = 1/(1 + margin).
+                                let (v, best) = match obj {
+                                    Objective::Margin => {
+                                        (1.0 / (1.0 - objective_value(obj, d)), 1.0 / (1.0 - best))
+                                    }
+                                    _ => (objective_value(obj, d), best),
+                                };
                                 assert!(
-                                    v <= best + 1e-12 * best.abs(),
+                                    v <= best * (1.0 + 1e-12),
                                     "{obj}: search {v} worse than grid {best}"
                                 );
                                 let slack = if continuous { 0.03 } else { 0.01 };
                                 assert!(
-                                    v >= best - slack * best.abs().max(1e-3),
+                                    v >= best * (1.0 - slack),
                                     "{obj}: search {v} far from grid {best}"
                                 );
                             }
@@ -540,7 +564,7 @@ fn search_is_exact_against_brute_force() {
                     }
                 }
             }
-            assert!(n_brute_feasible > 10);
+            assert!(n_brute_feasible > 10, "{n_brute_feasible}");
             // The search lists no more choices than the grid finds, except marginal ones.
             for d in &o.designs {
                 check_design(&m, &req, &space, d);
@@ -824,6 +848,7 @@ fn evaluated_counts_every_candidate_and_progress_adds_up() {
     };
     let o = search(&m, &req, &space, Objective::Mass, Some(&cb)).unwrap();
     assert_eq!(o.evaluated, 31 * 59 * 161 * 12);
+    assert_eq!(candidate_count(&req, &space).unwrap(), o.evaluated);
     assert_eq!(seen.load(Ordering::Relaxed), o.evaluated);
     for d in &o.designs {
         check_design(&m, &req, &space, d);
@@ -1073,7 +1098,10 @@ fn outcome_serialises_with_the_contract_fields() {
     // serde_json writes non-finite numbers as null: every number of every design is finite.
     for d in v["designs"].as_array().unwrap() {
         for (k, x) in d.as_object().unwrap() {
-            assert!(!x.is_null() || k.ends_with("_s") || k.starts_with("force_root"), "{k}");
+            assert!(
+                !x.is_null() || k.ends_with("_s") || k.starts_with("force_root"),
+                "{k}"
+            );
         }
     }
 }

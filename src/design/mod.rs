@@ -30,7 +30,7 @@ pub use curves::{
     force_at_stroke, force_vs_disks, force_vs_length, length_roots, Choice, LengthRoots,
     StrokeForce,
 };
-pub use search::search;
+pub use search::{candidate_count, search};
 
 use crate::model::geometry::{Geometry, GeometryError, Memory, Woven};
 use crate::model::thermal::Cooling;
@@ -444,7 +444,8 @@ impl Design {
 /// Counts of the candidates examined and what happened to each (they add up to `candidates`).
 #[derive(Debug, Clone, Default, PartialEq, Eq, serde::Serialize)]
 pub struct SearchStats {
-    /// Every discrete candidate (notches × disks × angles × notch diameters × fibres).
+    /// Every discrete candidate: notches × disks × angles × notch diameters × fibres (a continuous
+    /// angle counts once: its chord is optimised inside the candidate).
     pub candidates: u64,
     /// Rejected with their whole class (disks, angle): no gap fits the envelope length.
     pub rejected_length: u64,

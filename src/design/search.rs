@@ -304,12 +304,17 @@ pub fn search(
     })
 }
 
-fn prepare<'a>(
-    material: &'a Material,
-    req: &'a Requirement,
-    space: &'a SearchSpace,
-    objective: Objective,
-) -> Result<Ctx<'a>, DesignError> {
+/// The discrete grid of a search: validated inputs and the ranges that defaults resolve to.
+struct Grid {
+    diameters: Vec<f64>,
+    notches: (u32, u32),
+    disks: (u32, u32),
+    angles: Vec<f64>,
+    n_classes: usize,
+    total: u64,
+}
+
+fn grid(req: &Requirement, space: &SearchSpace) -> Result<Grid, DesignError> {
     req.validate()?;
     space.angles.validate()?;
     let d_notch_max = req.max_notch_diameter();
@@ -350,6 +355,87 @@ fn prepare<'a>(
             v.clone()
         }
     };
+    let d_big = diameters.iter().cloned().fold(0.0, f64::max);
+    let notches = match space.notches {
+        Some((a, b)) => {
+            if !(2 <= a && a <= b && b <= 100_000) {
+                return Err(invalid(
+                    "notches",
+                    format!("range {a}..={b} must satisfy 2 ≤ min ≤ max ≤ 100000"),
+                ));
+            }
+            (a, b)
+        }
+        None => {
+            let p = space
+                .fiber_diameters
+                .iter()
+                .map(|&d| req.min_pitch(d))
+                .fold(f64::INFINITY, f64::min);
+            let n = ((PI * d_big / p) * (1.0 + 1e-12)).floor();
+            (2, (n.min(DEFAULT_MAX_NOTCHES as f64) as u32).max(2))
+        }
+    };
+    let disks = match space.disks {
+        Some((a, b)) => {
+            if !(2 <= a && a <= b && b <= 100_000) {
+                return Err(invalid(
+                    "disks",
+                    format!("range {a}..={b} must satisfy 2 ≤ min ≤ max ≤ 100000"),
+                ));
+            }
+            (a, b)
+        }
+        None => (2, default_max_disks(req, space.disk_thickness)),
+    };
+    let angles = match &space.angles {
+        Angles::List(v) => v.clone(),
+        Angles::Continuous { .. } => Vec::new(),
+    };
+    let n_disks = (disks.1 - disks.0 + 1) as usize;
+    let n_classes = match &space.angles {
+        Angles::Continuous { .. } => n_disks * diameters.len(),
+        Angles::List(_) => n_disks * angles.len() * diameters.len(),
+    };
+    let total = n_classes as u128
+        * (notches.1 - notches.0 + 1) as u128
+        * space.fiber_diameters.len() as u128;
+    if total > 1u128 << 40 {
+        return Err(invalid(
+            "search space",
+            format!("{total} candidates is more than this search handles"),
+        ));
+    }
+    Ok(Grid {
+        diameters,
+        notches,
+        disks,
+        angles,
+        n_classes,
+        total: total as u64,
+    })
+}
+
+/// Number of candidates a search of this space examines (its `evaluated`), for sizing a progress
+/// bar before the search starts; the same validation as [`search`].
+pub fn candidate_count(req: &Requirement, space: &SearchSpace) -> Result<u64, DesignError> {
+    Ok(grid(req, space)?.total)
+}
+
+fn prepare<'a>(
+    material: &'a Material,
+    req: &'a Requirement,
+    space: &'a SearchSpace,
+    objective: Objective,
+) -> Result<Ctx<'a>, DesignError> {
+    let Grid {
+        diameters,
+        notches,
+        disks,
+        angles,
+        n_classes,
+        total: _,
+    } = grid(req, space)?;
     if let Some(sp) = &space.speed {
         if !(sp.current_per_fiber.is_finite() && sp.current_per_fiber > 0.0) {
             return Err(invalid("current_per_fiber", "must be > 0 A"));
@@ -402,51 +488,6 @@ fn prepare<'a>(
             }
         })
         .collect();
-    let d_big = diameters.iter().cloned().fold(0.0, f64::max);
-    let notches = match space.notches {
-        Some((a, b)) => {
-            if !(2 <= a && a <= b && b <= 100_000) {
-                return Err(invalid(
-                    "notches",
-                    format!("range {a}..={b} must satisfy 2 ≤ min ≤ max ≤ 100000"),
-                ));
-            }
-            (a, b)
-        }
-        None => {
-            let p = fibers.iter().map(|f| f.pitch).fold(f64::INFINITY, f64::min);
-            let n = ((PI * d_big / p) * (1.0 + 1e-12)).floor();
-            (2, (n.min(DEFAULT_MAX_NOTCHES as f64) as u32).max(2))
-        }
-    };
-    let disks = match space.disks {
-        Some((a, b)) => {
-            if !(2 <= a && a <= b && b <= 100_000) {
-                return Err(invalid(
-                    "disks",
-                    format!("range {a}..={b} must satisfy 2 ≤ min ≤ max ≤ 100000"),
-                ));
-            }
-            (a, b)
-        }
-        None => (2, default_max_disks(req, space.disk_thickness)),
-    };
-    let angles = match &space.angles {
-        Angles::List(v) => v.clone(),
-        Angles::Continuous { .. } => Vec::new(),
-    };
-    let n_disks = (disks.1 - disks.0 + 1) as usize;
-    let n_classes = match &space.angles {
-        Angles::Continuous { .. } => n_disks * diameters.len(),
-        Angles::List(_) => n_disks * angles.len() * diameters.len(),
-    };
-    let total = n_classes as u128 * (notches.1 - notches.0 + 1) as u128 * fibers.len() as u128;
-    if total > 1u128 << 40 {
-        return Err(invalid(
-            "search space",
-            format!("{total} candidates is more than this search handles"),
-        ));
-    }
     let notches: Vec<u32> = (notches.0..=notches.1).collect();
     let mut order: Vec<(usize, usize, f64)> = notches
         .iter()
