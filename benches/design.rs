@@ -54,23 +54,22 @@ fn exhaustive() -> (Requirement, SearchSpace) {
     (req, space)
 }
 
+/// LGH97 §4.3 requirement (≥ 5 N at 0.3 mm in Ø6 × 13 mm, t = 0) over the CLI's defaults:
+/// the catalogue, a continuous angle, notches and disks from the envelope.
 fn microgripper() -> (Requirement, SearchSpace) {
-    let req = Requirement::new(5.0, 0.3e-3, 6e-3, 13e-3);
-    let space = SearchSpace {
-        fiber_diameters: vec![100e-6],
-        ..SearchSpace::default()
-    };
-    (req, space)
+    (
+        Requirement::new(5.0, 0.3e-3, 6e-3, 13e-3),
+        SearchSpace::default(),
+    )
 }
 
+/// LGH97 §4.4 requirement (30 N at 25 mm in Ø15 × 147 mm, t = 1.03 mm) over the defaults.
 fn muscle() -> (Requirement, SearchSpace) {
-    let req = Requirement::new(30.0, 25e-3, 15e-3, 147e-3);
     let space = SearchSpace {
-        fiber_diameters: vec![100e-6],
         disk_thickness: 1.03e-3,
         ..SearchSpace::default()
     };
-    (req, space)
+    (Requirement::new(30.0, 25e-3, 15e-3, 147e-3), space)
 }
 
 fn bench(c: &mut Criterion) {
@@ -101,11 +100,14 @@ fn bench(c: &mut Criterion) {
     g.finish();
     let mut g = c.benchmark_group("design/paper");
     for (name, (req, space)) in [("microgripper", microgripper()), ("muscle", muscle())] {
-        let o = search(&m, &req, &space, Objective::Mass, None).expect("search");
-        g.throughput(Throughput::Elements(o.evaluated));
-        g.bench_function(name, |b| {
-            b.iter(|| search(&m, black_box(&req), &space, Objective::Mass, None).expect("search"))
-        });
+        for obj in [Objective::Mass, Objective::Margin, Objective::Strain] {
+            let o = search(&m, &req, &space, obj, None).expect("search");
+            eprintln!("{name} {obj}: {:?}", o.stats);
+            g.throughput(Throughput::Elements(o.evaluated));
+            g.bench_function(format!("{name}/{obj}"), |b| {
+                b.iter(|| search(&m, black_box(&req), &space, obj, None).expect("search"))
+            });
+        }
     }
     g.finish();
 }

@@ -269,9 +269,14 @@ fn check_design(m: &Material, req: &Requirement, space: &SearchSpace, d: &Design
         "pitch {pitch}"
     );
     assert!((d.notch_pitch_m - pitch).abs() < 1e-15);
+    let g_min = space
+        .min_memorized_gap
+        .unwrap_or(2.0 * d.fiber_diameter_m)
+        .max(1e-9);
+    let memorized_gap = d.gap_m - req.stroke / (d.disks - 1) as f64;
     assert!(
-        d.gap_m > req.stroke / (d.disks - 1) as f64,
-        "memorized gap must be positive"
+        memorized_gap >= g_min * (1.0 - 1e-9),
+        "memorized gap {memorized_gap} < {g_min}"
     );
     assert!(d.disk_thickness_m == space.disk_thickness);
     let beta = d.offset_angle_deg.to_radians();
@@ -369,7 +374,7 @@ fn cases() -> Vec<(&'static str, Requirement, SearchSpace)> {
                     .unwrap(),
                 notch_diameters: NotchDiameters::List(vec![6e-3, 8e-3, 11e-3]),
                 disk_thickness: 0.5e-3,
-                min_memorized_gap: 0.2e-3,
+                min_memorized_gap: Some(0.2e-3),
                 top: 25,
                 ..SearchSpace::default()
             },
@@ -442,14 +447,15 @@ fn every_reported_design_meets_every_requirement() {
 #[test]
 fn search_is_exact_against_brute_force() {
     let m = lgh97();
-    let loose = (Requirement::new(4.0, 0.3e-3, 6e-3, 13e-3), 0.0, 0.0);
+    // (requirement, disk thickness, least memorized gap: None = 2 d_f per fibre)
+    let loose = (Requirement::new(4.0, 0.3e-3, 6e-3, 13e-3), 0.0, Some(0.0));
     let capped = (
         Requirement {
             max_strain: 0.015,
             ..Requirement::new(2.0, 1e-3, 6e-3, 13e-3)
         },
         0.3e-3,
-        0.05e-3,
+        None,
     );
     for ((req, t, g_min), continuous) in [
         (loose.clone(), false),
@@ -491,14 +497,7 @@ fn search_is_exact_against_brute_force() {
             for disks in 2..=7u32 {
                 let ns = (disks - 1) as f64;
                 let delta = req.stroke / ns;
-                let d_lo = delta + g_min.max(kernel::MIN_MEMORIZED_GAP);
                 let d_max = (req.length - disks as f64 * t) / ns;
-                if d_max <= d_lo {
-                    continue;
-                }
-                let gaps: Vec<f64> = (0..=1500)
-                    .map(|i| d_lo * (d_max / d_lo).powf(i as f64 / 1500.0))
-                    .collect();
                 let angle_set: Vec<Option<f64>> = if continuous {
                     vec![None]
                 } else {
@@ -514,6 +513,14 @@ fn search_is_exact_against_brute_force() {
                             if PI * 6e-3 / (notches as f64) < req.min_pitch(fiber) {
                                 continue;
                             }
+                            let g = g_min.unwrap_or(2.0 * fiber).max(kernel::MIN_MEMORIZED_GAP);
+                            let d_lo = delta + g;
+                            if d_max <= d_lo {
+                                continue;
+                            }
+                            let gaps: Vec<f64> = (0..=1500)
+                                .map(|i| d_lo * (d_max / d_lo).powf(i as f64 / 1500.0))
+                                .collect();
                             let mut best = f64::INFINITY;
                             for &c in &cs {
                                 for &d in &gaps {
@@ -610,7 +617,7 @@ fn paper_microgripper_configuration_a_is_feasible_and_beaten() {
     assert!((found.force_N - a.force_N).abs() < 1e-9);
     assert!(found.fiber_strain < 0.01);
     let r = length_roots(&m, &microgripper_a(), 0.3e-3, 5.0).unwrap();
-    assert_eq!(found.force_root_short_m, r.shorter_m);
+    assert!((found.force_root_short_m.unwrap() - r.shorter_m.unwrap()).abs() < 1e-12);
     assert!((found.feasible_length_min_m - r.shorter_m.unwrap()).abs() < 1e-12);
     assert!(o.designs[0].force_N >= a.force_N);
     let stronger = o.designs.iter().filter(|d| d.force_N >= a.force_N).count();
@@ -703,6 +710,7 @@ fn notch_pitch_rule_excludes_32_notches_of_300um_on_a_6mm_disk() {
     let space = SearchSpace {
         fiber_diameters: vec![300e-6],
         notches: Some((32, 32)),
+        disks: Some((2, 10)),
         angles: Angles::degrees(&[90.0]),
         ..SearchSpace::default()
     };

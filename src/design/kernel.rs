@@ -176,8 +176,8 @@ pub fn crossing<G: FnMut(f64) -> f64>(mut g: G, a: f64, b: f64) -> f64 {
     if a_ok == (gb >= 0.0) {
         return if ga >= gb { a } else { b };
     }
-    // Tightest points seen on either side (g is monotone where this is called).
-    // g is monotone where this is called: the points with g ≥ 0 lie on a's side iff a_ok.
+    // g is monotone where this is called: the points with g ≥ 0 lie on a's side iff a_ok, and
+    // the one nearest the crossing is the last such point Brent evaluates on that side.
     let mut ok = if a_ok { a } else { b };
     let xtol = 1e-14 * a.abs().max(b.abs()) + 1e-300;
     let mut tol = Tol { xtol };
@@ -308,7 +308,6 @@ impl Class {
         }
         let cap_lo = strain_crossings(c_lo, eps_cap, delta);
         let cap_hi = strain_crossings(c_hi, eps_cap, delta);
-        let inside = |iv: Option<(f64, f64)>, d: f64| iv.is_some_and(|(a, b)| a < d && d < b);
         // Admissible set F0 = [d_lo, d_max] \ (a_hi, b_hi); ψ(·, c_lo) is unimodal (fact 2), so its
         // peak splits the gap range into monotone pieces.
         let d_star = argmax_unimodal(|d| dpsi_dgap(hot, d, c_lo, delta), d_lo, d_max);
@@ -342,8 +341,7 @@ impl Class {
                 m += 1;
             }
         }
-        let n = m;
-        let mut class = Class {
+        let class = Class {
             delta,
             d_lo,
             d_max,
@@ -353,7 +351,7 @@ impl Class {
             sigma_cap: hot.stress(eps_cap),
             cap_lo,
             cap_hi,
-            n,
+            n: m,
             bp,
             mv: [0.0; MAX_BP],
             bp_in: [false; MAX_BP],
@@ -363,30 +361,87 @@ impl Class {
             la_min: f64::INFINITY,
             sin_max: d_max / (d_max * d_max + c_lo * c_lo).sqrt(),
         };
+        class.finish(hot)
+    }
+
+    /// The same class on the narrower gap range [d_lo', d_max] (a larger least memorized gap):
+    /// the breakpoints above d_lo' still split it into monotone pieces, so one evaluation at d_lo'
+    /// replaces a new analysis.
+    pub fn restrict(&self, hot: &Hot, d_lo: f64) -> Result<Class, ClassReject> {
+        if d_lo <= self.d_lo {
+            return Ok(self.clone());
+        }
+        if self.d_max.partial_cmp(&d_lo) != Some(std::cmp::Ordering::Greater) {
+            return Err(ClassReject::Envelope);
+        }
+        let inside = |iv: Option<(f64, f64)>, d: f64| iv.is_some_and(|(a, b)| a < d && d < b);
+        let mut c = self.clone();
+        c.d_lo = d_lo;
+        // Keep the breakpoints above d_lo with their values; evaluate only the new left end.
+        let first = (0..self.n).find(|&i| self.bp[i] > d_lo).unwrap_or(self.n);
+        c.bp[0] = d_lo;
+        c.mv[0] = c.best_psi(hot, d_lo);
+        c.bp_in[0] = !inside(c.cap_hi, d_lo);
+        let mut n = 1;
+        for i in first..self.n {
+            c.bp[n] = self.bp[i];
+            c.mv[n] = self.mv[i];
+            c.bp_in[n] = self.bp_in[i];
+            c.seg_in[n] = self.seg_in[i];
+            n += 1;
+        }
+        c.n = n;
+        c.seg_in[0] = n > 1 && !inside(c.cap_hi, 0.5 * (d_lo + c.bp[1]));
+        c.psi_max = f64::NEG_INFINITY;
+        c.d_psi_max = d_lo;
+        c.la_min = f64::INFINITY;
         for i in 0..n {
-            let d = class.bp[i];
-            class.mv[i] = class.best_psi(hot, d);
-            class.bp_in[i] = !inside(cap_hi, d);
-            if i + 1 < n {
-                class.seg_in[i] = !inside(cap_hi, 0.5 * (d + class.bp[i + 1]));
-            }
-            if class.bp_in[i] {
-                if class.mv[i] > class.psi_max {
-                    class.psi_max = class.mv[i];
-                    class.d_psi_max = d;
+            if c.bp_in[i] {
+                if c.mv[i] > c.psi_max {
+                    c.psi_max = c.mv[i];
+                    c.d_psi_max = c.bp[i];
                 }
-                if class.la_min.is_infinite() {
-                    class.la_min = point(d, class.chord_hat(d), delta).la;
+                if c.la_min.is_infinite() {
+                    c.la_min = point(c.bp[i], c.chord_hat(c.bp[i]), c.delta).la;
                 }
             }
         }
-        if class.psi_max == f64::NEG_INFINITY {
-            let least = point(d_lo, c_hi, delta)
-                .strain
-                .min(point(d_max, c_hi, delta).strain);
-            return Err(ClassReject::Strain(least));
+        if c.psi_max == f64::NEG_INFINITY {
+            return Err(c.strain_reject());
         }
-        Ok(class)
+        Ok(c)
+    }
+
+    fn strain_reject(&self) -> ClassReject {
+        let least = point(self.d_lo, self.c_hi, self.delta)
+            .strain
+            .min(point(self.d_max, self.c_hi, self.delta).strain);
+        ClassReject::Strain(least)
+    }
+
+    /// Values, admissibility and the class bounds at the breakpoints; `Err` if none is admissible.
+    fn finish(mut self, hot: &Hot) -> Result<Class, ClassReject> {
+        let inside = |iv: Option<(f64, f64)>, d: f64| iv.is_some_and(|(a, b)| a < d && d < b);
+        let n = self.n;
+        for i in 0..n {
+            let d = self.bp[i];
+            self.mv[i] = self.best_psi(hot, d);
+            self.bp_in[i] = !inside(self.cap_hi, d);
+            self.seg_in[i] = i + 1 < n && !inside(self.cap_hi, 0.5 * (d + self.bp[i + 1]));
+            if self.bp_in[i] {
+                if self.mv[i] > self.psi_max {
+                    self.psi_max = self.mv[i];
+                    self.d_psi_max = d;
+                }
+                if self.la_min.is_infinite() {
+                    self.la_min = point(d, self.chord_hat(d), self.delta).la;
+                }
+            }
+        }
+        if self.psi_max == f64::NEG_INFINITY {
+            return Err(self.strain_reject());
+        }
+        Ok(self)
     }
 
     /// The smallest chord the strain cap allows at gap d, ĉ(d) = max(c_lo, c_ε(d)), m.

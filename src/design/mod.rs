@@ -47,6 +47,8 @@ pub const DEFAULT_MAX_STRAIN: f64 = 0.04;
 pub const MIN_NOTCH_PITCH: f64 = 0.5e-3;
 /// Default notch pitch in fibre diameters.
 pub const NOTCH_PITCH_PER_DIAMETER: f64 = 4.0;
+/// Default least memorized gap in fibre diameters (two crossing fibres).
+pub const MEMORIZED_GAP_PER_DIAMETER: f64 = 2.0;
 /// Smallest rest gap counted when the default disk range is derived from the envelope, m.
 pub const DEFAULT_MIN_REST_GAP: f64 = 0.5e-3;
 /// Upper caps of the default notch and disk ranges.
@@ -296,9 +298,9 @@ pub struct SearchSpace {
     pub angles: Angles,
     /// Notch-circle diameters (default the envelope's).
     pub notch_diameters: NotchDiameters,
-    /// Least memorized gap d_A = d − S/N_s, m (default 0: the disks may touch when fully contracted;
-    /// 1 nm is always kept).
-    pub min_memorized_gap: f64,
+    /// Least memorized gap d_A = d − S/N_s, m; `None`: two fibre diameters (the two counter-rotating
+    /// fibres of a cell cross inside the gap, so the disks cannot close further). At least 1 nm.
+    pub min_memorized_gap: Option<f64>,
     /// Drive for the speed estimate and bound (needed by `Objective::RiseTime` and `max_rise_time`).
     pub speed: Option<Speed>,
     /// How many designs to report (best first).
@@ -314,7 +316,7 @@ impl Default for SearchSpace {
             disks: None,
             angles: Angles::default(),
             notch_diameters: NotchDiameters::Envelope,
-            min_memorized_gap: 0.0,
+            min_memorized_gap: None,
             speed: None,
             top: 10,
         }

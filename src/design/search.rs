@@ -43,9 +43,23 @@ struct Fiber {
     d: f64,
     area: f64,
     pitch: f64,
+    /// Least memorized gap for this fibre, m, and its index in `Ctx::gaps`.
+    g_min: f64,
+    group: usize,
     t_lb: f64,
     speed_ok: bool,
     heat: Option<(f64, f64)>,
+}
+
+/// One (notches, fibre) pair with what every class needs of it.
+#[derive(Clone, Copy)]
+struct Pair {
+    ni: usize,
+    fi: usize,
+    /// Force factor 2 N_n s, m².
+    k: f64,
+    /// N_n times the least notch pitch: the pitch rule is π D ≥ this, m.
+    pitch_need: f64,
 }
 
 /// A class: disks, and either a continuous chord range (angle None) or one angle and diameter.
@@ -66,12 +80,14 @@ struct Ctx<'a> {
     objective: Objective,
     eps_cap: f64,
     cap_is_stress: bool,
-    g_min: f64,
+    /// Distinct least memorized gaps of the fibres, increasing, m (classes are built for the first
+    /// and restricted for the others).
+    gaps: Vec<f64>,
     fibers: Vec<Fiber>,
     notches: Vec<u32>,
-    /// (notch index, fibre index, 2 N_n s) in the order candidates are visited inside a class:
-    /// increasing force factor for mass (light first), decreasing otherwise (strong first).
-    order: Vec<(usize, usize, f64)>,
+    /// The (notches, fibre) pairs in the order candidates are visited inside a class: increasing
+    /// force factor for mass (light first), decreasing otherwise (strong first).
+    order: Vec<Pair>,
     disks: (u32, u32),
     angles: Vec<f64>,
     diameters: Vec<f64>,
@@ -111,6 +127,13 @@ impl Ctx<'_> {
         }
     }
 
+    /// Shortest envelope length that leaves the stroke and the least memorized gap of fibre
+    /// group g: (N_s + 1) t + S + N_s g_min, m.
+    fn needed_length(&self, spec: &ClassSpec, g: usize) -> f64 {
+        let ns = (spec.disks - 1) as f64;
+        spec.disks as f64 * self.space.disk_thickness + self.req.stroke + ns * self.gaps[g]
+    }
+
     fn per_class(&self) -> u64 {
         (self.notches.len() * self.fibers.len()) as u64
     }
@@ -118,7 +141,7 @@ impl Ctx<'_> {
     fn class(&self, spec: &ClassSpec) -> Result<Class, ClassReject> {
         let ns = (spec.disks - 1) as f64;
         let delta = self.req.stroke / ns;
-        let d_lo = delta + self.g_min;
+        let d_lo = delta + self.gaps[0];
         let d_max = (self.req.length - spec.disks as f64 * self.space.disk_thickness) / ns;
         Class::new(
             &self.hot,
@@ -194,6 +217,10 @@ struct Local {
     heap: BinaryHeap<Entry>,
     stats: SearchStats,
     closest: Option<Closest>,
+    /// Per-class scratch, per fibre group: restricted classes, strain bounds (reused across classes).
+    restricted: Vec<Option<Result<Class, ClassReject>>>,
+    strain_seen: Vec<f64>,
+    strain_bound: Vec<f64>,
 }
 
 impl Local {
@@ -202,12 +229,24 @@ impl Local {
             heap: BinaryHeap::new(),
             stats: SearchStats::default(),
             closest: None,
+            restricted: Vec::new(),
+            strain_seen: Vec::new(),
+            strain_bound: Vec::new(),
         }
     }
 
     fn near(&mut self, c: Closest) {
         if self.closest.is_none_or(|o| c.better(&o)) {
             self.closest = Some(c);
+        }
+    }
+
+    /// Tracks the closest infeasible candidate only while this thread has found nothing feasible:
+    /// a shortfall is reported only when no thread has.
+    #[inline]
+    fn near_if_none(&mut self, c: impl FnOnce() -> Closest) {
+        if self.stats.feasible == 0 {
+            self.near(c());
         }
     }
 
@@ -331,8 +370,10 @@ fn grid(req: &Requirement, space: &SearchSpace) -> Result<Grid, DesignError> {
     if !(space.disk_thickness.is_finite() && space.disk_thickness >= 0.0) {
         return Err(invalid("disk_thickness", "must be ≥ 0 m"));
     }
-    if !(space.min_memorized_gap.is_finite() && space.min_memorized_gap >= 0.0) {
-        return Err(invalid("min_memorized_gap", "must be ≥ 0 m"));
+    if let Some(g) = space.min_memorized_gap {
+        if !(g.is_finite() && g >= 0.0) {
+            return Err(invalid("min_memorized_gap", "must be ≥ 0 m"));
+        }
     }
     if space.top == 0 {
         return Err(invalid("top", "must be at least 1"));
@@ -482,27 +523,41 @@ fn prepare<'a>(
                 d,
                 area: PI * d * d / 4.0,
                 pitch: req.min_pitch(d),
+                g_min: space
+                    .min_memorized_gap
+                    .unwrap_or(MEMORIZED_GAP_PER_DIAMETER * d)
+                    .max(MIN_MEMORIZED_GAP),
+                group: 0,
                 t_lb,
                 speed_ok,
                 heat,
             }
         })
         .collect();
+    let mut fibers = fibers;
+    let mut gaps: Vec<f64> = fibers.iter().map(|f| f.g_min).collect();
+    gaps.sort_by(f64::total_cmp);
+    gaps.dedup();
+    for f in &mut fibers {
+        f.group = gaps.iter().position(|&g| g == f.g_min).unwrap_or(0);
+    }
     let notches: Vec<u32> = (notches.0..=notches.1).collect();
-    let mut order: Vec<(usize, usize, f64)> = notches
+    let mut order: Vec<Pair> = notches
         .iter()
         .enumerate()
         .flat_map(|(ni, &nn)| {
-            fibers
-                .iter()
-                .enumerate()
-                .map(move |(fi, f)| (ni, fi, 2.0 * nn as f64 * f.area))
+            fibers.iter().enumerate().map(move |(fi, f)| Pair {
+                ni,
+                fi,
+                k: 2.0 * nn as f64 * f.area,
+                pitch_need: nn as f64 * f.pitch,
+            })
         })
         .collect();
     if objective == Objective::Mass {
-        order.sort_by(|a, b| a.2.total_cmp(&b.2));
+        order.sort_by(|a, b| a.k.total_cmp(&b.k));
     } else {
-        order.sort_by(|a, b| b.2.total_cmp(&a.2));
+        order.sort_by(|a, b| b.k.total_cmp(&a.k));
     }
     Ok(Ctx {
         material,
@@ -512,7 +567,7 @@ fn prepare<'a>(
         objective,
         eps_cap,
         cap_is_stress,
-        g_min: space.min_memorized_gap.max(MIN_MEMORIZED_GAP),
+        gaps,
         fibers,
         notches,
         order,
@@ -550,14 +605,14 @@ fn examine(ctx: &Ctx, local: &mut Local, ci: usize, shared: &AtomicU64) {
         notches: ctx.notches[0],
         fiber: 0,
     };
-    let class = match ctx.class(&spec) {
+    let base = match ctx.class(&spec) {
         Ok(c) => c,
         Err(ClassReject::Envelope) => {
             local.stats.rejected_length += per;
-            let ns = (spec.disks - 1) as f64;
-            let need =
-                spec.disks as f64 * ctx.space.disk_thickness + ctx.req.stroke + ns * ctx.g_min;
-            local.near(first(STAGE_LENGTH, ctx.req.length - need));
+            local.near(first(
+                STAGE_LENGTH,
+                ctx.req.length - ctx.needed_length(&spec, 0),
+            ));
             return;
         }
         Err(ClassReject::Strain(least)) => {
@@ -569,20 +624,27 @@ fn examine(ctx: &Ctx, local: &mut Local, ci: usize, shared: &AtomicU64) {
     let ns = (spec.disks - 1) as f64;
     let force = ctx.req.force;
     let top = ctx.space.top;
-    let strain_bound = if ctx.objective == Objective::Strain {
-        class.least_strain_bound()
-    } else {
-        0.0
-    };
     let hot = &ctx.hot;
+    // Fibres with a larger least memorized gap use the class restricted to their gap range.
+    let n_groups = ctx.gaps.len();
+    let mut restricted = std::mem::take(&mut local.restricted);
+    restricted.clear();
+    restricted.resize(n_groups, None);
     // Strain objective: the least strain of a class depends on ψ_req = F/K alone and does not
     // decrease as ψ_req grows, so (candidates visited by decreasing K) the last strain solved in
-    // this class bounds every later candidate's from below.
-    let mut strain_seen = 0.0f64;
-    for &(ni, fi, k) in &ctx.order {
+    // a class bounds every later candidate's of the same class from below.
+    let mut strain_seen = std::mem::take(&mut local.strain_seen);
+    strain_seen.clear();
+    strain_seen.resize(n_groups, 0.0);
+    let mut strain_bound = std::mem::take(&mut local.strain_bound);
+    strain_bound.clear();
+    strain_bound.resize(n_groups, f64::NAN);
+    let mut sigma_thr = (f64::NAN, f64::INFINITY);
+    let pi_d = PI * spec.notch_diameter;
+    for pair in &ctx.order {
+        let (ni, fi, k) = (pair.ni, pair.fi, pair.k);
         let nn = ctx.notches[ni];
         let fib = &ctx.fibers[fi];
-        let pitch = PI * spec.notch_diameter / nn as f64;
         let idx = idx0 + (ni * n_f + fi) as u64;
         let near = |stage, metric| Closest {
             stage,
@@ -592,20 +654,49 @@ fn examine(ctx: &Ctx, local: &mut Local, ci: usize, shared: &AtomicU64) {
             notches: nn,
             fiber: fi,
         };
-        if pitch < fib.pitch {
+        // π D/N_n ≥ p_min, as π D ≥ N_n p_min.
+        if pi_d < pair.pitch_need {
             local.stats.rejected_pitch += 1;
-            local.near(near(STAGE_PITCH, pitch / fib.pitch));
+            local.near_if_none(|| near(STAGE_PITCH, pi_d / pair.pitch_need));
             continue;
         }
+        // The base class's range of gaps contains every fibre group's: its best pull bounds them all.
+        if k * base.psi_max < force {
+            local.stats.rejected_force += 1;
+            local.near_if_none(|| near(STAGE_FORCE, k * base.psi_max / force));
+            continue;
+        }
+        let g = fib.group;
+        let class = if g == 0 {
+            &base
+        } else {
+            match restricted[g].get_or_insert_with(|| base.restrict(hot, base.delta + ctx.gaps[g]))
+            {
+                Ok(c) => &*c,
+                Err(ClassReject::Envelope) => {
+                    local.stats.rejected_length += 1;
+                    local.near_if_none(|| {
+                        near(STAGE_LENGTH, ctx.req.length - ctx.needed_length(&spec, g))
+                    });
+                    continue;
+                }
+                Err(ClassReject::Strain(least)) => {
+                    let least = *least;
+                    local.stats.rejected_strain += 1;
+                    local.near_if_none(|| near(STAGE_STRAIN, -least));
+                    continue;
+                }
+            }
+        };
         let f_max = k * class.psi_max;
         if f_max < force {
             local.stats.rejected_force += 1;
-            local.near(near(STAGE_FORCE, f_max / force));
+            local.near_if_none(|| near(STAGE_FORCE, f_max / force));
             continue;
         }
         if !fib.speed_ok {
             local.stats.rejected_rise_time += 1;
-            local.near(near(STAGE_RISE, -fib.t_lb));
+            local.near_if_none(|| near(STAGE_RISE, -fib.t_lb));
             continue;
         }
         local.stats.feasible += 1;
@@ -646,10 +737,16 @@ fn examine(ctx: &Ctx, local: &mut Local, ci: usize, shared: &AtomicU64) {
                 local.offer(entry(score, d, c), top, shared);
             }
             Objective::Strain => {
-                let lb = strain_bound
-                    .max(strain_seen)
-                    .max(hot.strain_at(psi_req / class.sin_max));
-                if lb > thr {
+                // ε ≥ σ⁻¹(ψ_req / sin α_max): compared in stress, σ(thr) cached per threshold.
+                if thr != sigma_thr.0 {
+                    sigma_thr = (thr, hot.stress(thr));
+                }
+                if strain_bound[g].is_nan() {
+                    strain_bound[g] = class.least_strain_bound();
+                }
+                if strain_bound[g].max(strain_seen[g]) > thr
+                    || psi_req > class.sin_max * sigma_thr.1
+                {
                     local.stats.pruned_by_objective += 1;
                     continue;
                 }
@@ -659,7 +756,7 @@ fn examine(ctx: &Ctx, local: &mut Local, ci: usize, shared: &AtomicU64) {
                     let c = class.chord_hat(d);
                     (d, c, point(d, c, class.delta).strain)
                 });
-                strain_seen = strain_seen.max(e);
+                strain_seen[g] = strain_seen[g].max(e);
                 local.offer(entry(e, d, c), top, shared);
             }
             Objective::RiseTime => {
@@ -677,6 +774,9 @@ fn examine(ctx: &Ctx, local: &mut Local, ci: usize, shared: &AtomicU64) {
             }
         }
     }
+    local.restricted = restricted;
+    local.strain_seen = strain_seen;
+    local.strain_bound = strain_bound;
 }
 
 /// Offset angle and notch diameter of a class at chord c (continuous: β = 2 asin(c/D)).
@@ -703,10 +803,10 @@ fn design_at(ctx: &Ctx, ci: usize, nn: u32, fi: usize, d: f64, c: f64) -> Design
     let force = k * p.sin_alpha * stress;
     let len = |gap: f64| ns as f64 * gap + spec.disks as f64 * t;
     let length = len(d);
-    let roots = roots_in_gap(hot, k, c, delta, ctx.g_min, ctx.req.force);
+    let roots = roots_in_gap(hot, k, c, delta, fib.g_min, ctx.req.force);
     // Feasible interval at this chord: force, strain cap and envelope.
     let d_max = (ctx.req.length - spec.disks as f64 * t) / ns as f64;
-    let (lo, hi) = Class::new(hot, delta, delta + ctx.g_min, d_max, c, c, ctx.eps_cap)
+    let (lo, hi) = Class::new(hot, delta, delta + fib.g_min, d_max, c, c, ctx.eps_cap)
         .ok()
         .map(|cl| cl.feasible_intervals(hot, ctx.req.force / k))
         .and_then(|iv| {
@@ -829,7 +929,10 @@ fn shortfall(ctx: &Ctx, c: &Closest) -> Shortfall {
         }
         _ => {
             // Force or rise time: the candidate at its strongest point.
-            let class = ctx.class(&spec).ok();
+            let class = ctx
+                .class(&spec)
+                .and_then(|b| b.restrict(&ctx.hot, b.delta + fib.g_min))
+                .ok();
             let (design, limited_by) = match &class {
                 Some(cl) => {
                     let d = cl.d_psi_max;
