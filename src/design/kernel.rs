@@ -15,7 +15,7 @@
 //! so ψ (Pa) does not depend on the notches or the fibre diameter: one class (cells, chord range)
 //! serves every (notches, fibre) candidate, which is what makes the exhaustive search cheap.
 //!
-//! Facts the class solver relies on [derived; checked in the tests]:
+//! Facts the class solver relies on \[derived; checked in the tests\]:
 //! 1. at fixed d, ε and sin α, hence ψ, decrease as c grows;
 //! 2. at fixed c, ε(d) has one peak, at d (d − δ) = c², and ψ(d) has one peak (checked numerically
 //!    for 10⁻⁴ ≤ δ/c ≤ 10³ with the linear hot branch);
@@ -97,7 +97,7 @@ pub fn psi(hot: &Hot, d: f64, c: f64, delta: f64) -> f64 {
     p.sin_alpha * hot.stress(p.strain)
 }
 
-/// dψ/dd along designs of fixed δ and c: (c²/l³) σ + sin α σ' (d/(l l_A) − l (d − δ)/l_A³), Pa/m [derived].
+/// dψ/dd along designs of fixed δ and c: (c²/l³) σ + sin α σ' (d/(l l_A) − l (d − δ)/l_A³), Pa/m \[derived\].
 #[inline]
 pub fn dpsi_dgap(hot: &Hot, d: f64, c: f64, delta: f64) -> f64 {
     let p = point(d, c, delta);
@@ -111,7 +111,7 @@ fn k2m1(strain: f64) -> f64 {
     strain * (2.0 + strain)
 }
 
-/// Squared chord at which gap d has strain ε: c² = (d² − k²(d − δ)²)/(k² − 1), m² (negative: none) [derived].
+/// Squared chord at which gap d has strain ε: c² = (d² − k²(d − δ)²)/(k² − 1), m² (negative: none) \[derived\].
 #[inline]
 pub fn chord2_at_strain(d: f64, strain: f64, delta: f64) -> f64 {
     let k2 = (1.0 + strain) * (1.0 + strain);
@@ -119,7 +119,7 @@ pub fn chord2_at_strain(d: f64, strain: f64, delta: f64) -> f64 {
     (d * d - k2 * da * da) / k2m1(strain)
 }
 
-/// sin α of the design at gap d and strain ε: sin²α = (k² − 1) d² / (k² δ (2d − δ)) [derived].
+/// sin α of the design at gap d and strain ε: sin²α = (k² − 1) d² / (k² δ (2d − δ)) \[derived\].
 #[inline]
 pub fn sin_alpha_at_strain(d: f64, strain: f64, delta: f64) -> f64 {
     let k = 1.0 + strain;
@@ -127,7 +127,7 @@ pub fn sin_alpha_at_strain(d: f64, strain: f64, delta: f64) -> f64 {
 }
 
 /// Gaps where ε(d, c) = ε, d = [k²δ ∓ √(k²δ² − (k² − 1)² c²)]/(k² − 1), m; None if the strain at
-/// chord c never reaches ε (c > kδ/(k² − 1)) [derived].
+/// chord c never reaches ε (c > kδ/(k² − 1)) \[derived\].
 #[inline]
 pub fn strain_crossings(c: f64, strain: f64, delta: f64) -> Option<(f64, f64)> {
     let k = 1.0 + strain;
@@ -142,7 +142,7 @@ pub fn strain_crossings(c: f64, strain: f64, delta: f64) -> Option<(f64, f64)> {
     Some((lo, hi))
 }
 
-/// Gap of the strain peak at chord c: d (d − δ) = c², d = (δ + √(δ² + 4c²))/2, m [derived].
+/// Gap of the strain peak at chord c: d (d − δ) = c², d = (δ + √(δ² + 4c²))/2, m \[derived\].
 #[inline]
 pub fn strain_peak_gap(c: f64, delta: f64) -> f64 {
     0.5 * (delta + (delta * delta + 4.0 * c * c).sqrt())

@@ -6,7 +6,8 @@
 //! its zero-strain length, is at least F; its notch circle fits the envelope diameter (less a
 //! clearance); its length fits the envelope length; its fibre strain and stress at rest stay under
 //! the limits; and its notch pitch π D/N_n is at least the minimum (default max(0.5 mm, 4 d_f)).
-//! A design's gap and length are those of the rest state (the extended end of the stroke, where the
+//! Its memorized gap (the gap at zero strain) is at least `min_memorized_gap`, by default two
+//! fibre diameters: the counter-rotating fibres cross inside the gap. A design's gap and length are those of the rest state (the extended end of the stroke, where the
 //! fibres carry `fiber_strain` and the hot actuator pulls `force_N`); its memorized length is S
 //! shorter. Designs above 172 MPa are flagged `short_lived` whatever the stress limit.
 //!
@@ -17,6 +18,9 @@
 //! angle D at the envelope loses nothing; with an angle list it does (a smaller D gives a smaller
 //! chord), which is why `NotchDiameters::List` exists. See [`kernel`] for the exact reduction of
 //! each class to breakpoints, and [`search()`] for the enumeration and its exact pruning.
+//!
+//! Every reported design meets every requirement exactly as computed (the roots are taken on the
+//! feasible side), and `tests/design.rs` re-checks each through `ActuatorSpec::mechanics`.
 //!
 //! Fig. 6: [`force_vs_length`] (force against actuator length at a given stroke has an interior
 //! maximum, so below it two lengths give the same force: [`length_roots`]) and [`force_vs_disks`].

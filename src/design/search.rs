@@ -1,13 +1,24 @@
 //! The enumeration. Candidates are grouped in classes that share the stroke per cell, the gap range
-//! and the chord range (disks × angle × notch diameter; disks alone for a continuous angle); the
-//! class's exact breakpoint analysis (kernel) is done once and serves all its notches × fibres.
+//! and the chord range (disks × angle × notch diameter; disks × notch diameter for a continuous
+//! angle); the class's exact breakpoint analysis (kernel) is done once, at the smallest least
+//! memorized gap of the fibres, and cut at each fibre's own gap when needed.
 //!
-//! Every candidate is examined and counted, and passes through exact checks in this order:
-//! the class has an admissible gap (length, strain) → notch pitch → force (2 N_n s · max M ≥ F,
-//! exact because M is the class's best hot pull at every gap) → rise-time lower bound. A feasible
-//! candidate's objective is then either computed, or skipped when a lower bound of it cannot enter
-//! the current top N (the threshold is shared between threads; ties are never pruned, and the
-//! ranking breaks them by enumeration index, so the result does not depend on scheduling).
+//! Every candidate is examined and counted, and passes through exact checks in this order (the
+//! first that fails names its rejection):
+//! 1. the class has an admissible gap at the smallest fibre gap (length, strain: whole class);
+//! 2. notch pitch π D ≥ N_n p_min;
+//! 3. force bound 2 N_n s · max M ≥ F over the base class (its gaps include every fibre's);
+//! 4. the fibre's own gap range is admissible (length, strain);
+//! 5. force 2 N_n s · max M ≥ F over that range — exact, M being the best pull at every gap;
+//! 6. the rise-time lower bound.
+//!
+//! A feasible candidate's objective is then either computed, or skipped when a lower bound of it
+//! cannot enter the current top N (the threshold is shared between threads; ties are never pruned
+//! and the ranking breaks them by enumeration index, so the result does not depend on scheduling).
+//! Lower bounds: mass ≥ ρ s 2 N_n N_s l_A(first admissible gap); strain ≥ the class's least
+//! strain at c_hi, ≥ σ⁻¹(F/(2 N_n s sin α_max)), and ≥ the strain of any stronger candidate of the
+//! same class (its least strain depends on F/(2 N_n s) alone and grows with it; candidates are
+//! visited strongest first); margin is exact from the class.
 
 use super::curves::roots_in_gap;
 use super::kernel::{point, Class, ClassReject, Hot, MIN_MEMORIZED_GAP};
