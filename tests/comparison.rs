@@ -1,8 +1,8 @@
 //! Comparison actuators (PHYSICS §6): McKibben closed forms and the Bridgestone calibration,
-//! and finiteness of every output.
+//! the solenoid's 1/(g + g0)² law, saturation cap, L/R and work, and finiteness of every output.
 
 use smasim::model::comparison::mckibben::MAGIC_ANGLE;
-use smasim::model::comparison::{Comparable, McKibben};
+use smasim::model::comparison::{simpson, Comparable, McKibben, Solenoid, MU0};
 use std::f64::consts::PI;
 
 fn rel(a: f64, b: f64) -> f64 {
@@ -134,9 +134,122 @@ fn mckibben_scaling_keeps_the_angle_and_scales_force_with_area_and_pressure() {
 }
 
 #[test]
+fn solenoid_force_follows_inverse_square_of_gap_plus_fringe() {
+    let s = Solenoid::microgripper();
+    let (ni, g0) = (s.ampere_turns(), s.fringe_gap);
+    assert!((ni - 166.0).abs() < 1e-12);
+    // Ratio at two unsaturated gaps equals the squared ratio of (g + g0).
+    let (g1, g2) = (0.3e-3, 0.15e-3);
+    let ratio = s.force(g2, s.current) / s.force(g1, s.current);
+    let expect = ((g1 + g0) / (g2 + g0)).powi(2);
+    assert!(rel(ratio, expect) < 1e-12, "{ratio} vs {expect}");
+    // Hand value at 0.3 mm: μ0 = 1.25664e-6 H/m, A_p = π (1.5e-3)² = 7.06858e-6 m², (NI)² = 27556 A²,
+    // (g + g0)² = (0.35e-3)² = 1.225e-7 m²:
+    // F = 1.25664e-6 × 7.06858e-6 × 27556 / (2 × 1.225e-7) = 2.44775e-7 / 2.45e-7 = 0.99908 N.
+    let hand: f64 = 1.25664e-6 * 7.06858e-6 * 27556.0 / (2.0 * 1.225e-7);
+    assert!((hand - 0.999_08).abs() < 1e-4);
+    let f = s.force(0.3e-3, s.current);
+    assert!(rel(f, hand) < 1e-4, "{f} vs {hand}");
+    assert!(
+        rel(
+            f,
+            MU0 * s.plunger_area() * ni * ni / (2.0 * (0.3e-3 + g0).powi(2))
+        ) < 1e-12
+    );
+    // Travel: x = 0 is the open gap (the start), force rises as it closes.
+    assert_eq!(s.force_at_travel(0.0), f);
+    assert!(s.force_at_travel(0.1e-3) > f);
+}
+
+#[test]
+fn solenoid_saturation_cap() {
+    let s = Solenoid::microgripper();
+    // Cap B_sat² A_p/(2 μ0) = 1.6² × 7.06858e-6 / (2 × 1.25664e-6) = 7.2003 N.
+    let cap = 1.6 * 1.6 * 7.06858e-6 / (2.0 * 1.25664e-6);
+    assert!(rel(s.saturation_force(), cap) < 1e-4);
+    // At g → 0 the unsaturated law would give (0.35/0.05)² × 0.999 ≈ 49 N: the cap holds instead.
+    assert!(s.unsaturated_force(0.0, s.current) > 40.0);
+    assert!(rel(s.force(0.0, s.current), s.saturation_force()) < 1e-15);
+    assert!(rel(s.force_at_travel(s.stroke), s.saturation_force()) < 1e-15);
+    // The cap starts where μ0 N i/(g + g0) = B_sat: g_s = 1.2566e-6 × 166/1.6 − 0.05e-3 = 0.0804 mm.
+    let gs = s.saturation_gap(s.current);
+    assert!((gs - 0.080_38e-3).abs() < 1e-8, "{gs}");
+    assert!(rel(s.unsaturated_force(gs, s.current), s.saturation_force()) < 1e-12);
+    assert!(s.force(gs * 0.5, s.current) == s.saturation_force());
+    assert!(s.force(gs * 1.5, s.current) < s.saturation_force());
+}
+
+#[test]
+fn solenoid_resistance_inductance_and_time_constant_by_hand() {
+    let s = Solenoid::microgripper();
+    // R = ρ N l_mt/a_w = 1.72e-8 × 630 × π × 4.25e-3 / (π (0.05e-3)²) = 18.42 Ω.
+    let r = 1.72e-8 * 630.0 * (PI * 4.25e-3) / (PI * 0.05e-3 * 0.05e-3);
+    assert!(rel(s.resistance(), r) < 1e-12);
+    assert!((r - 18.42).abs() < 0.01);
+    // L at the open gap = μ0 N² A_p/(S + g0) = 1.25664e-6 × 396900 × 7.06858e-6 / 0.35e-3 = 10.07 mH.
+    let l = 1.25664e-6 * 396_900.0 * 7.06858e-6 / 0.35e-3;
+    assert!(rel(s.inductance(s.stroke), l) < 1e-5);
+    // L/R = 10.07 mH / 18.42 Ω = 0.5468 ms; rise 2.2 L/R = 1.203 ms.
+    assert!(rel(s.time_constant(), l / r) < 1e-5);
+    assert!((l / r - 0.5468e-3).abs() < 1e-7);
+    assert!(rel(s.rise_time().unwrap(), 2.2 * l / r) < 1e-5);
+    // Copper loss i² R with i = 166/630 A: 1.278 W.
+    let i = 166.0 / 630.0;
+    assert!(rel(s.input_power().unwrap(), i * i * r) < 1e-12);
+    assert!((i * i * r - 1.278).abs() < 1e-3);
+    // Stated mass ≈ 2.38 g.
+    assert!((s.mass() - 2.38e-3).abs() < 0.01e-3, "{}", s.mass());
+    assert!(s.window_fill() < 0.61 && s.window_fill() > 0.59);
+}
+
+#[test]
+fn trait_work_equals_closed_form_integral() {
+    // Unsaturated: W = (μ0 A_p (NI)²/2) [1/g0 − 1/(S + g0)].
+    let mut s = Solenoid::microgripper();
+    s.saturation_flux_density = 1e6;
+    let k = MU0 * s.plunger_area() * s.ampere_turns().powi(2) / 2.0;
+    let w = k * (1.0 / s.fringe_gap - 1.0 / (s.stroke + s.fringe_gap));
+    assert!(rel(s.work(), w) < 1e-5, "{} vs {w}", s.work());
+    assert!(rel(s.work_exact(), w) < 1e-12);
+    // Saturated (the preset): the kink at g_s costs the Simpson rule a little accuracy.
+    let s = Solenoid::microgripper();
+    assert!(
+        rel(s.work(), s.work_exact()) < 1e-3,
+        "{} vs {}",
+        s.work(),
+        s.work_exact()
+    );
+    // Simpson itself is exact on a cubic.
+    let cubic = simpson(|x| x * x * x - 2.0 * x, 0.0, 2.0, 200);
+    assert!((cubic - 0.0).abs() < 1e-12);
+}
+
+#[test]
+fn solenoid_scaling_rules() {
+    let s = Solenoid::microgripper();
+    let same = s.scaled(6.0e-3, 13.0e-3).unwrap();
+    assert_eq!(same.turns, s.turns);
+    assert!(rel(same.force_at_travel(0.0), s.force_at_travel(0.0)) < 1e-12);
+    // ×2 in both: plunger D/2, N ×4 at the same current, gaps ×2, so F ∝ D² (NI)²/g² gives ×16.
+    let big = s.scaled(12.0e-3, 26.0e-3).unwrap();
+    assert!(rel(big.plunger_diameter, 6.0e-3) < 1e-12);
+    assert_eq!(big.turns, 4 * s.turns);
+    assert_eq!(big.current, s.current);
+    assert!(rel(big.current_density(), s.current_density()) < 1e-12);
+    assert!(rel(big.force_at_travel(0.0), 16.0 * s.force_at_travel(0.0)) < 1e-9);
+    assert!(s.scaled(0.0, 13.0e-3).is_err());
+}
+
+#[test]
 fn every_returned_number_is_finite() {
-    let mut all: Vec<Box<dyn Comparable>> =
-        vec![Box::new(McKibben::bridgestone()), Box::new(ideal())];
+    let mut all: Vec<Box<dyn Comparable>> = vec![
+        Box::new(McKibben::bridgestone()),
+        Box::new(ideal()),
+        Box::new(Solenoid::microgripper()),
+    ];
+    for (d, l) in [(3.0e-3, 8.0e-3), (10.0e-3, 13.0e-3), (20.0e-3, 40.0e-3)] {
+        all.push(Box::new(Solenoid::microgripper().scaled(d, l).unwrap()));
+    }
     for (l, d, p) in [(0.05, 0.006, 3.0e5), (0.3, 0.03, 6.0e5)] {
         all.push(Box::new(McKibben::bridgestone().scaled(l, d, p).unwrap()));
     }

@@ -7,8 +7,10 @@
 //! starts open and its pull rises as it closes).
 
 pub mod mckibben;
+pub mod solenoid;
 
 pub use mckibben::McKibben;
+pub use solenoid::Solenoid;
 
 use thiserror::Error;
 
