@@ -5,8 +5,10 @@
 pub mod check;
 pub mod curves;
 pub mod error;
+pub mod examples;
 pub mod model;
 pub mod scenario;
 pub mod sim;
+pub mod trace;
 
 pub use error::{Error, Result};

@@ -133,6 +133,13 @@ impl Woven {
         self.cells() as f64 * gap + self.disks as f64 * self.disk_thickness
     }
 
+    /// LGH97 eq. 8 read with Δd the displacement of one cell: ε ≈ (S/N_s) sin α / l at the rest gap
+    /// (the paper's linearisation of the exact ε = l/l_A − 1 for a total stroke S), –.
+    pub fn linearised_strain(&self, stroke: f64) -> f64 {
+        let l = self.segment_length_at_gap(self.rest_gap);
+        stroke / self.cells() as f64 * (self.rest_gap / l) / l
+    }
+
     /// Gap at which the fibres are at zero strain, d_A = √(l_A² − c²), m (0 if l_A ≤ c).
     pub fn memorized_gap(&self) -> f64 {
         let c = self.chord();

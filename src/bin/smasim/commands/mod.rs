@@ -1,5 +1,13 @@
 //! Subcommands: each file holds its clap `Args` and an `exec()` returning the exit status.
 
+mod check;
+mod common;
+mod curves;
+mod examples;
+mod materials;
+mod reproduce;
+mod simulate;
+
 use clap::{Parser, Subcommand};
 
 /// Simulate and design shape memory alloy (NiTi) tension actuators (after Lu, Grant & Hayward, ICRA 1997).
@@ -11,9 +19,29 @@ pub struct Cli {
 }
 
 #[derive(Debug, Subcommand)]
-pub enum Command {}
+pub enum Command {
+    /// Validate a configuration and print its derived quantities
+    Check(check::CheckArgs),
+    /// Time-domain response to a drive: trace.csv, summary.json and plots
+    Simulate(simulate::SimulateArgs),
+    /// Force–displacement curves at fixed martensite fractions or temperatures
+    Curves(curves::CurvesArgs),
+    /// List the material presets and their values
+    Materials(materials::MaterialsArgs),
+    /// List the embedded examples (or print one)
+    Examples(examples::ExamplesArgs),
+    /// Run the paper's case studies end to end
+    Reproduce(reproduce::ReproduceArgs),
+}
 
 /// Runs one subcommand; Ok(exit status) or an error whose kind gives the status.
 pub fn run(cli: Cli) -> anyhow::Result<u8> {
-    match cli.command {}
+    match cli.command {
+        Command::Check(a) => check::exec(a),
+        Command::Simulate(a) => simulate::exec(a),
+        Command::Curves(a) => curves::exec(a),
+        Command::Materials(a) => materials::exec(a),
+        Command::Examples(a) => examples::exec(a),
+        Command::Reproduce(a) => reproduce::exec(a),
+    }
 }

@@ -1,0 +1,110 @@
+//! Arguments and helpers shared by the subcommands.
+
+use clap::Args;
+use smasim::config::Config;
+use smasim::scenario::Scenario;
+use std::path::{Path, PathBuf};
+
+/// Where the scenario comes from: a file or an embedded example, with overrides.
+#[derive(Debug, Args, Clone)]
+pub struct ScenarioArgs {
+    /// Configuration file (TOML); see docs/CONFIG.md
+    #[arg(value_name = "CONFIG", required_unless_present = "example")]
+    pub config: Option<PathBuf>,
+    /// Use an embedded example instead of a file (list them with `smasim examples`)
+    #[arg(long, value_name = "NAME", conflicts_with = "config")]
+    pub example: Option<String>,
+    /// Override a configuration value by its dotted key (repeatable), e.g. --set actuator.disks=12
+    #[arg(long = "set", value_name = "KEY=VALUE")]
+    pub set: Vec<String>,
+}
+
+/// A loaded configuration with its built scenario and warnings.
+pub struct Loaded {
+    pub config: Config,
+    pub scenario: Scenario,
+    pub warnings: Vec<String>,
+}
+
+impl ScenarioArgs {
+    /// Reads, overrides and validates the configuration.
+    pub fn load(&self) -> anyhow::Result<Loaded> {
+        let (mut config, name) = match (&self.config, &self.example) {
+            (_, Some(ex)) => (smasim::reproduce::example_config(ex)?, ex.clone()),
+            (Some(path), None) => (
+                Config::from_file(path).map_err(smasim::Error::from)?,
+                path.file_stem()
+                    .map(|s| s.to_string_lossy().into_owned())
+                    .unwrap_or_else(|| "scenario".into()),
+            ),
+            (None, None) => {
+                return Err(smasim::Error::Input("give a CONFIG file or --example NAME".into()).into())
+            }
+        };
+        for s in &self.set {
+            config.set(s).map_err(smasim::Error::from)?;
+        }
+        let built = config.build().map_err(smasim::Error::from)?;
+        let mut scenario = built.scenario;
+        scenario.name = name;
+        Ok(Loaded {
+            config,
+            scenario,
+            warnings: built.warnings,
+        })
+    }
+}
+
+/// Output directory: `--out DIR` or `out/<command>/`.
+pub fn out_dir(out: &Option<PathBuf>, command: &str) -> PathBuf {
+    out.clone()
+        .unwrap_or_else(|| Path::new("out").join(command))
+}
+
+/// Prints warnings to stderr.
+pub fn warn_all(warnings: &[String]) {
+    for w in warnings {
+        eprintln!("warning: {w}");
+    }
+}
+
+/// Prints one JSON document on stdout.
+pub fn print_json(value: &serde_json::Value) -> anyhow::Result<()> {
+    println!("{}", serde_json::to_string_pretty(value)?);
+    Ok(())
+}
+
+/// Tells stderr which files were written.
+pub fn report_written(paths: &[PathBuf]) {
+    for p in paths {
+        eprintln!("wrote {}", p.display());
+    }
+}
+
+/// Replaces non-finite numbers by null in a JSON value (the outputs never carry NaN).
+pub fn finite_json(v: serde_json::Value) -> serde_json::Value {
+    use serde_json::Value;
+    match v {
+        Value::Number(n) if n.as_f64().is_some_and(|x| !x.is_finite()) => Value::Null,
+        Value::Array(a) => Value::Array(a.into_iter().map(finite_json).collect()),
+        Value::Object(o) => Value::Object(o.into_iter().map(|(k, v)| (k, finite_json(v))).collect()),
+        other => other,
+    }
+}
+
+/// Engineering formatting of a number with a unit (3 significant digits and an SI prefix).
+pub fn eng(value: f64, unit: &str) -> String {
+    if !value.is_finite() {
+        return "—".into();
+    }
+    if value == 0.0 {
+        return format!("0 {unit}");
+    }
+    let prefixes = [(-9, "n"), (-6, "µ"), (-3, "m"), (0, ""), (3, "k"), (6, "M"), (9, "G")];
+    let exp = (value.abs().log10() / 3.0).floor() as i32 * 3;
+    let exp = exp.clamp(-9, 9);
+    let p = prefixes.iter().find(|(e, _)| *e == exp).map(|x| x.1).unwrap_or("");
+    let scaled = value / 10f64.powi(exp);
+    let digits = if scaled.abs() >= 100.0 { 1 } else if scaled.abs() >= 10.0 { 2 } else { 3 };
+    format!("{scaled:.digits$} {p}{unit}")
+}

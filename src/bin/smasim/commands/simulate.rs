@@ -1,0 +1,108 @@
+//! `smasim simulate CONFIG`: time-domain response to the drive; trace.csv, summary.json and plots.
+
+use super::common::{finite_json, out_dir, print_json, report_written, warn_all, ScenarioArgs};
+use clap::Args;
+use smasim::output::{write_csv, write_json};
+use smasim::plot::{write_chart, write_panels, Chart, Style};
+use std::path::PathBuf;
+
+#[derive(Debug, Args)]
+pub struct SimulateArgs {
+    #[command(flatten)]
+    pub scenario: ScenarioArgs,
+    /// Output directory (default out/simulate/)
+    #[arg(long, value_name = "DIR")]
+    pub out: Option<PathBuf>,
+    /// Print summary.json on stdout instead of the human summary
+    #[arg(long)]
+    pub json: bool,
+    /// Skip the plots (trace.csv and summary.json only)
+    #[arg(long)]
+    pub no_plots: bool,
+}
+
+pub fn exec(args: SimulateArgs) -> anyhow::Result<u8> {
+    let loaded = args.scenario.load()?;
+    warn_all(&loaded.warnings);
+    let sc = &loaded.scenario;
+    let out = smasim::sim::simulate(sc)?;
+    let dir = out_dir(&args.out, "simulate");
+    let antagonist = sc.antagonist.is_some();
+    let header = smasim::trace::header(antagonist);
+    let rows: Vec<Vec<f64>> = out
+        .samples
+        .iter()
+        .map(|s| smasim::trace::row(s, antagonist))
+        .collect();
+    let mut written = Vec::new();
+    let trace = dir.join("trace.csv");
+    write_csv(&trace, &header, &rows)?;
+    written.push(trace);
+    let mut summary = serde_json::to_value(&out.summary)?;
+    if let serde_json::Value::Object(m) = &mut summary {
+        m.insert("name".into(), sc.name.clone().into());
+        m.insert("samples".into(), out.samples.len().into());
+        m.insert("warnings".into(), loaded.warnings.clone().into());
+    }
+    let summary = finite_json(summary);
+    let sp = dir.join("summary.json");
+    write_json(&sp, &summary)?;
+    written.push(sp);
+    if !args.no_plots {
+        let t = |f: &dyn Fn(&smasim::sim::Sample) -> f64| -> Vec<(f64, f64)> {
+            out.samples.iter().map(|s| (s.time, f(s))).collect()
+        };
+        let mut temp = Chart::new("temperature", "time (s)", "temperature (°C)")
+            .series("actuator", t(&|s| s.temperature - 273.15), Style::Line);
+        let mut frac = Chart::new("martensite fraction", "time (s)", "martensite fraction ξ (–)")
+            .series("actuator", t(&|s| s.martensite_fraction), Style::Line);
+        if antagonist {
+            temp = temp.series("antagonist", t(&|s| s.antagonist.map_or(f64::NAN, |a| a.0 - 273.15)), Style::Dashed);
+            frac = frac.series("antagonist", t(&|s| s.antagonist.map_or(f64::NAN, |a| a.1)), Style::Dashed);
+        }
+        let force = Chart::new("force", "time (s)", "force (N)").series("pull", t(&|s| s.force), Style::Line);
+        let stroke = Chart::new("stroke", "time (s)", "stroke (mm)").series("stroke", t(&|s| s.stroke * 1e3), Style::Line);
+        written.extend(write_panels(
+            &format!("{}: response to the drive", sc.name),
+            &[temp, frac, force, stroke],
+            2,
+            &dir.join("response"),
+        )?);
+        let loop_chart = Chart::new(
+            &format!("{}: hysteresis", sc.name),
+            "temperature (°C)",
+            "martensite fraction ξ (–)",
+        )
+        .series(
+            "ξ against T",
+            out.samples.iter().map(|s| (s.temperature - 273.15, s.martensite_fraction)).collect(),
+            Style::Line,
+        );
+        written.extend(write_chart(&loop_chart, &dir.join("hysteresis"))?);
+        let fd = Chart::new(
+            &format!("{}: force against displacement", sc.name),
+            "stroke (mm)",
+            "force (N)",
+        )
+        .series(
+            "trajectory",
+            out.samples.iter().map(|s| (s.stroke * 1e3, s.force)).collect(),
+            Style::Line,
+        );
+        written.extend(write_chart(&fd, &dir.join("force-displacement"))?);
+    }
+    if args.json {
+        print_json(&summary)?;
+    } else {
+        let s = &out.summary;
+        println!("{}: {} samples, {} steps ({} rejected), {:.3} ms wall", sc.name, out.samples.len(), s.steps, s.rejected_steps, s.wall_time_s * 1e3);
+        println!("  peak temperature   {:.2} °C", s.peak_temperature_C);
+        println!("  max stroke         {:.4} mm", s.max_stroke_m * 1e3);
+        println!("  peak force         {:.4} N", s.peak_force_N);
+        println!("  rise time          {}", s.rise_time_s.map_or("—".into(), |t| format!("{:.2} ms", t * 1e3)));
+        println!("  fall time          {}", s.fall_time_s.map_or("—".into(), |t| format!("{:.2} ms", t * 1e3)));
+        println!("  electrical energy  {:.4} J (balance error {:.1e})", s.energy_J, s.energy_balance_error);
+    }
+    report_written(&written);
+    Ok(0)
+}

@@ -1,0 +1,64 @@
+//! The trace as a table: the contract columns of `trace.csv` (PRODUCT.md), then extras.
+
+use crate::model::thermal::ZERO_CELSIUS;
+use crate::sim::Sample;
+
+/// Contract columns of trace.csv, in order.
+pub const COLUMNS: &[&str] = &[
+    "time_s",
+    "current_A",
+    "voltage_V",
+    "power_W",
+    "temperature_C",
+    "martensite_fraction",
+    "stress_Pa",
+    "strain",
+    "force_N",
+    "length_m",
+    "stroke_m",
+    "resistance_ohm",
+];
+
+/// Extra columns that follow the contract ones.
+pub const EXTRA: &[&str] = &["energy_J", "heat_lost_J"];
+
+/// Antagonist columns, present when there is one.
+pub const ANTAGONIST: &[&str] = &[
+    "antagonist_temperature_C",
+    "antagonist_martensite_fraction",
+    "antagonist_stress_Pa",
+];
+
+/// Header of the trace for samples with or without an antagonist.
+pub fn header(antagonist: bool) -> Vec<&'static str> {
+    let mut h: Vec<&str> = COLUMNS.iter().chain(EXTRA).copied().collect();
+    if antagonist {
+        h.extend(ANTAGONIST);
+    }
+    h
+}
+
+/// One row of the trace (SI, temperatures in °C).
+pub fn row(s: &Sample, antagonist: bool) -> Vec<f64> {
+    let mut r = vec![
+        s.time,
+        s.current,
+        s.voltage,
+        s.power,
+        s.temperature - ZERO_CELSIUS,
+        s.martensite_fraction,
+        s.stress,
+        s.strain,
+        s.force,
+        s.length,
+        s.stroke,
+        s.resistance,
+        s.energy_in,
+        s.heat_lost,
+    ];
+    if antagonist {
+        let (t, x, sg) = s.antagonist.unwrap_or((f64::NAN, f64::NAN, f64::NAN));
+        r.extend([t - ZERO_CELSIUS, x, sg]);
+    }
+    r
+}

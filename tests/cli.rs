@@ -1,0 +1,196 @@
+//! End-to-end tests of the `smasim` binary: every example, the JSON contracts, exit statuses.
+
+use std::path::{Path, PathBuf};
+use std::process::{Command, Output};
+
+fn smasim(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_smasim"))
+        .args(args)
+        .output()
+        .expect("runs the binary")
+}
+
+fn json(out: &Output) -> serde_json::Value {
+    assert!(
+        out.status.success(),
+        "status {:?}\nstderr: {}",
+        out.status,
+        String::from_utf8_lossy(&out.stderr)
+    );
+    serde_json::from_slice(&out.stdout).unwrap_or_else(|e| {
+        panic!("stdout is one JSON document ({e}):\n{}", String::from_utf8_lossy(&out.stdout))
+    })
+}
+
+fn examples_dir() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("examples")
+}
+
+#[test]
+fn every_example_checks_simulates_and_draws_curves() {
+    let tmp = tempfile::tempdir().unwrap();
+    let mut n = 0;
+    for entry in std::fs::read_dir(examples_dir()).unwrap() {
+        let path = entry.unwrap().path();
+        if path.extension().and_then(|e| e.to_str()) != Some("toml") {
+            continue;
+        }
+        n += 1;
+        let p = path.to_str().unwrap();
+        let stem = path.file_stem().unwrap().to_str().unwrap();
+        let c = json(&smasim(&["check", p, "--json"]));
+        assert!(c["fiber_count"].as_u64().unwrap() > 0, "{stem}");
+        let out = tmp.path().join(stem);
+        let o = out.to_str().unwrap();
+        let s = json(&smasim(&["simulate", p, "--json", "--out", o]));
+        for key in ["peak_temperature_C", "max_stroke_m", "rise_time_s", "fall_time_s", "peak_force_N", "energy_J", "steps", "wall_time_s"] {
+            assert!(s.get(key).is_some(), "{stem}: summary lacks {key}");
+        }
+        assert!(s["energy_J"].as_f64().unwrap() > 0.0, "{stem}: no energy in");
+        assert!(s["energy_balance_error"].as_f64().unwrap() < 1e-3, "{stem}: energy balance");
+        let trace = std::fs::read_to_string(out.join("trace.csv")).unwrap();
+        let header = trace.lines().next().unwrap();
+        assert!(header.starts_with("time_s,current_A,voltage_V,power_W,temperature_C,martensite_fraction,stress_Pa,strain,force_N,length_m,stroke_m,resistance_ohm"), "{stem}: {header}");
+        assert!(!trace.contains("NaN") && !trace.contains("inf"), "{stem}: non-finite value in the trace");
+        for f in ["summary.json", "response.svg", "response.png", "hysteresis.svg", "hysteresis.png", "force-displacement.svg", "force-displacement.png"] {
+            assert!(out.join(f).is_file(), "{stem}: {f} not written");
+        }
+        let cv = json(&smasim(&["curves", p, "--json", "--fractions", "0,1", "--out", o]));
+        let curves = cv["curves"].as_array().unwrap();
+        assert_eq!(curves.len(), 2);
+        let hot = &curves[0]["points"];
+        assert!(hot.as_array().unwrap().iter().all(|pt| pt["force_N"].as_f64().unwrap() >= 0.0 || stem.contains("spring")));
+    }
+    assert!(n >= 6, "only {n} examples");
+}
+
+#[test]
+fn embedded_examples_match_the_files() {
+    for e in smasim::examples::EXAMPLES {
+        let text = std::fs::read_to_string(examples_dir().join(format!("{}.toml", e.name))).unwrap();
+        assert_eq!(text, e.text, "{}", e.name);
+        let out = smasim(&["check", "--example", e.name, "--json"]);
+        assert!(out.status.success(), "{}: {}", e.name, String::from_utf8_lossy(&out.stderr));
+    }
+}
+
+#[test]
+fn check_json_has_the_contract_fields_and_hand_values() {
+    let v = json(&smasim(&["check", "--example", "muscle-100um", "--json"]));
+    for key in ["fiber_count", "fiber_length_m", "total_fiber_length_m", "sin_alpha", "gain", "length_m", "prestrain", "fiber_mass_kg", "resistance_ohm", "thermal_C", "thermal_a", "time_constant_s", "warnings"] {
+        assert!(v.get(key).is_some(), "check --json lacks {key}");
+    }
+    // 24 notches × 2 × 34 cells; gain 3.4007 and exact strain 1.7751 % by hand (PHYSICS §8)
+    assert_eq!(v["fiber_count"], 24 * 2 * 34);
+    assert!((v["gain"].as_f64().unwrap() - 3.400686).abs() < 1e-4);
+    assert!((v["prestrain"].as_f64().unwrap() - 0.017751).abs() < 1e-5);
+    assert!((v["length_m"].as_f64().unwrap() - 0.147).abs() < 1e-9);
+    // 100 µm Flexinol-type: C ≈ 3.0e3 K/(A² s) with ρ_e = 1e-6 and a ≈ 1.1 1/s (PHYSICS §1)
+    let c = v["thermal_C"].as_f64().unwrap();
+    let a = v["thermal_a"].as_f64().unwrap();
+    assert!((c / 3003.0 - 1.0).abs() < 0.03, "C = {c}");
+    assert!(a > 0.9 && a < 1.4, "a = {a}");
+    // the hot stress at rest (17 GPa × 1.775 % ≈ 302 MPa) is above the long-life figure: a warning
+    let warnings = v["warnings"].as_array().unwrap();
+    assert!(warnings.iter().any(|w| w.as_str().unwrap().contains("172 MPa")), "{warnings:?}");
+}
+
+#[test]
+fn curves_json_contract_and_rest_extension_point() {
+    let tmp = tempfile::tempdir().unwrap();
+    let v = json(&smasim(&["curves", "--example", "microgripper-a", "--json", "--out", tmp.path().to_str().unwrap()]));
+    let curves = v["curves"].as_array().unwrap();
+    assert_eq!(curves.len(), 5);
+    let hot = curves.iter().find(|c| c["martensite_fraction"] == 0.0).unwrap();
+    let pts = hot["points"].as_array().unwrap();
+    for key in ["displacement_m", "force_N", "strain", "stress_Pa"] {
+        assert!(pts[0].get(key).is_some());
+    }
+    // the rest extension (the 0.3 mm stroke) is among the points, with the hand-computed 5.55 N
+    let at = pts.iter().find(|p| (p["displacement_m"].as_f64().unwrap() - 0.3e-3).abs() < 1e-12).expect("0.3 mm point");
+    assert!((at["force_N"].as_f64().unwrap() - 5.5496).abs() < 5e-3);
+    // zero force at zero extension, monotone after
+    assert_eq!(pts[0]["force_N"].as_f64().unwrap(), 0.0);
+    assert!(pts.windows(2).all(|w| w[1]["force_N"].as_f64() >= w[0]["force_N"].as_f64()));
+}
+
+#[test]
+fn set_overrides_reach_the_simulation() {
+    let a = json(&smasim(&["check", "--example", "prototype", "--json"]));
+    let b = json(&smasim(&["check", "--example", "prototype", "--json", "--set", "actuator.disks=12", "--set", "electrical.paths=11"]));
+    assert_eq!(a["fiber_count"], 2 * 6 * 7);
+    assert_eq!(b["fiber_count"], 2 * 6 * 11);
+}
+
+#[test]
+fn materials_lists_the_presets() {
+    let v = json(&smasim(&["materials", "--json"]));
+    let names: Vec<&str> = v["materials"].as_array().unwrap().iter().map(|m| m["name"].as_str().unwrap()).collect();
+    for p in ["flexinol-lt", "flexinol-ht", "lgh97"] {
+        assert!(names.contains(&p), "{names:?}");
+    }
+}
+
+/// Every fixture in tests/data/bad starts with `# expect: SUBSTRING`: check exits 2 and names it.
+#[test]
+fn malformed_configurations_exit_2_with_a_message() {
+    let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/data/bad");
+    let mut n = 0;
+    for entry in std::fs::read_dir(&dir).unwrap() {
+        let path = entry.unwrap().path();
+        if path.extension().and_then(|e| e.to_str()) != Some("toml") {
+            continue;
+        }
+        let text = std::fs::read_to_string(&path).unwrap();
+        let expect = text
+            .lines()
+            .find_map(|l| l.strip_prefix("# expect:"))
+            .map(|s| s.trim().to_string());
+        let out = smasim(&["check", path.to_str().unwrap()]);
+        let stderr = String::from_utf8_lossy(&out.stderr);
+        assert_eq!(out.status.code(), Some(2), "{}: status {:?}, stderr {stderr}", path.display(), out.status);
+        assert!(!stderr.contains("panicked"), "{}: {stderr}", path.display());
+        if let Some(e) = expect {
+            assert!(stderr.contains(&e), "{}: stderr lacks `{e}`:\n{stderr}", path.display());
+        }
+        n += 1;
+    }
+    // an empty file, and a file that is not there
+    let tmp = tempfile::tempdir().unwrap();
+    let empty = tmp.path().join("empty.toml");
+    std::fs::write(&empty, "").unwrap();
+    for p in [empty.clone(), tmp.path().join("missing.toml")] {
+        let out = smasim(&["check", p.to_str().unwrap()]);
+        assert_eq!(out.status.code(), Some(2), "{}", p.display());
+        assert!(String::from_utf8_lossy(&out.stderr).contains(p.file_name().unwrap().to_str().unwrap()));
+        n += 1;
+    }
+    assert!(n >= 15, "only {n} malformed configurations");
+}
+
+#[test]
+fn bad_usage_exits_2() {
+    for args in [
+        vec!["check"],
+        vec!["simulate", "--example", "nonesuch"],
+        vec!["check", "--example", "prototype", "--set", "actuator.notches=1"],
+        vec!["check", "--example", "prototype", "--set", "nokey"],
+        vec!["curves", "--example", "prototype", "--fractions", "2"],
+        vec!["curves", "--example", "prototype", "--extension", "3 mm..1 mm:5"],
+        vec!["frobnicate"],
+    ] {
+        let out = smasim(&args);
+        assert_eq!(out.status.code(), Some(2), "{args:?}: {}", String::from_utf8_lossy(&out.stderr));
+    }
+}
+
+#[test]
+fn a_lost_equilibrium_exits_1() {
+    // a dead weight far beyond what the wire can hold below 20 % strain
+    let tmp = tempfile::tempdir().unwrap();
+    let out = smasim(&["simulate", "--example", "fig2-fibre", "--set", "load.force=500", "--out", tmp.path().to_str().unwrap()]);
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(1), "{stderr}");
+    assert!(stderr.contains("equilibrium"), "{stderr}");
+    assert!(!tmp.path().join("trace.csv").exists(), "no half-written output");
+}
