@@ -37,8 +37,8 @@ pub fn parse_range(text: &str, kind: smasim::units::Dimension, what: &str) -> Re
         None => (text, 61),
     };
     let (a, b) = range.split_once("..").ok_or_else(|| bad("no `..`".into()))?;
-    let a = smasim::units::parse_value(a.trim(), kind).map_err(|e| bad(e.to_string()))?;
-    let b = smasim::units::parse_value(b.trim(), kind).map_err(|e| bad(e.to_string()))?;
+    let a = smasim::units::parse(a.trim(), kind).map(|p| p.value).map_err(|e| bad(e.to_string()))?;
+    let b = smasim::units::parse(b.trim(), kind).map(|p| p.value).map_err(|e| bad(e.to_string()))?;
     if n < 2 {
         return Err(bad("at least 2 points".into()));
     }
@@ -54,8 +54,8 @@ pub fn exec(args: CurvesArgs) -> anyhow::Result<u8> {
     let sc = &loaded.scenario;
     let families: Vec<Family> = if let Some(t) = &args.temperatures {
         t.split(',')
-            .map(|v| smasim::units::parse_value(v.trim(), smasim::units::Dimension::TEMPERATURE)
-                .map(Family::Temperature)
+            .map(|v| smasim::units::parse(v.trim(), smasim::units::Dimension::Temperature)
+                .map(|p| Family::Temperature(p.value))
                 .map_err(|e| Error::Input(format!("--temperatures `{v}`: {e}"))))
             .collect::<Result<_, _>>()?
     } else {
@@ -70,7 +70,7 @@ pub fn exec(args: CurvesArgs) -> anyhow::Result<u8> {
     let g = &sc.actuator.geometry;
     let rest = g.rest_length() - g.memorized_length();
     let (a, b, n) = match &args.extension {
-        Some(e) => parse_range(e, smasim::units::Dimension::LENGTH, "--extension")?,
+        Some(e) => parse_range(e, smasim::units::Dimension::Length, "--extension")?,
         None => (0.0, (1.5 * rest).max(1e-6), 61),
     };
     let xs = extension_range(a, b, n, Some(rest));

@@ -1,0 +1,267 @@
+//! Parameter sweeps (`smasim sweep`, LGH97 Fig. 6): any numeric configuration key varied over a
+//! range, each point rebuilt through the same validation as `--set`, scalar metrics per point.
+
+use crate::check::check;
+use crate::config::{key_doc, Config, KeyKind};
+use crate::error::{Error, Result};
+use crate::model::constitutive::Constitutive;
+use crate::sim::simulate;
+use crate::units::{self, Dimension};
+use rayon::prelude::*;
+
+/// How the values of a varied key are spaced.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Spacing {
+    Linear,
+    Log,
+}
+
+/// One varied key and its values (SI).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Vary {
+    /// The key as spelled on the command line.
+    pub key: String,
+    pub values: Vec<f64>,
+    pub integer: bool,
+}
+
+/// A scalar output of a sweep point.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Metric {
+    /// Hot (ξ = 0) pull with the actuator extended by `stroke` from its zero-strain length, N.
+    ForceAtStroke,
+    /// Hot pull at the rest length (the configured free stroke / prestrain), N.
+    MaxForce,
+    /// Fibre strain at rest, –.
+    FiberStrain,
+    /// Hot fibre stress at rest, Pa.
+    FiberStress,
+    /// Displacement gain 1/sin α at rest, –.
+    Gain,
+    /// Actuator length at rest, m.
+    Length,
+    /// Mass of all fibres, kg.
+    FiberMass,
+    /// Cold terminal resistance at rest, Ω.
+    Resistance,
+    /// From a transient simulation: rise time, s.
+    RiseTime,
+    /// Fall time, s.
+    FallTime,
+    /// Peak temperature, °C.
+    PeakTemperature,
+    /// Largest stroke, m.
+    MaxStroke,
+}
+
+impl Metric {
+    /// Every metric with its command-line name and the unit of its column.
+    pub const ALL: [(Metric, &'static str, &'static str); 12] = [
+        (Metric::ForceAtStroke, "force_at_stroke", "N"),
+        (Metric::MaxForce, "max_force", "N"),
+        (Metric::FiberStrain, "fiber_strain", "–"),
+        (Metric::FiberStress, "fiber_stress", "Pa"),
+        (Metric::Gain, "gain", "–"),
+        (Metric::Length, "length", "m"),
+        (Metric::FiberMass, "fiber_mass", "kg"),
+        (Metric::Resistance, "resistance", "Ω"),
+        (Metric::RiseTime, "rise_time", "s"),
+        (Metric::FallTime, "fall_time", "s"),
+        (Metric::PeakTemperature, "peak_temperature", "°C"),
+        (Metric::MaxStroke, "max_stroke", "m"),
+    ];
+
+    /// The metric of that command-line name.
+    pub fn parse(name: &str) -> Result<Metric> {
+        Metric::ALL
+            .iter()
+            .find(|m| m.1 == name)
+            .map(|m| m.0)
+            .ok_or_else(|| {
+                Error::Input(format!(
+                    "unknown metric `{name}`; known: {}",
+                    Metric::ALL.iter().map(|m| m.1).collect::<Vec<_>>().join(", ")
+                ))
+            })
+    }
+
+    /// Command-line name.
+    pub fn name(self) -> &'static str {
+        Metric::ALL.iter().find(|m| m.0 == self).expect("listed").1
+    }
+
+    /// Unit of the values.
+    pub fn unit(self) -> &'static str {
+        Metric::ALL.iter().find(|m| m.0 == self).expect("listed").2
+    }
+
+    fn transient(self) -> bool {
+        matches!(self, Metric::RiseTime | Metric::FallTime | Metric::PeakTemperature | Metric::MaxStroke)
+    }
+}
+
+/// Parses `KEY=A..B[:N][:log]` against the key schema (units allowed on A and B).
+pub fn parse_vary(spec: &str) -> Result<Vary> {
+    let bad = |m: &str| Error::Input(format!("--vary `{spec}`: {m} (expected KEY=A..B[:N][:log], e.g. actuator.gap=\"1 mm..4 mm:31\")"));
+    let (key, range) = spec.split_once('=').ok_or_else(|| bad("no `=`"))?;
+    let key = key.trim();
+    let doc = key_doc(key).ok_or_else(|| bad(&format!("unknown key `{key}`")))?;
+    let (dim, integer) = match doc.kind {
+        KeyKind::Integer => (Dimension::Dimensionless, true),
+        KeyKind::Quantity(d) => (d, false),
+        _ => return Err(bad(&format!("`{key}` is not numeric"))),
+    };
+    let mut parts = range.split(':');
+    let span = parts.next().unwrap_or("");
+    let mut n: Option<usize> = None;
+    let mut spacing = Spacing::Linear;
+    for p in parts {
+        let p = p.trim();
+        if p == "log" {
+            spacing = Spacing::Log;
+        } else if p == "lin" {
+            spacing = Spacing::Linear;
+        } else {
+            n = Some(p.parse().map_err(|_| bad(&format!("`{p}` is not a count")))?);
+        }
+    }
+    let (a, b) = span.split_once("..").ok_or_else(|| bad("no `..`"))?;
+    let a = units::parse(a.trim().trim_matches('"'), dim).map_err(|e| bad(&e.to_string()))?.value;
+    let b = units::parse(b.trim().trim_matches('"'), dim).map_err(|e| bad(&e.to_string()))?.value;
+    if !(a.is_finite() && b.is_finite()) || b < a {
+        return Err(bad("B must not be below A"));
+    }
+    if spacing == Spacing::Log && a <= 0.0 {
+        return Err(bad("log spacing needs A > 0"));
+    }
+    let values: Vec<f64> = if integer {
+        if a.fract() != 0.0 || b.fract() != 0.0 {
+            return Err(bad(&format!("`{key}` takes whole numbers")));
+        }
+        let all: Vec<f64> = (a as i64..=b as i64).map(|v| v as f64).collect();
+        match n {
+            Some(n) if n >= 2 && n < all.len() => {
+                let mut v: Vec<f64> = (0..n)
+                    .map(|k| {
+                        let f = k as f64 / (n - 1) as f64;
+                        match spacing {
+                            Spacing::Linear => (a + (b - a) * f).round(),
+                            Spacing::Log => (a * (b / a).powf(f)).round(),
+                        }
+                    })
+                    .collect();
+                v.dedup();
+                v
+            }
+            _ => all,
+        }
+    } else {
+        let n = n.unwrap_or(21);
+        if n < 2 {
+            return Err(bad("at least 2 points"));
+        }
+        (0..n)
+            .map(|k| {
+                let f = k as f64 / (n - 1) as f64;
+                match spacing {
+                    Spacing::Linear => a + (b - a) * f,
+                    Spacing::Log => a * (b / a).powf(f),
+                }
+            })
+            .collect()
+    };
+    Ok(Vary { key: key.to_string(), values, integer })
+}
+
+/// One point of a sweep: the varied values, the metrics (None where failed) and why it failed.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Point {
+    pub values: Vec<f64>,
+    pub metrics: Vec<Option<f64>>,
+    pub error: Option<String>,
+}
+
+/// Hot pull with the actuator extended by `stroke` from its zero-strain length, N (PHYSICS §8 "max force").
+pub fn force_at_stroke(sc: &crate::scenario::Scenario, stroke: f64) -> f64 {
+    let law = Constitutive::new(&sc.material);
+    let g = &sc.actuator.geometry;
+    sc.actuator.mechanics(&law, g.memorized_length() + stroke, 0.0).force
+}
+
+fn evaluate(cfg: &Config, metrics: &[Metric], stroke: Option<f64>) -> Result<Vec<Option<f64>>> {
+    let sc = cfg.build()?.scenario;
+    let rep = check(&sc)?;
+    let out = if metrics.iter().any(|m| m.transient()) {
+        Some(simulate(&sc)?)
+    } else {
+        None
+    };
+    metrics
+        .iter()
+        .map(|m| {
+            Ok(match m {
+                Metric::ForceAtStroke => {
+                    let s = stroke.ok_or_else(|| Error::Input("metric force_at_stroke needs --stroke".into()))?;
+                    Some(force_at_stroke(&sc, s))
+                }
+                Metric::MaxForce => Some(rep.hot_force_N),
+                Metric::FiberStrain => Some(rep.prestrain),
+                Metric::FiberStress => Some(rep.hot_stress_Pa),
+                Metric::Gain => Some(rep.gain),
+                Metric::Length => Some(rep.length_m),
+                Metric::FiberMass => Some(rep.fiber_mass_kg),
+                Metric::Resistance => Some(rep.resistance_ohm),
+                Metric::RiseTime => out.as_ref().and_then(|o| o.summary.rise_time_s),
+                Metric::FallTime => out.as_ref().and_then(|o| o.summary.fall_time_s),
+                Metric::PeakTemperature => out.as_ref().map(|o| o.summary.peak_temperature_C),
+                Metric::MaxStroke => out.as_ref().map(|o| o.summary.max_stroke_m),
+            })
+        })
+        .collect()
+}
+
+/// Runs the sweep over the grid of one or two varied keys, in parallel; points are in row-major
+/// order (the last varied key fastest). `progress` is called once per finished point.
+pub fn sweep(
+    base: &Config,
+    varies: &[Vary],
+    metrics: &[Metric],
+    stroke: Option<f64>,
+    progress: &(dyn Fn() + Sync),
+) -> Result<Vec<Point>> {
+    if varies.is_empty() || varies.len() > 2 {
+        return Err(Error::Input("vary one or two keys".into()));
+    }
+    if metrics.contains(&Metric::ForceAtStroke) && stroke.is_none() {
+        return Err(Error::Input("metric force_at_stroke needs --stroke".into()));
+    }
+    let mut grid: Vec<Vec<f64>> = vec![vec![]];
+    for v in varies {
+        grid = grid
+            .into_iter()
+            .flat_map(|prefix| {
+                v.values.iter().map(move |&x| {
+                    let mut p = prefix.clone();
+                    p.push(x);
+                    p
+                })
+            })
+            .collect();
+    }
+    Ok(grid
+        .into_par_iter()
+        .map(|values| {
+            let mut cfg = base.clone();
+            let result = varies
+                .iter()
+                .zip(&values)
+                .try_for_each(|(v, &x)| cfg.set_number(&v.key, x).map_err(Error::from))
+                .and_then(|_| evaluate(&cfg, metrics, stroke));
+            progress();
+            match result {
+                Ok(m) => Point { values, metrics: m, error: None },
+                Err(e) => Point { values, metrics: vec![None; metrics.len()], error: Some(e.to_string()) },
+            }
+        })
+        .collect())
+}
