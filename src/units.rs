@@ -287,8 +287,9 @@ pub struct Parsed {
 pub struct Quantity {
     /// The number as written.
     pub number: f64,
-    /// Factor from the unit to SI (1 for none).
-    pub factor: f64,
+    /// Factor from the unit to SI is coeff × 10^exp10 (1 × 10^0 for none).
+    pub coeff: f64,
+    pub exp10: i32,
     pub dims: Dims,
     /// Offset to kelvin when the whole unit is an absolute-temperature unit (0 for K, 273.15 for degC).
     pub temperature_offset: Option<f64>,
@@ -296,9 +297,27 @@ pub struct Quantity {
     pub has_unit: bool,
 }
 
+impl Quantity {
+    /// The number in SI (without any absolute-temperature offset).
+    pub fn si(&self) -> f64 {
+        scale(self.number, self.coeff, self.exp10)
+    }
+}
+
 /// Parses `text` and converts it to SI, checking that it measures `expected`.
 pub fn parse(text: &str, expected: Dimension) -> Result<Parsed, UnitError> {
-    let q = parse_quantity(text)?;
+    let q = parse_quantity(text).map_err(|e| {
+        if e.0.starts_with(NO_NUMBER) {
+            UnitError(format!(
+                "expected {} (e.g. \"{}\"), found \"{}\"",
+                expected.name(),
+                expected.example(),
+                text.trim()
+            ))
+        } else {
+            e
+        }
+    })?;
     if !q.has_unit {
         return from_number(q.number, expected);
     }
@@ -313,7 +332,7 @@ pub fn parse(text: &str, expected: Dimension) -> Result<Parsed, UnitError> {
     }
     let value = if expected == Dimension::Temperature {
         match q.temperature_offset {
-            Some(off) => q.number * q.factor + off,
+            Some(off) => q.si() + off,
             None => {
                 return err(format!(
                     "an absolute temperature takes a single unit (K, degC or degF), found \"{}\"",
@@ -322,7 +341,7 @@ pub fn parse(text: &str, expected: Dimension) -> Result<Parsed, UnitError> {
             }
         }
     } else {
-        q.number * q.factor
+        q.si()
     };
     if !value.is_finite() {
         return err(format!("\"{}\" is too large to represent", text.trim()));
@@ -384,6 +403,8 @@ pub fn describe(d: Dims) -> String {
     format!("a quantity in {d}")
 }
 
+const NO_NUMBER: &str = "expected a number with an optional unit";
+
 /// Splits the leading number off `text` and parses the rest as a unit expression.
 pub fn parse_quantity(text: &str) -> Result<Quantity, UnitError> {
     let t = text.trim();
@@ -397,7 +418,8 @@ pub fn parse_quantity(text: &str) -> Result<Quantity, UnitError> {
     if rest.is_empty() {
         return Ok(Quantity {
             number,
-            factor: 1.0,
+            coeff: 1.0,
+            exp10: 0,
             dims: Dims::NONE,
             temperature_offset: None,
             has_unit: false,
@@ -416,12 +438,13 @@ pub fn parse_quantity(text: &str) -> Result<Quantity, UnitError> {
         ));
     }
     let temperature_offset = match toks.as_slice() {
-        [Tok::Ident(name)] => lookup(name).ok().and_then(|(_, _, off)| off),
+        [Tok::Ident(name)] => lookup(name).ok().and_then(|(_, _, _, off)| off),
         _ => None,
     };
     Ok(Quantity {
         number,
-        factor: u.factor,
+        coeff: u.coeff,
+        exp10: u.exp10,
         dims: u.dims,
         temperature_offset,
         has_unit: true,
@@ -461,9 +484,7 @@ fn split_number(t: &str) -> Result<(f64, &str), UnitError> {
         if word == "inf" || word == "infinity" {
             return err("expected a finite number, found infinity");
         }
-        return err(format!(
-            "expected a number with an optional unit (e.g. \"100 um\"), found \"{t}\""
-        ));
+        return err(format!("{NO_NUMBER} (e.g. \"100 um\"), found \"{t}\""));
     }
     // exponent, only when digits follow
     if i < b.len() && (b[i] == b'e' || b[i] == b'E') {
@@ -653,26 +674,43 @@ fn lex_exponent(cs: &[char], mut i: usize, s: &str) -> Result<(i32, usize), Unit
     Ok((if neg { -n } else { n }, i))
 }
 
-/// A unit: factor to SI and dimensions.
+/// A unit: factor to SI (coeff × 10^exp10, kept apart so that decimal prefixes scale exactly:
+/// "100 um" is 100 / 10^6 = 1e-4, not 100 × 1e-6) and dimensions.
 #[derive(Debug, Clone, Copy)]
 struct Unit {
-    factor: f64,
+    coeff: f64,
+    exp10: i32,
     dims: Dims,
 }
 
 impl Unit {
     fn mul(self, o: Unit) -> Unit {
         Unit {
-            factor: self.factor * o.factor,
+            coeff: self.coeff * o.coeff,
+            exp10: self.exp10.saturating_add(o.exp10),
             dims: self.dims.mul(o.dims),
         }
     }
     fn powi(self, n: i32) -> Unit {
         Unit {
-            factor: self.factor.powi(n),
+            coeff: self.coeff.powi(n),
+            exp10: self.exp10.saturating_mul(n),
             dims: self.dims.powi(n),
         }
     }
+}
+
+/// x × coeff × 10^exp10, dividing by an exact power of ten for negative exponents.
+fn scale(x: f64, coeff: f64, exp10: i32) -> f64 {
+    let mut v = x * coeff;
+    let mut e = exp10.clamp(-700, 700);
+    while e != 0 {
+        let step = e.clamp(-22, 22);
+        let p = 10f64.powi(step.abs());
+        v = if step < 0 { v / p } else { v * p };
+        e -= step;
+    }
+    v
 }
 
 struct Parser<'a> {
@@ -730,13 +768,14 @@ impl Parser<'_> {
         match self.peek().cloned() {
             Some(Tok::Ident(name)) => {
                 self.pos += 1;
-                let (factor, dims, _) = lookup(&name)?;
-                Ok(Unit { factor, dims })
+                let (coeff, exp10, dims, _) = lookup(&name)?;
+                Ok(Unit { coeff, exp10, dims })
             }
             Some(Tok::Int(1)) => {
                 self.pos += 1;
                 Ok(Unit {
-                    factor: 1.0,
+                    coeff: 1.0,
+                    exp10: 0,
                     dims: Dims::NONE,
                 })
             }
@@ -755,8 +794,9 @@ impl Parser<'_> {
     }
 }
 
-/// (factor to SI, dimensions, prefixable, offset to K when used alone as an absolute temperature).
-type UnitDef = (&'static [&'static str], f64, Dims, bool, Option<f64>);
+/// (names, factor to SI as coeff × 10^exp10, dimensions, prefixable, offset to K when used alone
+/// as an absolute temperature).
+type UnitDef = (&'static [&'static str], f64, i32, Dims, bool, Option<f64>);
 
 const D_FORCE: Dims = Dims::new(1, 1, -2, 0, 0, 0);
 const D_PRESSURE: Dims = Dims::new(-1, 1, -2, 0, 0, 0);
@@ -767,74 +807,78 @@ const D_OHM: Dims = Dims::new(2, 1, -3, -2, 0, 0);
 const D_TEMP: Dims = Dims::new(0, 0, 0, 0, 1, 0);
 
 const UNITS: &[UnitDef] = &[
-    (&["m"], 1.0, Dims::new(1, 0, 0, 0, 0, 0), true, None),
-    (&["g"], 1e-3, Dims::new(0, 1, 0, 0, 0, 0), true, None),
-    (&["s"], 1.0, Dims::new(0, 0, 1, 0, 0, 0), true, None),
-    (&["min"], 60.0, Dims::new(0, 0, 1, 0, 0, 0), false, None),
-    (&["h"], 3600.0, Dims::new(0, 0, 1, 0, 0, 0), false, None),
-    (&["Hz"], 1.0, Dims::new(0, 0, -1, 0, 0, 0), true, None),
-    (&["A"], 1.0, Dims::new(0, 0, 0, 1, 0, 0), true, None),
-    (&["K"], 1.0, D_TEMP, true, Some(0.0)),
-    (&["degC", "°C", "℃"], 1.0, D_TEMP, false, Some(273.15)),
+    (&["m"], 1.0, 0, Dims::new(1, 0, 0, 0, 0, 0), true, None),
+    (&["g"], 1.0, -3, Dims::new(0, 1, 0, 0, 0, 0), true, None),
+    (&["s"], 1.0, 0, Dims::new(0, 0, 1, 0, 0, 0), true, None),
+    (&["min"], 60.0, 0, Dims::new(0, 0, 1, 0, 0, 0), false, None),
+    (&["h"], 3600.0, 0, Dims::new(0, 0, 1, 0, 0, 0), false, None),
+    (&["Hz"], 1.0, 0, Dims::new(0, 0, -1, 0, 0, 0), true, None),
+    (&["A"], 1.0, 0, Dims::new(0, 0, 0, 1, 0, 0), true, None),
+    (&["K"], 1.0, 0, D_TEMP, true, Some(0.0)),
+    (&["degC", "°C", "℃"], 1.0, 0, D_TEMP, false, Some(273.15)),
     (
         &["degF", "°F", "℉"],
         5.0 / 9.0,
+        0,
         D_TEMP,
         false,
         Some(273.15 - 32.0 * 5.0 / 9.0),
     ),
-    (&["N"], 1.0, D_FORCE, true, None),
-    (&["Pa"], 1.0, D_PRESSURE, true, None),
-    (&["bar"], 1e5, D_PRESSURE, true, None),
-    (&["J"], 1.0, D_ENERGY, true, None),
-    (&["W"], 1.0, D_POWER, true, None),
-    (&["V"], 1.0, D_VOLT, true, None),
+    (&["N"], 1.0, 0, D_FORCE, true, None),
+    (&["Pa"], 1.0, 0, D_PRESSURE, true, None),
+    (&["bar"], 1.0, 5, D_PRESSURE, true, None),
+    (&["J"], 1.0, 0, D_ENERGY, true, None),
+    (&["W"], 1.0, 0, D_POWER, true, None),
+    (&["V"], 1.0, 0, D_VOLT, true, None),
     (
         &["ohm", "Ohm", "\u{3a9}", "\u{2126}"],
         1.0,
+        0,
         D_OHM,
         true,
         None,
     ),
-    (&["%"], 0.01, Dims::NONE, false, None),
+    (&["%"], 1.0, -2, Dims::NONE, false, None),
     (
         &["deg", "°"],
         PI / 180.0,
+        0,
         Dims::new(0, 0, 0, 0, 0, 1),
         false,
         None,
     ),
-    (&["rad"], 1.0, Dims::new(0, 0, 0, 0, 0, 1), true, None),
+    (&["rad"], 1.0, 0, Dims::new(0, 0, 0, 0, 0, 1), true, None),
 ];
 
-const PREFIXES: &[(&str, f64)] = &[
-    ("p", 1e-12),
-    ("n", 1e-9),
-    ("u", 1e-6),
-    ("µ", 1e-6),
-    ("μ", 1e-6),
-    ("m", 1e-3),
-    ("c", 1e-2),
-    ("k", 1e3),
-    ("M", 1e6),
-    ("G", 1e9),
+const PREFIXES: &[(&str, i32)] = &[
+    ("p", -12),
+    ("n", -9),
+    ("u", -6),
+    ("µ", -6),
+    ("μ", -6),
+    ("m", -3),
+    ("c", -2),
+    ("k", 3),
+    ("M", 6),
+    ("G", 9),
 ];
 
 fn find_unit(name: &str) -> Option<&'static UnitDef> {
     UNITS.iter().find(|u| u.0.contains(&name))
 }
 
-/// Factor, dimensions and absolute-temperature offset of one unit name, with an optional prefix.
-fn lookup(name: &str) -> Result<(f64, Dims, Option<f64>), UnitError> {
+/// Factor (coeff, exp10), dimensions and absolute-temperature offset of one unit name, with an
+/// optional prefix.
+fn lookup(name: &str) -> Result<(f64, i32, Dims, Option<f64>), UnitError> {
     if let Some(u) = find_unit(name) {
-        return Ok((u.1, u.2, u.4));
+        return Ok((u.1, u.2, u.3, u.5));
     }
-    for (p, f) in PREFIXES {
+    for (p, e) in PREFIXES {
         if let Some(rest) = name.strip_prefix(p) {
             if let Some(u) = find_unit(rest) {
-                if u.3 {
+                if u.4 {
                     // a prefixed K (mK) is still an absolute scale without offset
-                    return Ok((f * u.1, u.2, u.4));
+                    return Ok((u.1, u.2 + e, u.3, u.5));
                 }
                 return err(format!(
                     "the unit \"{rest}\" takes no prefix (found \"{name}\")"
@@ -941,6 +985,17 @@ mod tests {
         }
         assert!(close(si("17 mm", Length), 0.017));
         assert!(close(si("2 cm", Length), 0.02));
+    }
+
+    #[test]
+    fn decimal_prefixes_scale_exactly() {
+        assert_eq!(si("100 um", Length), 1e-4);
+        assert_eq!(si("80 uohm cm", Resistivity), 8e-7);
+        assert_eq!(si("3 %", Dimensionless), 0.03);
+        assert_eq!(si("10.3 MPa/K", StressSlope), 1.03e7);
+        assert_eq!(si("20 degC", Temperature), 293.15);
+        assert_eq!(si("50 ms", Time), 0.05);
+        assert_eq!(si("24.2 kJ/kg", SpecificEnergy), 24200.0);
     }
 
     #[test]
