@@ -2,6 +2,7 @@
 //! Lu, Grant & Hayward, "Design and comparison of high strain shape memory alloy actuators", ICRA 1997.
 //!
 //! Data flows one way: configuration file → validated [`scenario::Scenario`] → [`sim`] → trace → outputs.
+pub mod config;
 pub mod error;
 pub mod model;
 pub mod scenario;

@@ -1,0 +1,1292 @@
+//! From a [`Config`] (values as written) to a validated, SI [`Scenario`].
+
+use super::presets::{preset, set_field};
+use super::schema::{KeyDoc, KeyKind, MATERIAL_FIELDS};
+use super::{key_doc, suggest, Config, ConfigError, Raw};
+use crate::model::actuator::ActuatorSpec;
+use crate::model::drive::Drive;
+use crate::model::geometry::{Geometry, GeometryError, Memory, Wire, Woven};
+use crate::model::load::{CellSprings, Load};
+use crate::model::material::Material;
+use crate::model::phase::{KineticsKind, IKUTA_KAPPA};
+use crate::model::thermal::{Cooling, Fluid, ZERO_CELSIUS};
+use crate::scenario::{Antagonist, Environment, LumpedThermal, Scenario, SimulationSettings};
+use crate::units::{self, fmt_num, format_quantity, Dimension, Parsed};
+use std::f64::consts::PI;
+use std::path::Path;
+
+/// A validated scenario and the warnings about values that are valid but doubtful.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Built {
+    pub scenario: Scenario,
+    /// Each names its file, line and key, like an error.
+    pub warnings: Vec<String>,
+}
+
+/// Which keys apply to which kind of each table (besides `kind`).
+type Applies = &'static [(&'static str, &'static [&'static str])];
+
+const ACTUATOR_APPLIES: Applies = &[
+    (
+        "woven",
+        &[
+            "fiber_diameter",
+            "disks",
+            "notches",
+            "offset_angle",
+            "notch_diameter",
+            "disk_thickness",
+            "gap",
+            "prestrain",
+            "free_stroke",
+            "spring_stiffness",
+            "spring_preload",
+            "paths",
+        ],
+    ),
+    (
+        "wire",
+        &[
+            "diameter",
+            "length",
+            "count",
+            "prestrain",
+            "free_stroke",
+            "paths",
+        ],
+    ),
+];
+
+const LOAD_APPLIES: Applies = &[
+    ("none", &[]),
+    ("force", &["force"]),
+    ("spring", &["stiffness", "preload"]),
+    ("antagonist", &[]),
+    ("blocked", &[]),
+];
+
+const DRIVE_APPLIES: Applies = &[
+    ("off", &[]),
+    ("constant", &["current"]),
+    ("pulse", &["current", "width", "start"]),
+    ("pwm", &["current", "period", "duty", "count", "start"]),
+    ("table", &["points"]),
+    ("csv", &["file"]),
+];
+
+/// Bounds of the integer keys, by their last name (and table for `count`).
+fn integer_bounds(key: &str) -> (i64, i64) {
+    let name = key.rsplit('.').next().unwrap_or(key);
+    match name {
+        "disks" => (2, 100_000),
+        "notches" => (2, 10_000),
+        "paths" => (1, 1_000_000),
+        "count" if key.contains("drive") => (1, u32::MAX as i64),
+        "count" => (1, 1_000_000),
+        _ => (i64::MIN, i64::MAX),
+    }
+}
+
+fn integer_value(raw: &Raw) -> Option<i64> {
+    match raw {
+        Raw::Int(i) => Some(*i),
+        Raw::Float(x) if x.is_finite() && x.fract() == 0.0 && x.abs() < 9.0e15 => Some(*x as i64),
+        Raw::Str(s) => {
+            let t = s.trim();
+            t.parse::<i64>().ok().or_else(|| {
+                t.parse::<f64>()
+                    .ok()
+                    .filter(|x| x.is_finite() && x.fract() == 0.0 && x.abs() < 9.0e15)
+                    .map(|x| x as i64)
+            })
+        }
+        _ => None,
+    }
+}
+
+/// An integer key's value within its bounds.
+fn integer_of(key: &str, raw: &Raw) -> Result<i64, String> {
+    let (lo, hi) = integer_bounds(key);
+    let expected = if hi < i64::MAX / 2 && hi < u32::MAX as i64 {
+        format!("an integer between {lo} and {hi}")
+    } else if lo > i64::MIN {
+        format!("an integer >= {lo}")
+    } else {
+        "an integer".to_string()
+    };
+    match integer_value(raw) {
+        Some(i) if i >= lo && i <= hi => Ok(i),
+        Some(i) if i < lo => Err(format!("expected an integer >= {lo}, found {i}")),
+        _ => Err(format!("expected {expected}, found {}", raw.describe())),
+    }
+}
+
+/// A quantity of dimension `d` from a number (SI) or a string with a unit.
+fn quantity_of(raw: &Raw, d: Dimension) -> Result<Parsed, String> {
+    match raw {
+        Raw::Int(i) => units::from_number(*i as f64, d).map_err(|e| e.0),
+        Raw::Float(x) => units::from_number(*x, d).map_err(|e| e.0),
+        Raw::Str(s) => units::parse(s, d).map_err(|e| e.0),
+        other => Err(format!(
+            "expected {} (e.g. \"{}\" or a plain number in {}), found {}",
+            d.name(),
+            d.example(),
+            d.si_unit(),
+            other.describe()
+        )),
+    }
+}
+
+/// One of the allowed names (case is ignored).
+fn text_of(raw: &Raw, allowed: &'static [&'static str]) -> Result<&'static str, String> {
+    let list = allowed
+        .iter()
+        .map(|a| format!("\"{a}\""))
+        .collect::<Vec<_>>()
+        .join(", ");
+    match raw {
+        Raw::Str(s) => {
+            if let Some(a) = allowed.iter().find(|a| a.eq_ignore_ascii_case(s.trim())) {
+                return Ok(a);
+            }
+            let hint = suggest(s, allowed.iter().copied())
+                .map(|a| format!(" (did you mean \"{a}\"?)"))
+                .unwrap_or_default();
+            Err(format!("expected one of {list}, found \"{s}\"{hint}"))
+        }
+        other => Err(format!(
+            "expected one of {list}, found {}",
+            other.describe()
+        )),
+    }
+}
+
+fn path_of(raw: &Raw) -> Result<&str, String> {
+    match raw {
+        Raw::Str(s) if !s.trim().is_empty() => Ok(s.trim()),
+        other => Err(format!(
+            "expected a file path (e.g. \"drive.csv\"), found {}",
+            other.describe()
+        )),
+    }
+}
+
+/// (time s, current A) pairs of a table drive.
+type Points = Vec<(f64, f64)>;
+
+/// `[[time, current], ...]` with strictly increasing times; errors carry the item's line.
+fn points_of(raw: &Raw) -> Result<Points, (String, Option<usize>)> {
+    let example = "(e.g. [[0, 0], [\"10 ms\", \"1 A\"], [\"60 ms\", 0]])";
+    let Raw::Array(items) = raw else {
+        return Err((
+            format!(
+                "expected an array of [time, current] pairs {example}, found {}",
+                raw.describe()
+            ),
+            None,
+        ));
+    };
+    if items.is_empty() {
+        return Err((
+            format!("needs at least one [time, current] pair {example}"),
+            None,
+        ));
+    }
+    let mut out: Vec<(f64, f64)> = Vec::with_capacity(items.len());
+    for (n, (item, line)) in items.iter().enumerate() {
+        let n = n + 1;
+        let pair = match item {
+            Raw::Array(p) if p.len() == 2 => p,
+            other => {
+                return Err((
+                    format!(
+                        "point {n}: expected a [time, current] pair, found {}",
+                        match other {
+                            Raw::Array(p) => format!("an array of {} values", p.len()),
+                            o => o.describe(),
+                        }
+                    ),
+                    *line,
+                ))
+            }
+        };
+        let t = quantity_of(&pair[0].0, Dimension::Time)
+            .map_err(|m| (format!("point {n}: time: {m}"), *line))?
+            .value;
+        let i = quantity_of(&pair[1].0, Dimension::Current)
+            .map_err(|m| (format!("point {n}: current: {m}"), *line))?
+            .value;
+        if let Some(&(t0, _)) = out.last() {
+            if t <= t0 {
+                return Err((
+                    format!(
+                        "point {n}: time {} s is not after the previous point's {} s (times must be strictly increasing)",
+                        fmt_num(t),
+                        fmt_num(t0)
+                    ),
+                    *line,
+                ));
+            }
+        }
+        out.push((t, i));
+    }
+    Ok(out)
+}
+
+/// Rows of `time, current` from a CSV text (header optional); errors carry the 1-based row.
+pub(crate) fn parse_csv(text: &str) -> Result<Points, (Option<usize>, String)> {
+    let mut out: Vec<(f64, f64)> = Vec::new();
+    let mut header_allowed = true;
+    for (i, line) in text.lines().enumerate() {
+        let row = i + 1;
+        let l = line.trim().trim_start_matches('\u{feff}');
+        if l.is_empty() || l.starts_with('#') {
+            continue;
+        }
+        let fields: Vec<&str> = if l.contains(',') {
+            l.split(',')
+        } else if l.contains(';') {
+            l.split(';')
+        } else if l.contains('\t') {
+            l.split('\t')
+        } else {
+            l.split(' ')
+        }
+        .map(|f| f.trim().trim_matches('"').trim())
+        .filter(|f| !f.is_empty())
+        .collect();
+        if header_allowed
+            && fields
+                .first()
+                .is_some_and(|f| units::parse_quantity(f).is_err())
+        {
+            header_allowed = false;
+            continue;
+        }
+        header_allowed = false;
+        if fields.len() != 2 {
+            return Err((
+                Some(row),
+                format!(
+                    "expected two columns (time, current), found {}: \"{l}\"",
+                    fields.len()
+                ),
+            ));
+        }
+        let t = units::parse(fields[0], Dimension::Time)
+            .map_err(|e| (Some(row), format!("time: {e}")))?
+            .value;
+        let c = units::parse(fields[1], Dimension::Current)
+            .map_err(|e| (Some(row), format!("current: {e}")))?
+            .value;
+        if let Some(&(t0, _)) = out.last() {
+            if t <= t0 {
+                return Err((
+                    Some(row),
+                    format!(
+                        "time {} s is not after the previous row's {} s (times must be strictly increasing)",
+                        fmt_num(t),
+                        fmt_num(t0)
+                    ),
+                ));
+            }
+        }
+        out.push((t, c));
+    }
+    if out.is_empty() {
+        return Err((None, "holds no rows of time, current".into()));
+    }
+    Ok(out)
+}
+
+/// Checks one value against its key alone (dimension, integer, name, finiteness), as `--set` does.
+pub(crate) fn check_value(doc: &KeyDoc, raw: &Raw) -> Result<(), String> {
+    match doc.kind {
+        KeyKind::Integer => integer_of(doc.key, raw).map(|_| ()),
+        KeyKind::Quantity(d) => quantity_of(raw, d).map(|_| ()),
+        KeyKind::Text(allowed) => text_of(raw, allowed).map(|_| ()),
+        KeyKind::Path => path_of(raw).map(|_| ()),
+        KeyKind::Points => points_of(raw).map(|_| ()).map_err(|(m, _)| m),
+        KeyKind::Bool => match raw {
+            Raw::Bool(_) => Ok(()),
+            other => Err(format!(
+                "expected true or false, found {}",
+                other.describe()
+            )),
+        },
+    }
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum Side {
+    Main,
+    Antagonist,
+}
+
+struct B<'a> {
+    cfg: &'a Config,
+    warnings: Vec<String>,
+}
+
+pub(crate) fn build(cfg: &Config) -> Result<Built, ConfigError> {
+    let mut b = B {
+        cfg,
+        warnings: Vec::new(),
+    };
+    let material = b.material()?;
+    let load_kind = b.text("load.kind")?;
+    if load_kind != "antagonist" {
+        b.no_antagonist(load_kind)?;
+    }
+    let actuator = b.actuator(Side::Main, &material)?;
+    let environment = b.environment()?;
+    let load = b.load(load_kind)?;
+    let drive = b.drive("drive")?;
+    let antagonist = if load_kind == "antagonist" {
+        Some(Antagonist {
+            actuator: b.actuator(Side::Antagonist, &material)?,
+            drive: b.drive("antagonist_drive")?,
+        })
+    } else {
+        None
+    };
+    let simulation = b.simulation()?;
+    b.lumped_check(&environment, &actuator, &drive);
+    let name = Path::new(cfg.name())
+        .file_stem()
+        .map(|s| s.to_string_lossy().into_owned())
+        .filter(|s| !s.is_empty())
+        .unwrap_or_else(|| cfg.name().to_string());
+    Ok(Built {
+        scenario: Scenario {
+            name,
+            material,
+            actuator,
+            environment,
+            load,
+            antagonist,
+            drive,
+            simulation,
+        },
+        warnings: b.warnings,
+    })
+}
+
+impl B<'_> {
+    fn err(&self, key: &str, msg: impl Into<String>) -> ConfigError {
+        self.cfg.error_at(key, msg)
+    }
+
+    fn warn(&mut self, key: &str, msg: impl Into<String>) {
+        let w = self.cfg.error_at(key, msg).to_string();
+        self.warnings.push(w);
+    }
+
+    fn is_set(&self, key: &str) -> bool {
+        self.cfg.entry(key).is_some()
+    }
+
+    fn doc(&self, key: &str) -> Result<&'static KeyDoc, ConfigError> {
+        key_doc(key).ok_or_else(|| self.err(key, "internal error: no such key in the schema"))
+    }
+
+    fn dim(&self, key: &str) -> Dimension {
+        match key_doc(key).map(|d| d.kind) {
+            Some(KeyKind::Quantity(d)) => d,
+            _ => Dimension::Dimensionless,
+        }
+    }
+
+    /// What the user wrote for `key`, for "found ...".
+    fn found(&self, key: &str, si: f64) -> String {
+        match self.cfg.entry(key) {
+            Some(e) => e.value.describe(),
+            None => format!(
+                "{} (the preset's value)",
+                format_quantity(si, self.dim(key))
+            ),
+        }
+    }
+
+    fn q(&mut self, key: &str) -> Result<Option<f64>, ConfigError> {
+        let Some(e) = self.cfg.entry(key) else {
+            return Ok(None);
+        };
+        let d = self.dim(key);
+        match quantity_of(&e.value, d) {
+            Ok(p) => {
+                if let Some(w) = p.warning {
+                    self.warn(key, w);
+                }
+                Ok(Some(p.value))
+            }
+            Err(m) => Err(self.err(key, m)),
+        }
+    }
+
+    fn q_or(&mut self, key: &str, default: f64) -> Result<f64, ConfigError> {
+        Ok(self.q(key)?.unwrap_or(default))
+    }
+
+    fn q_req(&mut self, key: &str, context: &str) -> Result<f64, ConfigError> {
+        match self.q(key)? {
+            Some(v) => Ok(v),
+            None => {
+                let d = self.dim(key);
+                Err(self.err(
+                    key,
+                    format!("is required {context} (e.g. {key} = \"{}\")", d.example()),
+                ))
+            }
+        }
+    }
+
+    fn positive(&self, key: &str, v: f64) -> Result<f64, ConfigError> {
+        if v > 0.0 {
+            Ok(v)
+        } else {
+            Err(self.err(
+                key,
+                format!(
+                    "expected {} > 0, found {}",
+                    self.dim(key).name(),
+                    self.found(key, v)
+                ),
+            ))
+        }
+    }
+
+    fn non_negative(&self, key: &str, v: f64) -> Result<f64, ConfigError> {
+        if v >= 0.0 {
+            Ok(v)
+        } else {
+            Err(self.err(
+                key,
+                format!(
+                    "expected {} >= 0, found {}",
+                    self.dim(key).name(),
+                    self.found(key, v)
+                ),
+            ))
+        }
+    }
+
+    fn int(&self, key: &str) -> Result<Option<i64>, ConfigError> {
+        match self.cfg.entry(key) {
+            None => Ok(None),
+            Some(e) => integer_of(key, &e.value)
+                .map(Some)
+                .map_err(|m| self.err(key, m)),
+        }
+    }
+
+    /// A name key's value, or its default.
+    fn text(&self, key: &str) -> Result<&'static str, ConfigError> {
+        let doc = self.doc(key)?;
+        let KeyKind::Text(allowed) = doc.kind else {
+            return Err(self.err(key, "internal error: not a name key"));
+        };
+        match self.cfg.entry(key) {
+            None => Ok(allowed
+                .iter()
+                .find(|a| **a == doc.default)
+                .copied()
+                .unwrap_or(allowed[0])),
+            Some(e) => text_of(&e.value, allowed).map_err(|m| self.err(key, m)),
+        }
+    }
+
+    /// Every set key of `table` must apply to `kind` (`kind_key` names where the kind came from).
+    fn check_applies(
+        &self,
+        table: &str,
+        kind_key: &str,
+        kind: &str,
+        applies: Applies,
+    ) -> Result<(), ConfigError> {
+        let allowed: &[&str] = applies
+            .iter()
+            .find(|(k, _)| *k == kind)
+            .map(|(_, a)| *a)
+            .unwrap_or(&[]);
+        let prefix = format!("{table}.");
+        let mut bad: Vec<(&str, usize)> = self
+            .cfg
+            .entries()
+            .iter()
+            .filter_map(|(k, e)| {
+                let name = k.strip_prefix(&prefix)?;
+                if name == "kind" || allowed.contains(&name) {
+                    return None;
+                }
+                let line = match &e.origin {
+                    super::Origin::File { line } => *line,
+                    super::Origin::Set { .. } => usize::MAX,
+                };
+                Some((k.as_str(), line))
+            })
+            .collect();
+        bad.sort_by_key(|(_, l)| *l);
+        if let Some((key, _)) = bad.first() {
+            let name = &key[prefix.len()..];
+            let kinds: Vec<String> = applies
+                .iter()
+                .filter(|(_, a)| a.contains(&name))
+                .map(|(k, _)| format!("\"{k}\""))
+                .collect();
+            let default = if self.is_set(kind_key) {
+                ""
+            } else {
+                ", the default"
+            };
+            let for_kinds = if kinds.is_empty() {
+                String::new()
+            } else {
+                format!("; it is for {kind_key} = {}", kinds.join(" or "))
+            };
+            let keys = if allowed.is_empty() {
+                "no other keys".to_string()
+            } else {
+                allowed
+                    .iter()
+                    .filter(|a| key_doc(&format!("{prefix}{a}")).is_some())
+                    .copied()
+                    .collect::<Vec<_>>()
+                    .join(", ")
+            };
+            return Err(self.err(
+                key,
+                format!(
+                    "does not apply to {kind_key} = \"{kind}\"{default}{for_kinds} ({kind} takes {keys})"
+                ),
+            ));
+        }
+        Ok(())
+    }
+
+    fn no_antagonist(&self, load_kind: &str) -> Result<(), ConfigError> {
+        let first = self
+            .cfg
+            .entries()
+            .iter()
+            .filter(|(k, _)| k.starts_with("antagonist.") || k.starts_with("antagonist_drive."))
+            .min_by_key(|(_, e)| match &e.origin {
+                super::Origin::File { line } => *line,
+                super::Origin::Set { .. } => usize::MAX,
+            });
+        let msg = |t: &str| {
+            format!(
+                "[{t}] is only allowed with load.kind = \"antagonist\" (load.kind is \"{load_kind}\")"
+            )
+        };
+        if let Some((k, _)) = first {
+            let table = k.split('.').next().unwrap_or("antagonist");
+            return Err(self.err(k, msg(table)));
+        }
+        for t in ["antagonist", "antagonist_drive"] {
+            if self.cfg.has_table(t) {
+                return Err(ConfigError {
+                    file: self.cfg.name().to_string(),
+                    line: self.cfg.table_line(t),
+                    key: None,
+                    message: msg(t),
+                });
+            }
+        }
+        Ok(())
+    }
+
+    fn material(&mut self) -> Result<Material, ConfigError> {
+        let name = self.text("material.preset")?;
+        let mut m = preset(name)
+            .ok_or_else(|| self.err("material.preset", format!("no preset \"{name}\"")))?
+            .material;
+        for (field, _) in MATERIAL_FIELDS {
+            let key = format!("material.{field}");
+            if let Some(v) = self.q(&key)? {
+                set_field(&mut m, field, v);
+            }
+        }
+        let k = |f: &str| format!("material.{f}");
+        for f in [
+            "density",
+            "specific_heat",
+            "resistivity_martensite",
+            "resistivity_austenite",
+            "resistivity_reference_temperature",
+            "austenite_start",
+            "austenite_finish",
+            "martensite_start",
+            "martensite_finish",
+            "stress_slope_austenite",
+            "stress_slope_martensite",
+            "austenite_modulus",
+            "martensite_modulus",
+            "detwinning_stress",
+            "detwinned_modulus",
+            "thermal_conductivity",
+        ] {
+            let v = super::presets::get_field(&m, f).unwrap_or(f64::NAN);
+            self.positive(&k(f), v)?;
+        }
+        self.non_negative(&k("latent_heat"), m.latent_heat)?;
+        self.non_negative(&k("plateau_modulus"), m.plateau_modulus)?;
+        if !(0.0..=1.0).contains(&m.emissivity) {
+            return Err(self.err(
+                &k("emissivity"),
+                format!(
+                    "expected an emissivity in [0, 1], found {}",
+                    self.found(&k("emissivity"), m.emissivity)
+                ),
+            ));
+        }
+        if !(m.transformation_strain > 0.0 && m.transformation_strain < 0.2) {
+            return Err(self.err(
+                &k("transformation_strain"),
+                format!(
+                    "expected a strain in (0, 20 %), found {}",
+                    self.found(&k("transformation_strain"), m.transformation_strain)
+                ),
+            ));
+        }
+        let c = |t: f64| format_quantity(t, Dimension::Temperature);
+        if m.austenite_finish <= m.austenite_start {
+            let key = if self.is_set(&k("austenite_finish")) {
+                k("austenite_finish")
+            } else {
+                k("austenite_start")
+            };
+            return Err(self.err(
+                &key,
+                format!(
+                    "austenite_finish (A_f = {}) must be above austenite_start (A_s = {})",
+                    c(m.austenite_finish),
+                    c(m.austenite_start)
+                ),
+            ));
+        }
+        if m.martensite_start <= m.martensite_finish {
+            let key = if self.is_set(&k("martensite_start")) {
+                k("martensite_start")
+            } else {
+                k("martensite_finish")
+            };
+            return Err(self.err(
+                &key,
+                format!(
+                    "martensite_start (M_s = {}) must be above martensite_finish (M_f = {})",
+                    c(m.martensite_start),
+                    c(m.martensite_finish)
+                ),
+            ));
+        }
+        if m.martensite_modulus > m.austenite_modulus {
+            let key = if self.is_set(&k("martensite_modulus")) {
+                k("martensite_modulus")
+            } else {
+                k("austenite_modulus")
+            };
+            self.warn(
+                &key,
+                format!(
+                    "E_M = {} is above E_A = {}: a lightly stretched fibre would lose stress when heated",
+                    format_quantity(m.martensite_modulus, Dimension::Pressure),
+                    format_quantity(m.austenite_modulus, Dimension::Pressure)
+                ),
+            );
+        }
+        for f in [
+            "austenite_start",
+            "austenite_finish",
+            "martensite_start",
+            "martensite_finish",
+        ] {
+            let v = super::presets::get_field(&m, f).unwrap_or(0.0);
+            if v > ZERO_CELSIUS + 200.0 && self.is_set(&k(f)) {
+                self.warn(&k(f), format!("{} is above 200 °C", c(v)));
+            }
+        }
+        Ok(m)
+    }
+
+    fn actuator(&mut self, side: Side, material: &Material) -> Result<ActuatorSpec, ConfigError> {
+        let main_kind = self.text("actuator.kind")?;
+        let (table, kind_key) = match side {
+            Side::Main => ("actuator", "actuator.kind"),
+            Side::Antagonist => ("antagonist", "antagonist.kind"),
+        };
+        let kind = if side == Side::Antagonist && self.is_set(kind_key) {
+            self.text(kind_key)?
+        } else {
+            main_kind
+        };
+        // the antagonist copies unset keys from the main actuator when it is of the same kind
+        let copy = side == Side::Antagonist && kind == main_kind;
+        let kind_src = if side == Side::Antagonist && !self.is_set(kind_key) {
+            "actuator.kind"
+        } else {
+            kind_key
+        };
+        self.check_applies(table, kind_src, kind, ACTUATOR_APPLIES)?;
+        let src = |name: &str| -> String {
+            let own = format!("{table}.{name}");
+            if copy && self.cfg.entry(&own).is_none() {
+                format!("actuator.{name}")
+            } else {
+                own
+            }
+        };
+        let own_memory = !copy
+            || self.is_set(&format!("{table}.prestrain"))
+            || self.is_set(&format!("{table}.free_stroke"));
+        let mem_table = if own_memory { table } else { "actuator" };
+        let pk = format!("{mem_table}.prestrain");
+        let fk = format!("{mem_table}.free_stroke");
+        let geometry_err = |b: &Self, e: GeometryError, disks_key: &str| {
+            match e {
+            GeometryError::FreeStrokeTooLarge { stroke_m, max_m } => b.err(
+                &fk,
+                format!(
+                    "a free stroke of {} is too large for the geometry: it must be below {} (where the gaps close)",
+                    format_quantity(stroke_m, Dimension::Length),
+                    format_quantity(max_m, Dimension::Length)
+                ),
+            ),
+            GeometryError::BadPrestrain(p) => b.err(
+                &pk,
+                format!("expected a prestrain in (-50 %, 50 %), found {}", fmt_num(p)),
+            ),
+            GeometryError::Disks(m) => b.err(disks_key, m),
+        }
+        };
+        let (geometry, rest_strain, memory) = match kind {
+            "woven" => {
+                let ctx = format!("for a woven actuator ({kind_src} = \"woven\")");
+                let kd = src("fiber_diameter");
+                let d_f = self.q_req(&kd, &ctx)?;
+                let d_f = self.positive(&kd, d_f)?;
+                let disks_key = src("disks");
+                let disks = self.int(&disks_key)?.ok_or_else(|| {
+                    self.err(
+                        &disks_key,
+                        format!("is required {ctx} (e.g. {disks_key} = 8)"),
+                    )
+                })? as u32;
+                let nk = src("notches");
+                let notches = self
+                    .int(&nk)?
+                    .ok_or_else(|| self.err(&nk, format!("is required {ctx} (e.g. {nk} = 6)")))?
+                    as u32;
+                let bk = src("offset_angle");
+                let beta = self.q_req(&bk, &ctx)?;
+                if !(beta > 0.0 && beta <= PI * (1.0 + 1e-12)) {
+                    let hint = match self.cfg.entry(&bk).map(|e| &e.value) {
+                        Some(Raw::Int(_) | Raw::Float(_)) => {
+                            " (plain numbers are radians: write \"60 deg\")"
+                        }
+                        _ => "",
+                    };
+                    return Err(self.err(
+                        &bk,
+                        format!(
+                            "expected an angle in (0, 180 deg], found {}{hint}",
+                            self.found(&bk, beta)
+                        ),
+                    ));
+                }
+                let beta = beta.min(PI);
+                let dk = src("notch_diameter");
+                let dn = self.q_req(&dk, &ctx)?;
+                let dn = self.positive(&dk, dn)?;
+                let tk = src("disk_thickness");
+                let t = self.q_or(&tk, 0.0)?;
+                let t = self.non_negative(&tk, t)?;
+                let gk = src("gap");
+                let gap = self.q_req(&gk, &ctx)?;
+                let gap = self.positive(&gk, gap)?;
+                let memory = self.memory(&pk, &fk)?;
+                let w = Woven::new(d_f, disks, notches, beta, dn, t, gap, memory)
+                    .map_err(|e| geometry_err(self, e, &disks_key))?;
+                let rest = w.segment_length_at_gap(w.rest_gap) / w.memorized_fiber_length - 1.0;
+                self.diameter_warning(&kd, d_f);
+                (Geometry::Woven(w), rest, memory)
+            }
+            _ => {
+                let ctx = format!("for a wire actuator ({kind_src} = \"wire\")");
+                let kd = src("diameter");
+                let d = self.q_req(&kd, &ctx)?;
+                let d = self.positive(&kd, d)?;
+                let lk = src("length");
+                let l = self.q_req(&lk, &ctx)?;
+                let l = self.positive(&lk, l)?;
+                let count = self.int(&src("count"))?.unwrap_or(1) as u32;
+                let memory = self.memory(&pk, &fk)?;
+                let w = Wire::new(d, count, l, memory).map_err(|e| geometry_err(self, e, &lk))?;
+                let rest = w.rest_length / w.memorized_length - 1.0;
+                self.diameter_warning(&kd, d);
+                (Geometry::Wire(w), rest, memory)
+            }
+        };
+        if let Memory::FreeStroke(_) = memory {
+            if !(rest_strain > -0.5 && rest_strain < 0.5) {
+                return Err(self.err(
+                    &fk,
+                    format!(
+                        "this free stroke gives a fibre prestrain of {} %, outside (-50 %, 50 %)",
+                        fmt_num(rest_strain * 100.0)
+                    ),
+                ));
+            }
+        }
+        let strain_key = if matches!(memory, Memory::Prestrain(_)) {
+            &pk
+        } else {
+            &fk
+        };
+        if rest_strain > 0.04 {
+            self.warn(
+                strain_key,
+                format!(
+                    "the fibres are prestrained {} % at rest, above 4 % (the transformation strain is {} %; 3.5 % is suggested for long life)",
+                    fmt_num(rest_strain * 100.0),
+                    fmt_num(material.transformation_strain * 100.0)
+                ),
+            );
+        }
+        // cell springs (woven only; check_applies has rejected them on wires)
+        let springs = if kind == "woven" {
+            let sk = src("spring_stiffness");
+            let pk2 = src("spring_preload");
+            let k = self.q(&sk)?;
+            let p = self.q(&pk2)?;
+            if k.is_some() || p.is_some() {
+                let k = self.non_negative(&sk, k.unwrap_or(0.0))?;
+                let p = self.non_negative(&pk2, p.unwrap_or(0.0))?;
+                Some(CellSprings {
+                    stiffness: k,
+                    preload: p,
+                })
+            } else {
+                None
+            }
+        } else {
+            None
+        };
+        // electrical paths
+        let paths_key = match side {
+            Side::Main => "electrical.paths".to_string(),
+            Side::Antagonist if copy && !self.is_set("antagonist.paths") => {
+                "electrical.paths".to_string()
+            }
+            Side::Antagonist => "antagonist.paths".to_string(),
+        };
+        let paths = self.int(&paths_key)?.unwrap_or(1) as u32;
+        let n = geometry.fiber_count();
+        if !n.is_multiple_of(paths) {
+            let detail = match &geometry {
+                Geometry::Woven(w) => format!(
+                    "2 × {} notches × {} cells = {n} fibres",
+                    w.notches,
+                    w.cells()
+                ),
+                Geometry::Wire(w) => format!("{} wires", w.count),
+            };
+            let divisors = divisors(n);
+            let shown: Vec<String> = divisors.iter().take(16).map(|d| d.to_string()).collect();
+            let more = if divisors.len() > 16 { ", ..." } else { "" };
+            return Err(self.err(
+                &paths_key,
+                format!(
+                    "{paths} parallel paths do not divide the fibres evenly ({detail}); choose a divisor of {n}: {}{more}",
+                    shown.join(", ")
+                ),
+            ));
+        }
+        Ok(ActuatorSpec {
+            geometry,
+            paths,
+            springs,
+        })
+    }
+
+    /// The memorized length: exactly one of prestrain (in (-50 %, 50 %)) and free stroke.
+    fn memory(&mut self, pk: &str, fk: &str) -> Result<Memory, ConfigError> {
+        Ok(match (self.q(pk)?, self.q(fk)?) {
+            (Some(_), Some(_)) => {
+                return Err(self.err(
+                    fk,
+                    format!("both {pk} and {fk} are set: give exactly one of them"),
+                ))
+            }
+            (None, None) => {
+                return Err(self.err(
+                    pk,
+                    format!(
+                        "the actuator needs {pk} or {fk} (exactly one; e.g. prestrain = \"3 %\")"
+                    ),
+                ))
+            }
+            (Some(e), None) => {
+                if !(e > -0.5 && e < 0.5) {
+                    return Err(self.err(
+                        pk,
+                        format!(
+                            "expected a prestrain in (-50 %, 50 %), found {}",
+                            self.found(pk, e)
+                        ),
+                    ));
+                }
+                Memory::Prestrain(e)
+            }
+            (None, Some(s)) => Memory::FreeStroke(s),
+        })
+    }
+
+    fn diameter_warning(&mut self, key: &str, d: f64) {
+        if !(20e-6..=0.6e-3).contains(&d) {
+            self.warn(
+                key,
+                format!(
+                    "a fibre diameter of {} is outside the catalogue range 25–510 µm (plain numbers are metres)",
+                    format_quantity(d, Dimension::Length)
+                ),
+            );
+        }
+    }
+
+    fn environment(&mut self) -> Result<Environment, ConfigError> {
+        let ak = "environment.ambient";
+        let ambient = self.q_or(ak, ZERO_CELSIUS + 20.0)?;
+        let ambient = self.positive(ak, ambient)?;
+        if ambient > ZERO_CELSIUS + 200.0 {
+            self.warn(
+                ak,
+                format!(
+                    "an ambient of {} is above 200 °C",
+                    format_quantity(ambient, Dimension::Temperature)
+                ),
+            );
+        }
+        let fluid = match self.text("environment.medium")? {
+            "water" => Fluid::Water,
+            "oil" => Fluid::Oil,
+            _ => Fluid::Air,
+        };
+        let hk = "environment.heat_transfer";
+        let h2k = "environment.heat_transfer_quadratic";
+        let h = match self.q(hk)? {
+            Some(h) => Some(self.positive(hk, h)?),
+            None => None,
+        };
+        let h2 = match self.q(h2k)? {
+            Some(v) => Some(self.non_negative(h2k, v)?),
+            None => None,
+        };
+        let cooling = match (h, h2) {
+            (Some(h0), Some(h2)) => Cooling::Quadratic { h0, h2 },
+            (Some(h), None) => Cooling::Constant(h),
+            (None, Some(_)) => {
+                return Err(self.err(
+                    h2k,
+                    "needs environment.heat_transfer too (it is h0 of h = h0 + h2 T_C²)",
+                ))
+            }
+            (None, None) => Cooling::Natural(fluid),
+        };
+        if h.is_some() && self.is_set("environment.medium") {
+            self.warn(
+                "environment.medium",
+                "is not used: environment.heat_transfer replaces the medium's correlation",
+            );
+        }
+        let ck = "environment.thermal_C";
+        let ak2 = "environment.thermal_a";
+        let lumped = match (self.q(ck)?, self.q(ak2)?) {
+            (Some(c), Some(a)) => Some(LumpedThermal {
+                c: self.positive(ck, c)?,
+                a: self.positive(ak2, a)?,
+            }),
+            (None, None) => None,
+            (Some(_), None) => {
+                return Err(self.err(ck, "needs environment.thermal_a too: give both or neither"))
+            }
+            (None, Some(_)) => {
+                return Err(self.err(ak2, "needs environment.thermal_C too: give both or neither"))
+            }
+        };
+        Ok(Environment {
+            ambient,
+            cooling,
+            lumped,
+        })
+    }
+
+    fn load(&mut self, kind: &str) -> Result<Load, ConfigError> {
+        self.check_applies("load", "load.kind", kind, LOAD_APPLIES)?;
+        Ok(match kind {
+            "force" => Load::Force {
+                force: self.q_req("load.force", "for load.kind = \"force\"")?,
+            },
+            "spring" => Load::Spring {
+                stiffness: self.q_req("load.stiffness", "for load.kind = \"spring\"")?,
+                preload: self.q_or("load.preload", 0.0)?,
+            },
+            "antagonist" => Load::Antagonist,
+            "blocked" => Load::Blocked,
+            _ => Load::None,
+        })
+    }
+
+    fn drive(&mut self, table: &str) -> Result<Drive, ConfigError> {
+        let kind_key = format!("{table}.kind");
+        let kind = self.text(&kind_key)?;
+        self.check_applies(table, &kind_key, kind, DRIVE_APPLIES)?;
+        let key = |n: &str| format!("{table}.{n}");
+        let ctx = format!("for {kind_key} = \"{kind}\"");
+        Ok(match kind {
+            "constant" => Drive::Constant {
+                current: self.q_req(&key("current"), &ctx)?,
+            },
+            "pulse" => {
+                let current = self.q_req(&key("current"), &ctx)?;
+                let w = self.q_req(&key("width"), &ctx)?;
+                let width = self.positive(&key("width"), w)?;
+                let s = self.q_or(&key("start"), 0.0)?;
+                let start = self.non_negative(&key("start"), s)?;
+                Drive::Pulse {
+                    current,
+                    width,
+                    start,
+                }
+            }
+            "pwm" => {
+                let current = self.q_req(&key("current"), &ctx)?;
+                let p = self.q_req(&key("period"), &ctx)?;
+                let period = self.positive(&key("period"), p)?;
+                let dk = key("duty");
+                let duty = self.q_req(&dk, &ctx)?;
+                if !(duty > 0.0 && duty <= 1.0) {
+                    return Err(self.err(
+                        &dk,
+                        format!(
+                            "expected a duty cycle with 0 < duty <= 1 (e.g. \"25 %\" or 0.25), found {}",
+                            self.found(&dk, duty)
+                        ),
+                    ));
+                }
+                let count = self.int(&key("count"))?.map(|c| c as u32);
+                let s = self.q_or(&key("start"), 0.0)?;
+                let start = self.non_negative(&key("start"), s)?;
+                Drive::Pwm {
+                    current,
+                    period,
+                    duty,
+                    count,
+                    start,
+                }
+            }
+            "table" => {
+                let pk = key("points");
+                let Some(e) = self.cfg.entry(&pk) else {
+                    return Err(self.err(
+                        &pk,
+                        format!("is required {ctx} (e.g. {pk} = [[0, 0], [\"10 ms\", \"1 A\"], [\"60 ms\", 0]])"),
+                    ));
+                };
+                let points = points_of(&e.value)
+                    .map_err(|(m, line)| self.cfg.error_at_line(&pk, line, m))?;
+                Drive::Table { points }
+            }
+            "csv" => {
+                let fk = key("file");
+                let Some(e) = self.cfg.entry(&fk) else {
+                    return Err(self.err(
+                        &fk,
+                        format!("is required {ctx} (e.g. {fk} = \"drive.csv\")"),
+                    ));
+                };
+                let rel = path_of(&e.value).map_err(|m| self.err(&fk, m))?;
+                let p = Path::new(rel);
+                let full = match self.cfg.base_dir() {
+                    Some(base) if p.is_relative() && !base.as_os_str().is_empty() => base.join(p),
+                    _ => p.to_path_buf(),
+                };
+                let text = std::fs::read_to_string(&full).map_err(|err| {
+                    self.err(
+                        &fk,
+                        format!("cannot read the drive file {}: {err}", full.display()),
+                    )
+                })?;
+                let points = parse_csv(&text).map_err(|(row, m)| {
+                    let at = match row {
+                        Some(r) => format!("{} row {r}", full.display()),
+                        None => full.display().to_string(),
+                    };
+                    self.err(&fk, format!("{at}: {m}"))
+                })?;
+                Drive::Table { points }
+            }
+            _ => Drive::Off,
+        })
+    }
+
+    fn simulation(&mut self) -> Result<SimulationSettings, ConfigError> {
+        let d = SimulationSettings::default();
+        let dk = "simulation.duration";
+        let duration = self.q_or(dk, d.duration)?;
+        let duration = self.positive(dk, duration)?;
+        let ok = "simulation.output_interval";
+        let output_interval = match self.q(ok)? {
+            Some(v) => {
+                let v = self.positive(ok, v)?;
+                if v > duration {
+                    return Err(self.err(
+                        ok,
+                        format!(
+                            "{} must not exceed simulation.duration ({})",
+                            format_quantity(v, Dimension::Time),
+                            format_quantity(duration, Dimension::Time)
+                        ),
+                    ));
+                }
+                v
+            }
+            None => d.output_interval.min(duration),
+        };
+        let rows = duration / output_interval;
+        if rows > 1e7 {
+            self.warn(
+                ok,
+                format!("the trace will have {} rows", fmt_num(rows.round())),
+            );
+        }
+        let rk = "simulation.rtol";
+        let rtol = self.q_or(rk, d.rtol)?;
+        if !(rtol > 0.0 && rtol < 0.1) {
+            return Err(self.err(
+                rk,
+                format!(
+                    "expected a tolerance in (0, 0.1), found {}",
+                    self.found(rk, rtol)
+                ),
+            ));
+        }
+        let tk = "simulation.atol_temperature";
+        let atol = self.q_or(tk, d.atol_temperature)?;
+        let atol_temperature = self.positive(tk, atol)?;
+        let mk = "simulation.max_step";
+        let max_step = match self.q(mk)? {
+            Some(v) => self.positive(mk, v)?,
+            None => d.max_step,
+        };
+        let kinetics = match self.text("simulation.kinetics")? {
+            "tanaka" => {
+                if self.is_set("simulation.kappa") {
+                    return Err(self.err(
+                        "simulation.kappa",
+                        "does not apply to simulation.kinetics = \"tanaka\"; it is for \"ikuta\"",
+                    ));
+                }
+                KineticsKind::Tanaka
+            }
+            _ => {
+                let kk = "simulation.kappa";
+                let kappa = self.q_or(kk, IKUTA_KAPPA)?;
+                KineticsKind::Ikuta {
+                    kappa: self.positive(kk, kappa)?,
+                }
+            }
+        };
+        Ok(SimulationSettings {
+            duration,
+            output_interval,
+            rtol,
+            atol_temperature,
+            max_step,
+            kinetics,
+        })
+    }
+
+    /// Warns when user-entered C and a give a steady temperature rise C i²/a outside 1–500 K.
+    fn lumped_check(&mut self, env: &Environment, act: &ActuatorSpec, drive: &Drive) {
+        let Some(l) = env.lumped else { return };
+        let (current, duty) = match drive {
+            Drive::Constant { current } | Drive::Pulse { current, .. } => (*current, 1.0),
+            Drive::Pwm { current, duty, .. } => (*current, *duty),
+            _ => return,
+        };
+        let i = current / act.paths as f64;
+        let rise = l.c * i * i * duty / l.a;
+        if i != 0.0 && !(1.0..=500.0).contains(&rise) {
+            self.warn(
+                "environment.thermal_C",
+                format!(
+                    "C i²/a = {} K for {} A per fibre{}, outside 1–500 K",
+                    fmt_num(rise),
+                    fmt_num(i),
+                    if duty < 1.0 { " (duty-averaged)" } else { "" }
+                ),
+            );
+        }
+    }
+}
+
+fn divisors(n: u32) -> Vec<u32> {
+    let mut small = Vec::new();
+    let mut large = Vec::new();
+    let mut d = 1u32;
+    while (d as u64) * (d as u64) <= n as u64 {
+        if n.is_multiple_of(d) {
+            small.push(d);
+            if d != n / d {
+                large.push(n / d);
+            }
+        }
+        d += 1;
+    }
+    small.extend(large.into_iter().rev());
+    small
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn divisors_are_sorted() {
+        assert_eq!(divisors(84), vec![1, 2, 3, 4, 6, 7, 12, 14, 21, 28, 42, 84]);
+        assert_eq!(divisors(1), vec![1]);
+    }
+
+    #[test]
+    fn csv_rows_with_and_without_header() {
+        assert_eq!(
+            parse_csv("time_s,current_A\n0,0\n0.01,1.5\n").unwrap(),
+            vec![(0.0, 0.0), (0.01, 1.5)]
+        );
+        assert_eq!(
+            parse_csv("0,0\n\"10 ms\",\"500 mA\"\n").unwrap(),
+            vec![(0.0, 0.0), (0.01, 0.5)]
+        );
+        let e = parse_csv("t,i\n0,0\n0.1,abc\n").unwrap_err();
+        assert_eq!(e.0, Some(3));
+        let e = parse_csv("0,0,1\n").unwrap_err();
+        assert_eq!(e.0, Some(1));
+        assert!(parse_csv("# nothing\n").is_err());
+        let e = parse_csv("0,0\n0,1\n").unwrap_err();
+        assert!(e.1.contains("strictly increasing"));
+    }
+
+    #[test]
+    fn integers_respect_bounds() {
+        assert_eq!(integer_of("actuator.disks", &Raw::Int(8)), Ok(8));
+        assert_eq!(integer_of("actuator.disks", &Raw::Float(8.0)), Ok(8));
+        assert!(integer_of("actuator.disks", &Raw::Int(1))
+            .unwrap_err()
+            .contains("expected an integer >= 2, found 1"));
+        assert!(integer_of("actuator.disks", &Raw::Float(2.5))
+            .unwrap_err()
+            .contains("found 2.5"));
+        assert!(integer_of("drive.count", &Raw::Int(0)).is_err());
+    }
+}

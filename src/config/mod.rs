@@ -1,0 +1,632 @@
+//! The configuration layer: the only place that knows the file format.
+//!
+//! A TOML file (or text) is read into a flat map of dotted keys (`actuator.disks`), each with its
+//! value and where it came from (file and line, or a `--set KEY=VALUE`). Unknown tables and keys
+//! are rejected at once. [`Config::build`] then validates every value against the [`schema`] and
+//! produces the typed, SI [`crate::scenario::Scenario`], plus warnings about doubtful values.
+//!
+//! ```
+//! use smasim::config::Config;
+//! let mut cfg = Config::from_str(
+//!     "demo",
+//!     "[actuator]\nkind = \"wire\"\ndiameter = \"100 um\"\nlength = \"50 mm\"\nprestrain = \"3 %\"\n",
+//!     None,
+//! )
+//! .unwrap();
+//! cfg.set("drive.kind=constant").unwrap();
+//! cfg.set("drive.current=200 mA").unwrap();
+//! let built = cfg.build().unwrap();
+//! assert_eq!(built.scenario.drive, smasim::model::drive::Drive::Constant { current: 0.2 });
+//! ```
+
+mod build;
+mod presets;
+mod schema;
+
+pub use build::Built;
+pub use presets::{get_field as material_field, preset, presets, Preset};
+pub use schema::{
+    key_doc, reference_markdown, schema, KeyDoc, KeyKind, MATERIAL_KEYS, PRESET_NAMES,
+};
+
+use crate::units::{self, fmt_num};
+use std::collections::BTreeMap;
+use std::fmt;
+use std::path::{Path, PathBuf};
+use toml::de::{DeTable, DeValue};
+use toml::Spanned;
+
+/// Bad input: where it is (file and line, or the `--set` that gave it), which key, and what is wrong.
+///
+/// Displays as `FILE:LINE: key `actuator.notches`: expected an integer >= 2, found 1`, leaving out
+/// the parts it lacks; for a `--set` origin `FILE` is `--set KEY=VALUE`.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+#[error("{}", self.render())]
+pub struct ConfigError {
+    pub file: String,
+    pub line: Option<usize>,
+    pub key: Option<String>,
+    pub message: String,
+}
+
+impl ConfigError {
+    fn render(&self) -> String {
+        let mut s = String::new();
+        if !self.file.is_empty() {
+            s.push_str(&self.file);
+            if let Some(l) = self.line {
+                s.push_str(&format!(":{l}"));
+            }
+            s.push_str(": ");
+        }
+        if let Some(k) = &self.key {
+            s.push_str(&format!("key `{k}`: "));
+        }
+        s.push_str(&self.message);
+        s
+    }
+}
+
+impl From<ConfigError> for crate::Error {
+    fn from(e: ConfigError) -> Self {
+        crate::Error::Input(e.to_string())
+    }
+}
+
+/// A value as written, before it is checked against its key.
+#[derive(Debug, Clone, PartialEq)]
+pub(crate) enum Raw {
+    Str(String),
+    Int(i64),
+    Float(f64),
+    Bool(bool),
+    Datetime(String),
+    /// Items with the line each starts on (None for `--set` values).
+    Array(Vec<(Raw, Option<usize>)>),
+    Table,
+}
+
+impl Raw {
+    /// What the user wrote, for "found ..." in messages.
+    pub(crate) fn describe(&self) -> String {
+        match self {
+            Raw::Str(s) if s.is_empty() => "an empty string".into(),
+            Raw::Str(s) => format!("\"{s}\""),
+            Raw::Int(i) => i.to_string(),
+            Raw::Float(x) if x.is_nan() => "nan".into(),
+            Raw::Float(x) if x.is_infinite() => {
+                if *x > 0.0 {
+                    "inf".into()
+                } else {
+                    "-inf".into()
+                }
+            }
+            Raw::Float(x) => fmt_num(*x),
+            Raw::Bool(b) => b.to_string(),
+            Raw::Datetime(d) => format!("the date-time {d}"),
+            Raw::Array(_) => "an array".into(),
+            Raw::Table => "a table".into(),
+        }
+    }
+}
+
+/// Where a value came from.
+#[derive(Debug, Clone, PartialEq)]
+pub(crate) enum Origin {
+    File { line: usize },
+    Set { assignment: String },
+}
+
+#[derive(Debug, Clone, PartialEq)]
+pub(crate) struct Entry {
+    pub(crate) value: Raw,
+    pub(crate) origin: Origin,
+    /// The key as the user wrote it (`wire.diameter` for `actuator.diameter` given in `[wire]`).
+    pub(crate) written: String,
+}
+
+/// A configuration as written: a flat map of dotted keys to values with their origins.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Config {
+    name: String,
+    base_dir: Option<PathBuf>,
+    entries: BTreeMap<String, Entry>,
+    /// Line of each table header (or first key) in the file.
+    tables: BTreeMap<String, usize>,
+}
+
+/// Tables a file may hold (plus the alias `[wire]`).
+fn table_names() -> Vec<&'static str> {
+    schema::TABLES.iter().map(|(t, _)| *t).collect()
+}
+
+/// 1-based line of a byte offset.
+fn line_of(text: &str, offset: usize) -> usize {
+    let end = offset.min(text.len());
+    text.as_bytes()[..end]
+        .iter()
+        .filter(|&&b| b == b'\n')
+        .count()
+        + 1
+}
+
+fn to_raw(v: &Spanned<DeValue<'_>>, text: Option<&str>) -> Raw {
+    match v.get_ref() {
+        DeValue::String(s) => Raw::Str(s.to_string()),
+        DeValue::Integer(i) => match i64::from_str_radix(i.as_str(), i.radix()) {
+            Ok(n) => Raw::Int(n),
+            Err(_) => Raw::Float(i.as_str().parse::<f64>().unwrap_or(f64::INFINITY)),
+        },
+        DeValue::Float(f) => Raw::Float(f.as_str().parse::<f64>().unwrap_or(f64::NAN)),
+        DeValue::Boolean(b) => Raw::Bool(*b),
+        DeValue::Datetime(d) => Raw::Datetime(d.to_string()),
+        DeValue::Array(a) => Raw::Array(
+            a.iter()
+                .map(|item| {
+                    (
+                        to_raw(item, text),
+                        text.map(|t| line_of(t, item.span().start)),
+                    )
+                })
+                .collect(),
+        ),
+        DeValue::Table(_) => Raw::Table,
+    }
+}
+
+/// Edit distance, for "did you mean" suggestions.
+fn levenshtein(a: &str, b: &str) -> usize {
+    let a: Vec<char> = a.chars().collect();
+    let b: Vec<char> = b.chars().collect();
+    let mut prev: Vec<usize> = (0..=b.len()).collect();
+    for i in 1..=a.len() {
+        let mut cur = vec![i; b.len() + 1];
+        for j in 1..=b.len() {
+            let cost = usize::from(a[i - 1] != b[j - 1]);
+            cur[j] = (prev[j] + 1).min(cur[j - 1] + 1).min(prev[j - 1] + cost);
+        }
+        prev = cur;
+    }
+    prev[b.len()]
+}
+
+/// The closest candidate to `word`, if it is close enough to be a likely misspelling.
+pub(crate) fn suggest<'a>(
+    word: &str,
+    candidates: impl IntoIterator<Item = &'a str>,
+) -> Option<&'a str> {
+    let lw = word.to_lowercase();
+    candidates
+        .into_iter()
+        .map(|c| (levenshtein(&lw, &c.to_lowercase()), c))
+        .filter(|(d, c)| *d <= (c.chars().count() / 3).max(2))
+        .min_by_key(|(d, _)| *d)
+        .map(|(_, c)| c)
+}
+
+/// Canonical key of a dotted key as written: `wire.X` is `actuator.X`.
+fn canonical(key: &str) -> String {
+    match key.strip_prefix("wire.") {
+        Some(rest) => format!("actuator.{rest}"),
+        None => key.to_string(),
+    }
+}
+
+/// The message for a key that is not in the schema, with a suggestion.
+fn unknown_key_message(key: &str) -> String {
+    let (table, name) = key.split_once('.').unwrap_or(("", key));
+    let table = if table == "wire" { "actuator" } else { table };
+    let in_table: Vec<&str> = schema()
+        .iter()
+        .filter_map(|d| d.key.strip_prefix(table).and_then(|r| r.strip_prefix('.')))
+        .collect();
+    if let Some(s) = suggest(name, in_table.iter().copied()) {
+        return format!("unknown key (did you mean `{table}.{s}`?)");
+    }
+    // the same name in another table?
+    let elsewhere: Vec<&str> = schema()
+        .iter()
+        .filter(|d| d.key.rsplit('.').next() == Some(name) && !d.key.starts_with("antagonist"))
+        .map(|d| d.key)
+        .collect();
+    if let Some(k) = elsewhere.first() {
+        return format!("unknown key (did you mean `{k}`?)");
+    }
+    let all: Vec<&str> = schema().iter().map(|d| d.key).collect();
+    if let Some(s) = suggest(key, all.iter().copied()) {
+        return format!("unknown key (did you mean `{s}`?)");
+    }
+    if in_table.is_empty() {
+        "unknown key".to_string()
+    } else {
+        format!("unknown key; [{table}] takes {}", in_table.join(", "))
+    }
+}
+
+impl Config {
+    /// Reads a configuration file; its directory is the base of relative paths (`drive.file`).
+    pub fn from_file(path: &Path) -> Result<Config, ConfigError> {
+        let name = path.display().to_string();
+        let text = std::fs::read_to_string(path).map_err(|e| ConfigError {
+            file: name.clone(),
+            line: None,
+            key: None,
+            message: format!("cannot read the configuration file: {e}"),
+        })?;
+        Config::from_str(&name, &text, path.parent())
+    }
+
+    /// Reads a configuration from text; `name` is used in messages and as the scenario's name.
+    #[allow(clippy::should_implement_trait)]
+    pub fn from_str(
+        name: &str,
+        text: &str,
+        base_dir: Option<&Path>,
+    ) -> Result<Config, ConfigError> {
+        let fail = |line: Option<usize>, key: Option<String>, message: String| ConfigError {
+            file: name.to_string(),
+            line,
+            key,
+            message,
+        };
+        let root = DeTable::parse(text).map_err(|e| {
+            let line = e.span().map(|s| line_of(text, s.start));
+            fail(line, None, e.to_string().trim_end().to_string())
+        })?;
+        let root = root.get_ref();
+        if root.is_empty() {
+            return Err(fail(
+                None,
+                None,
+                "the file is empty: it holds no settings (see docs/CONFIG.md for the keys)".into(),
+            ));
+        }
+        let mut cfg = Config {
+            name: name.to_string(),
+            base_dir: base_dir.map(Path::to_path_buf),
+            entries: BTreeMap::new(),
+            tables: BTreeMap::new(),
+        };
+        // In file order, so that the first error reported is the first in the file.
+        let mut tops: Vec<_> = root.iter().collect();
+        tops.sort_by_key(|(k, _)| k.span().start);
+        let tables = table_names();
+        for (tkey, tval) in tops {
+            let tname: &str = tkey.get_ref();
+            let tline = line_of(text, tkey.span().start);
+            let known = tables.contains(&tname) || tname == "wire";
+            let DeValue::Table(t) = tval.get_ref() else {
+                // a key outside any table
+                let msg = match schema()
+                    .iter()
+                    .find(|d| d.key.rsplit('.').next() == Some(tname))
+                {
+                    Some(d) => format!("a key outside any table (did you mean `{}`?)", d.key),
+                    None if known => format!(
+                        "expected a table [{tname}], found {}",
+                        to_raw(tval, Some(text)).describe()
+                    ),
+                    None => "unknown key outside any table".to_string(),
+                };
+                return Err(fail(Some(tline), Some(tname.to_string()), msg));
+            };
+            if !known {
+                let hint = match suggest(tname, tables.iter().copied()) {
+                    Some(s) => format!(" (did you mean [{s}]?)"),
+                    None => format!("; the tables are [{}]", tables.join("], [")),
+                };
+                return Err(fail(
+                    Some(tline),
+                    None,
+                    format!("unknown table [{tname}]{hint}"),
+                ));
+            }
+            let canon_table = if tname == "wire" { "actuator" } else { tname };
+            if tname == "wire" || tname == "actuator" {
+                if let Some(&other) = cfg.tables.get("actuator") {
+                    return Err(fail(
+                        Some(tline),
+                        None,
+                        format!("[{tname}] repeats the actuator given on line {other}: use either [actuator] or [wire], not both"),
+                    ));
+                }
+            }
+            cfg.tables.insert(canon_table.to_string(), tline);
+            let mut keys: Vec<_> = t.iter().collect();
+            keys.sort_by_key(|(k, _)| k.span().start);
+            for (k, v) in keys {
+                let written = format!("{tname}.{}", k.get_ref());
+                let key = canonical(&written);
+                let line = line_of(text, k.span().start);
+                if key_doc(&key).is_none() || (tname == "wire" && k.get_ref() == "kind") {
+                    let msg = if tname == "wire" && k.get_ref() == "kind" {
+                        "[wire] is always kind = \"wire\"; use [actuator] to choose the kind"
+                            .to_string()
+                    } else if matches!(v.get_ref(), DeValue::Table(_)) {
+                        format!("unknown table [{written}]")
+                    } else {
+                        unknown_key_message(&written)
+                    };
+                    return Err(fail(Some(line), Some(written), msg));
+                }
+                cfg.entries.insert(
+                    key,
+                    Entry {
+                        value: to_raw(v, Some(text)),
+                        origin: Origin::File { line },
+                        written,
+                    },
+                );
+            }
+            if tname == "wire" {
+                cfg.entries.insert(
+                    "actuator.kind".into(),
+                    Entry {
+                        value: Raw::Str("wire".into()),
+                        origin: Origin::File { line: tline },
+                        written: "wire".into(),
+                    },
+                );
+            }
+        }
+        Ok(cfg)
+    }
+
+    /// Overrides one value: `"KEY=VALUE"`, VALUE read as a TOML value if it is one, else as a bare
+    /// string (`actuator.disks=12`, `environment.medium=water`, `environment.heat_transfer=150 W/m^2/K`).
+    pub fn set(&mut self, assignment: &str) -> Result<(), ConfigError> {
+        let fail = |key: Option<String>, message: String| ConfigError {
+            file: format!("--set {assignment}"),
+            line: None,
+            key,
+            message,
+        };
+        let Some((k, v)) = assignment.split_once('=') else {
+            return Err(fail(
+                None,
+                "expected KEY=VALUE (e.g. --set actuator.disks=12)".into(),
+            ));
+        };
+        let written = k.trim().to_string();
+        let key = canonical(&written);
+        let Some(doc) = key_doc(&key) else {
+            return Err(fail(Some(written.clone()), unknown_key_message(&written)));
+        };
+        let text = v.trim();
+        let parsed = match DeValue::parse(text) {
+            Ok(val) => to_raw(&val, None),
+            Err(_) => Raw::Str(text.to_string()),
+        };
+        // a name or a path is the text as typed unless it was quoted
+        let value = match (doc.kind, &parsed) {
+            (KeyKind::Text(_) | KeyKind::Path, r) if !matches!(r, Raw::Str(_)) => {
+                Raw::Str(text.to_string())
+            }
+            _ => parsed,
+        };
+        build::check_value(doc, &value).map_err(|m| fail(Some(written.clone()), m))?;
+        self.entries.insert(
+            key,
+            Entry {
+                value,
+                origin: Origin::Set {
+                    assignment: assignment.to_string(),
+                },
+                written,
+            },
+        );
+        Ok(())
+    }
+
+    /// Sets a numeric key to an SI value (for sweeps, design and fits); integer keys reject
+    /// non-integers, and non-numeric keys are an error.
+    pub fn set_number(&mut self, key: &str, si_value: f64) -> Result<(), ConfigError> {
+        let assignment = format!("{key}={}", fmt_num(si_value));
+        let fail = |message: String| ConfigError {
+            file: format!("--set {assignment}"),
+            line: None,
+            key: Some(key.to_string()),
+            message,
+        };
+        let canon = canonical(key);
+        let Some(doc) = key_doc(&canon) else {
+            return Err(fail(unknown_key_message(key)));
+        };
+        let value = match doc.kind {
+            KeyKind::Integer => {
+                if !si_value.is_finite() || si_value.fract() != 0.0 || si_value.abs() > 9.0e15 {
+                    return Err(fail(format!(
+                        "expected an integer, found {}",
+                        Raw::Float(si_value).describe()
+                    )));
+                }
+                Raw::Int(si_value as i64)
+            }
+            KeyKind::Quantity(_) => Raw::Float(si_value),
+            other => {
+                return Err(fail(format!(
+                    "is not a number (it takes {})",
+                    schema::kind_text(other)
+                )))
+            }
+        };
+        build::check_value(doc, &value).map_err(fail)?;
+        self.entries.insert(
+            canon,
+            Entry {
+                value,
+                origin: Origin::Set { assignment },
+                written: key.to_string(),
+            },
+        );
+        Ok(())
+    }
+
+    /// The SI value of a numeric key if it is set (in the file or by `--set`); None otherwise.
+    pub fn get_number(&self, key: &str) -> Option<f64> {
+        let key = canonical(key);
+        let doc = key_doc(&key)?;
+        let e = self.entries.get(&key)?;
+        match (doc.kind, &e.value) {
+            (KeyKind::Integer, Raw::Int(i)) => Some(*i as f64),
+            (KeyKind::Integer, Raw::Float(x)) if x.fract() == 0.0 => Some(*x),
+            (KeyKind::Quantity(d), Raw::Int(i)) => {
+                units::from_number(*i as f64, d).ok().map(|p| p.value)
+            }
+            (KeyKind::Quantity(d), Raw::Float(x)) => {
+                units::from_number(*x, d).ok().map(|p| p.value)
+            }
+            (KeyKind::Quantity(d), Raw::Str(s)) => units::parse(s, d).ok().map(|p| p.value),
+            _ => None,
+        }
+    }
+
+    /// Whether a key is set (in the file or by `--set`).
+    pub fn is_set(&self, key: &str) -> bool {
+        self.entries.contains_key(&canonical(key))
+    }
+
+    /// The keys that are set, canonical and sorted.
+    pub fn keys(&self) -> impl Iterator<Item = &str> {
+        self.entries.keys().map(String::as_str)
+    }
+
+    /// The file name (or the name given to [`Config::from_str`]).
+    pub fn name(&self) -> &str {
+        &self.name
+    }
+
+    /// Directory that relative paths are taken from.
+    pub fn base_dir(&self) -> Option<&Path> {
+        self.base_dir.as_deref()
+    }
+
+    /// Validates every value and builds the scenario.
+    pub fn build(&self) -> Result<Built, ConfigError> {
+        build::build(self)
+    }
+
+    pub(crate) fn entry(&self, key: &str) -> Option<&Entry> {
+        self.entries.get(key)
+    }
+
+    pub(crate) fn entries(&self) -> &BTreeMap<String, Entry> {
+        &self.entries
+    }
+
+    pub(crate) fn table_line(&self, table: &str) -> Option<usize> {
+        self.tables.get(table).copied()
+    }
+
+    pub(crate) fn has_table(&self, table: &str) -> bool {
+        self.tables.contains_key(table)
+    }
+
+    /// An error about `key`, located where its value came from (or at its table).
+    pub(crate) fn error_at(&self, key: &str, message: impl Into<String>) -> ConfigError {
+        self.error_at_line(key, None, message)
+    }
+
+    /// As [`Config::error_at`], at a given line of the file (an array item) when known.
+    pub(crate) fn error_at_line(
+        &self,
+        key: &str,
+        line: Option<usize>,
+        message: impl Into<String>,
+    ) -> ConfigError {
+        let message = message.into();
+        match self.entries.get(key) {
+            Some(Entry {
+                origin: Origin::Set { assignment },
+                written,
+                ..
+            }) => ConfigError {
+                file: format!("--set {assignment}"),
+                line: None,
+                key: Some(written.clone()),
+                message,
+            },
+            Some(Entry {
+                origin: Origin::File { line: l },
+                written,
+                ..
+            }) => ConfigError {
+                file: self.name.clone(),
+                line: line.or(Some(*l)),
+                key: Some(written.clone()),
+                message,
+            },
+            None => ConfigError {
+                file: self.name.clone(),
+                line: key.split('.').next().and_then(|t| self.table_line(t)),
+                key: Some(key.to_string()),
+                message,
+            },
+        }
+    }
+}
+
+impl fmt::Display for Config {
+    /// The settings as `key = value` lines with their origins (for `check` and debugging).
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        for (k, e) in &self.entries {
+            let origin = match &e.origin {
+                Origin::File { line } => format!("{}:{line}", self.name),
+                Origin::Set { assignment } => format!("--set {assignment}"),
+            };
+            writeln!(f, "{k} = {}  # {origin}", e.value.describe())?;
+        }
+        Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn suggestions_catch_typos() {
+        assert_eq!(
+            suggest("fibre_diameter", ["fiber_diameter", "notch_diameter"]),
+            Some("fiber_diameter")
+        );
+        assert_eq!(suggest("zzz", ["fiber_diameter"]), None);
+    }
+
+    #[test]
+    fn lines_are_one_based() {
+        let t = "a\nb\nc";
+        assert_eq!(line_of(t, 0), 1);
+        assert_eq!(line_of(t, 2), 2);
+        assert_eq!(line_of(t, 4), 3);
+    }
+
+    #[test]
+    fn toml_floats_keep_their_values() {
+        let c = Config::from_str(
+            "t",
+            "[simulation]\nduration = 1_000.5\nrtol = nan\nmax_step = +inf\n",
+            None,
+        )
+        .unwrap();
+        assert_eq!(
+            c.entry("simulation.duration").unwrap().value,
+            Raw::Float(1000.5)
+        );
+        assert!(matches!(c.entry("simulation.rtol").unwrap().value, Raw::Float(x) if x.is_nan()));
+        assert_eq!(
+            c.entry("simulation.max_step").unwrap().value,
+            Raw::Float(f64::INFINITY)
+        );
+    }
+
+    #[test]
+    fn every_schema_key_has_a_table_and_a_doc() {
+        let tables = table_names();
+        for d in schema() {
+            let t = d.key.split('.').next().unwrap();
+            assert!(tables.contains(&t), "{}", d.key);
+            assert!(!d.doc.is_empty(), "{}", d.key);
+        }
+    }
+}

@@ -1,0 +1,693 @@
+//! Every configuration key: its kind, SI unit, default and meaning. The reference page
+//! `docs/CONFIG.md` is generated from this table by [`reference_markdown`].
+
+use crate::units::{format_quantity, Dimension};
+use std::sync::OnceLock;
+
+/// What a key holds.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum KeyKind {
+    /// A whole number (a TOML integer; `12.0` is accepted, `2.5` is not).
+    Integer,
+    /// A number in SI or a string with a unit, of this dimension.
+    Quantity(Dimension),
+    /// One of these names.
+    Text(&'static [&'static str]),
+    /// A file path, relative to the configuration file's directory.
+    Path,
+    /// An array of `[time, current]` pairs.
+    Points,
+    /// `true` or `false`.
+    Bool,
+}
+
+/// The documentation of one key.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct KeyDoc {
+    /// Dotted path, e.g. `actuator.fiber_diameter`.
+    pub key: &'static str,
+    pub kind: KeyKind,
+    /// SI unit a plain number is taken in ("" when none).
+    pub unit: &'static str,
+    /// Default as written in a file ("" when required or none).
+    pub default: &'static str,
+    /// One-line meaning.
+    pub doc: &'static str,
+}
+
+use Dimension as D;
+use KeyKind::*;
+
+const fn k(key: &'static str, kind: KeyKind, default: &'static str, doc: &'static str) -> KeyDoc {
+    let unit = match kind {
+        Quantity(d) => d.si_unit(),
+        _ => "",
+    };
+    KeyDoc {
+        key,
+        kind,
+        unit,
+        default,
+        doc,
+    }
+}
+
+/// Names of the material presets (files `data/materials/NAME.toml`).
+pub const PRESET_NAMES: &[&str] = &["flexinol-lt", "flexinol-ht", "lgh97"];
+pub(crate) const ACTUATOR_KINDS: &[&str] = &["woven", "wire"];
+pub(crate) const MEDIA: &[&str] = &["air", "water", "oil"];
+pub(crate) const LOAD_KINDS: &[&str] = &["none", "force", "spring", "antagonist", "blocked"];
+pub(crate) const DRIVE_KINDS: &[&str] = &["off", "constant", "pulse", "pwm", "table", "csv"];
+pub(crate) const KINETICS: &[&str] = &["ikuta", "tanaka"];
+
+/// The material fields that `[material]` overrides and preset files set, with their dimensions
+/// (in the order of [`crate::model::material::Material`]; for listing presets).
+pub const MATERIAL_KEYS: &[(&str, Dimension)] = MATERIAL_FIELDS;
+pub(crate) const MATERIAL_FIELDS: &[(&str, Dimension)] = &[
+    ("density", D::Density),
+    ("specific_heat", D::SpecificHeat),
+    ("latent_heat", D::SpecificEnergy),
+    ("resistivity_martensite", D::Resistivity),
+    ("resistivity_austenite", D::Resistivity),
+    (
+        "resistivity_temperature_coefficient",
+        D::TemperatureCoefficient,
+    ),
+    ("resistivity_reference_temperature", D::Temperature),
+    ("austenite_start", D::Temperature),
+    ("austenite_finish", D::Temperature),
+    ("martensite_start", D::Temperature),
+    ("martensite_finish", D::Temperature),
+    ("stress_slope_austenite", D::StressSlope),
+    ("stress_slope_martensite", D::StressSlope),
+    ("austenite_modulus", D::Pressure),
+    ("martensite_modulus", D::Pressure),
+    ("detwinning_stress", D::Pressure),
+    ("plateau_modulus", D::Pressure),
+    ("transformation_strain", D::Dimensionless),
+    ("detwinned_modulus", D::Pressure),
+    ("emissivity", D::Dimensionless),
+    ("thermal_conductivity", D::ThermalConductivity),
+];
+
+const FROM_PRESET: &str = "preset";
+
+/// The keys of every table except the generated `[antagonist]` and `[antagonist_drive]`.
+const BASE: &[KeyDoc] = &[
+    // material
+    k(
+        "material.preset",
+        Text(PRESET_NAMES),
+        "flexinol-lt",
+        "Material preset that the overrides below start from (`smasim materials` lists them; data in `data/materials/`).",
+    ),
+    k("material.density", Quantity(D::Density), FROM_PRESET, "Mass density ρ (> 0)."),
+    k("material.specific_heat", Quantity(D::SpecificHeat), FROM_PRESET, "Specific heat c_p (> 0)."),
+    k(
+        "material.latent_heat",
+        Quantity(D::SpecificEnergy),
+        FROM_PRESET,
+        "Latent heat of transformation ΔH (≥ 0; released A→M, absorbed M→A; 0 turns it off).",
+    ),
+    k(
+        "material.resistivity_martensite",
+        Quantity(D::Resistivity),
+        FROM_PRESET,
+        "Electrical resistivity of martensite ρ_M at the reference temperature (> 0).",
+    ),
+    k(
+        "material.resistivity_austenite",
+        Quantity(D::Resistivity),
+        FROM_PRESET,
+        "Electrical resistivity of austenite ρ_A at the reference temperature (> 0); 1/ρ_e = (1 − ξ)/ρ_A + ξ/ρ_M.",
+    ),
+    k(
+        "material.resistivity_temperature_coefficient",
+        Quantity(D::TemperatureCoefficient),
+        FROM_PRESET,
+        "α in ρ_X(T) = ρ_X0 (1 + α (T − T0)), both phases.",
+    ),
+    k(
+        "material.resistivity_reference_temperature",
+        Quantity(D::Temperature),
+        FROM_PRESET,
+        "Reference temperature T0 of the resistivities.",
+    ),
+    k(
+        "material.austenite_start",
+        Quantity(D::Temperature),
+        FROM_PRESET,
+        "Austenite start temperature A_s at zero stress.",
+    ),
+    k(
+        "material.austenite_finish",
+        Quantity(D::Temperature),
+        FROM_PRESET,
+        "Austenite finish temperature A_f at zero stress (> A_s).",
+    ),
+    k(
+        "material.martensite_start",
+        Quantity(D::Temperature),
+        FROM_PRESET,
+        "Martensite start temperature M_s at zero stress (> M_f).",
+    ),
+    k(
+        "material.martensite_finish",
+        Quantity(D::Temperature),
+        FROM_PRESET,
+        "Martensite finish temperature M_f at zero stress.",
+    ),
+    k(
+        "material.stress_slope_austenite",
+        Quantity(D::StressSlope),
+        FROM_PRESET,
+        "Clausius–Clapeyron slope C_A (> 0): a stress σ moves A_s and A_f up by σ/C_A.",
+    ),
+    k(
+        "material.stress_slope_martensite",
+        Quantity(D::StressSlope),
+        FROM_PRESET,
+        "Clausius–Clapeyron slope C_M (> 0): a stress σ moves M_s and M_f up by σ/C_M.",
+    ),
+    k(
+        "material.austenite_modulus",
+        Quantity(D::Pressure),
+        FROM_PRESET,
+        "Young's modulus of austenite E_A (> 0): σ_A = E_A ε.",
+    ),
+    k(
+        "material.martensite_modulus",
+        Quantity(D::Pressure),
+        FROM_PRESET,
+        "Initial (twinned) modulus of martensite E_M (> 0).",
+    ),
+    k(
+        "material.detwinning_stress",
+        Quantity(D::Pressure),
+        FROM_PRESET,
+        "Detwinning stress σ_y where the martensite plateau starts (> 0).",
+    ),
+    k(
+        "material.plateau_modulus",
+        Quantity(D::Pressure),
+        FROM_PRESET,
+        "Slope E_T of the detwinning plateau (≥ 0).",
+    ),
+    k(
+        "material.transformation_strain",
+        Quantity(D::Dimensionless),
+        FROM_PRESET,
+        "Plateau (transformation) strain ε_L, in (0, 20 %).",
+    ),
+    k(
+        "material.detwinned_modulus",
+        Quantity(D::Pressure),
+        FROM_PRESET,
+        "Modulus E_D of detwinned martensite beyond the plateau (> 0).",
+    ),
+    k(
+        "material.emissivity",
+        Quantity(D::Dimensionless),
+        FROM_PRESET,
+        "Thermal emissivity of the fibre surface, in [0, 1] (radiation e σ_SB (T⁴ − T∞⁴)).",
+    ),
+    k(
+        "material.thermal_conductivity",
+        Quantity(D::ThermalConductivity),
+        FROM_PRESET,
+        "Thermal conductivity (> 0; checks the lumped, Biot ≪ 1 assumption).",
+    ),
+    // actuator
+    k(
+        "actuator.kind",
+        Text(ACTUATOR_KINDS),
+        "woven",
+        "Geometry: the woven actuator of LGH97 §4.1 or straight wires (a `[wire]` table is the same as `[actuator]` with kind = \"wire\").",
+    ),
+    k(
+        "actuator.fiber_diameter",
+        Quantity(D::Length),
+        "",
+        "Required for woven: fibre diameter d_f (> 0).",
+    ),
+    k(
+        "actuator.disks",
+        Integer,
+        "",
+        "Required for woven: number of disks N_s + 1 (≥ 2), so N_s cells.",
+    ),
+    k(
+        "actuator.notches",
+        Integer,
+        "",
+        "Required for woven: notches per disk N_n (≥ 2); a cell holds 2 N_n fibres.",
+    ),
+    k(
+        "actuator.offset_angle",
+        Quantity(D::Angle),
+        "",
+        "Required for woven: offset angle β between the notches one fibre joins on successive disks, 0 < β ≤ 180 deg.",
+    ),
+    k(
+        "actuator.notch_diameter",
+        Quantity(D::Length),
+        "",
+        "Required for woven: notch-circle diameter D (> 0); chord c = D sin(β/2).",
+    ),
+    k(
+        "actuator.disk_thickness",
+        Quantity(D::Length),
+        "0",
+        "For woven: disk thickness t (≥ 0); length L = N_s d + (N_s + 1) t.",
+    ),
+    k(
+        "actuator.gap",
+        Quantity(D::Length),
+        "",
+        "Required for woven: gap d between successive disks at rest (> 0).",
+    ),
+    k(
+        "actuator.prestrain",
+        Quantity(D::Dimensionless),
+        "one of the two",
+        "Fibre strain at rest, in (−50 %, 50 %): l_A = l_rest/(1 + ε). Exactly one of prestrain and free_stroke is required.",
+    ),
+    k(
+        "actuator.free_stroke",
+        Quantity(D::Length),
+        "one of the two",
+        "Contraction from the rest length to the length at which the fibres are at zero strain. Exactly one of prestrain and free_stroke is required.",
+    ),
+    k(
+        "actuator.spring_stiffness",
+        Quantity(D::Stiffness),
+        "none",
+        "For woven: stiffness k of the preload springs inside one cell (≥ 0); push F_p = P + k (d_rest − d).",
+    ),
+    k(
+        "actuator.spring_preload",
+        Quantity(D::Force),
+        "0",
+        "For woven: push P of the springs of one cell at the rest gap (≥ 0); setting it adds cell springs.",
+    ),
+    k(
+        "actuator.diameter",
+        Quantity(D::Length),
+        "",
+        "Required for wire: wire diameter (> 0).",
+    ),
+    k(
+        "actuator.length",
+        Quantity(D::Length),
+        "",
+        "Required for wire: wire length at rest (> 0).",
+    ),
+    k(
+        "actuator.count",
+        Integer,
+        "1",
+        "For wire: number of wires pulling in parallel (≥ 1).",
+    ),
+    // electrical
+    k(
+        "electrical.paths",
+        Integer,
+        "1",
+        "Parallel electrical paths P (≥ 1); must divide the fibre count (2 N_n N_s woven, count for wires); each fibre carries I/P.",
+    ),
+    // environment
+    k(
+        "environment.ambient",
+        Quantity(D::Temperature),
+        "20 degC",
+        "Ambient temperature T∞.",
+    ),
+    k(
+        "environment.medium",
+        Text(MEDIA),
+        "air",
+        "Still fluid around the fibres: picks the fluid of the Churchill–Chu natural-convection correlation.",
+    ),
+    k(
+        "environment.heat_transfer",
+        Quantity(D::HeatTransfer),
+        "from medium",
+        "A constant convective h (> 0) that replaces the medium's correlation (radiation is still added); h0 when heat_transfer_quadratic is set.",
+    ),
+    k(
+        "environment.heat_transfer_quadratic",
+        Quantity(D::HeatTransferQuadratic),
+        "none",
+        "h2 (≥ 0) of h = h0 + h2 T_C² (T_C the fibre temperature in °C), with heat_transfer as h0; needs heat_transfer.",
+    ),
+    k(
+        "environment.thermal_C",
+        Quantity(D::ThermalC),
+        "none",
+        "LGH97's C (> 0, per fibre) in dT/dt = C i² − a (T − T∞); with thermal_a it replaces the physical heating and cooling. Both or neither.",
+    ),
+    k(
+        "environment.thermal_a",
+        Quantity(D::Rate),
+        "none",
+        "LGH97's a (> 0) in dT/dt = C i² − a (T − T∞). Both or neither with thermal_C.",
+    ),
+    // load
+    k(
+        "load.kind",
+        Text(LOAD_KINDS),
+        "none",
+        "What the actuator pulls against: nothing, a dead weight, a bias spring, an antagonist actuator (`[antagonist]`), or a blocked output.",
+    ),
+    k(
+        "load.force",
+        Quantity(D::Force),
+        "",
+        "Required for force: the dead weight's constant tension on the actuator.",
+    ),
+    k(
+        "load.stiffness",
+        Quantity(D::Stiffness),
+        "",
+        "Required for spring: bias stiffness k in F = P + k (L_rest − L); may be negative (a negative-stiffness mechanism).",
+    ),
+    k(
+        "load.preload",
+        Quantity(D::Force),
+        "0",
+        "For spring: tension P of the bias spring at the rest length.",
+    ),
+    // drive
+    k(
+        "drive.kind",
+        Text(DRIVE_KINDS),
+        "off",
+        "Current waveform: none, constant, one pulse, a pulse train, a table of points, or a CSV file (table and csv are piecewise linear).",
+    ),
+    k(
+        "drive.current",
+        Quantity(D::Current),
+        "",
+        "Required for constant, pulse and pwm: total terminal current I (any sign; each fibre carries I/P).",
+    ),
+    k(
+        "drive.width",
+        Quantity(D::Time),
+        "",
+        "Required for pulse: pulse width (> 0).",
+    ),
+    k(
+        "drive.start",
+        Quantity(D::Time),
+        "0",
+        "For pulse and pwm: start of the pulse or of the first period (≥ 0).",
+    ),
+    k(
+        "drive.period",
+        Quantity(D::Time),
+        "",
+        "Required for pwm: period (> 0).",
+    ),
+    k(
+        "drive.duty",
+        Quantity(D::Dimensionless),
+        "",
+        "Required for pwm: duty cycle, 0 < duty ≤ 1 (\"25 %\" works).",
+    ),
+    k(
+        "drive.count",
+        Integer,
+        "unending",
+        "For pwm: number of periods (≥ 1).",
+    ),
+    k(
+        "drive.points",
+        Points,
+        "",
+        "Required for table: `[[time, current], ...]`, times strictly increasing, each a number (s, A) or a unit string; held at the end values outside them.",
+    ),
+    k(
+        "drive.file",
+        Path,
+        "",
+        "Required for csv: a file of `time, current` rows (s, A, or with units), relative to this file's directory; a header row is optional.",
+    ),
+    // simulation
+    k(
+        "simulation.duration",
+        Quantity(D::Time),
+        "1 s",
+        "Simulated time (> 0).",
+    ),
+    k(
+        "simulation.output_interval",
+        Quantity(D::Time),
+        "1 ms",
+        "Interval between trace rows (> 0, ≤ duration); by default 1 ms, or the duration if that is shorter.",
+    ),
+    k(
+        "simulation.rtol",
+        Quantity(D::Dimensionless),
+        "1e-6",
+        "Relative tolerance of the adaptive integrator, in (0, 0.1).",
+    ),
+    k(
+        "simulation.atol_temperature",
+        Quantity(D::TemperatureDifference),
+        "1e-4 K",
+        "Absolute tolerance on temperature (> 0); ξ uses atol/100 K.",
+    ),
+    k(
+        "simulation.max_step",
+        Quantity(D::Time),
+        "none",
+        "Largest internal step (> 0); unbounded by default.",
+    ),
+    k(
+        "simulation.kinetics",
+        Text(KINETICS),
+        "ikuta",
+        "Phase kinetics: Ikuta's logistic law or Tanaka's exponential law.",
+    ),
+    k(
+        "simulation.kappa",
+        Quantity(D::Dimensionless),
+        "6.2",
+        "Ikuta only: steepness κ of the logistic law (> 0); 6.2 puts 4.3 %/95.7 % on the start/finish temperatures.",
+    ),
+];
+
+/// The `[actuator]` keys that `[antagonist]` may override.
+pub(crate) const ACTUATOR_KEYS: &[&str] = &[
+    "kind",
+    "fiber_diameter",
+    "disks",
+    "notches",
+    "offset_angle",
+    "notch_diameter",
+    "disk_thickness",
+    "gap",
+    "prestrain",
+    "free_stroke",
+    "spring_stiffness",
+    "spring_preload",
+    "diameter",
+    "length",
+    "count",
+];
+
+/// The `[drive]` keys, which `[antagonist_drive]` repeats.
+pub(crate) const DRIVE_KEYS: &[&str] = &[
+    "kind", "current", "width", "start", "period", "duty", "count", "points", "file",
+];
+
+/// The tables of a configuration file, in the order of the reference page, with their intros.
+pub(crate) const TABLES: &[(&str, &str)] = &[
+    ("material", "The NiTi alloy: a preset and overrides of any of its values."),
+    ("actuator", "The geometry. `kind = \"woven\"` (LGH97 §4.1: disks with notches, fibres crossing every gap) or `\"wire\"` (straight wires in parallel). Woven-only keys on a wire, and wire-only keys on a woven actuator, are errors."),
+    ("electrical", "How the fibres are wired."),
+    ("environment", "Surroundings and heat transfer."),
+    ("load", "What the actuator pulls against. Keys of other kinds are errors."),
+    ("antagonist", "Only with `load.kind = \"antagonist\"`: the second actuator, pulling the other way with the sum of lengths fixed. Every key is optional; an unset key copies the main actuator's (`[actuator]`, and `electrical.paths` for `paths`), so an empty table (or none) gives an identical antagonist. If `kind` differs from the main actuator's, nothing is copied."),
+    ("antagonist_drive", "Only with `load.kind = \"antagonist\"`: the antagonist's own current, with the keys of `[drive]`; off (cold) by default."),
+    ("drive", "The terminal current. Keys that do not apply to the chosen kind are errors."),
+    ("simulation", "Duration, output and the integrator."),
+];
+
+/// Every key, in the order of the reference page.
+pub fn schema() -> &'static [KeyDoc] {
+    static SCHEMA: OnceLock<Vec<KeyDoc>> = OnceLock::new();
+    SCHEMA.get_or_init(|| {
+        let leak = |s: String| -> &'static str { Box::leak(s.into_boxed_str()) };
+        let mut out: Vec<KeyDoc> = Vec::new();
+        let base = |key: &str| {
+            BASE.iter()
+                .find(|d| d.key == key)
+                .copied()
+                .expect("base key")
+        };
+        for (table, _) in TABLES {
+            match *table {
+                "antagonist" => {
+                    for name in ACTUATOR_KEYS {
+                        let d = base(&format!("actuator.{name}"));
+                        out.push(KeyDoc {
+                            key: leak(format!("antagonist.{name}")),
+                            kind: d.kind,
+                            unit: d.unit,
+                            default: leak(format!("actuator.{name}")),
+                            doc: leak(format!("The antagonist's `actuator.{name}`.")),
+                        });
+                    }
+                    out.push(KeyDoc {
+                        key: "antagonist.paths",
+                        kind: Integer,
+                        unit: "",
+                        default: "electrical.paths",
+                        doc: "The antagonist's `electrical.paths`.",
+                    });
+                }
+                "antagonist_drive" => {
+                    for name in DRIVE_KEYS {
+                        let d = base(&format!("drive.{name}"));
+                        out.push(KeyDoc {
+                            key: leak(format!("antagonist_drive.{name}")),
+                            kind: d.kind,
+                            unit: d.unit,
+                            default: d.default,
+                            doc: leak(format!("The antagonist's `drive.{name}`.")),
+                        });
+                    }
+                }
+                t => out.extend(
+                    BASE.iter()
+                        .filter(|d| d.key.split('.').next() == Some(t))
+                        .copied(),
+                ),
+            }
+        }
+        out
+    })
+}
+
+/// The documentation of one dotted key.
+pub fn key_doc(key: &str) -> Option<&'static KeyDoc> {
+    schema().iter().find(|d| d.key == key)
+}
+
+/// The value kind in words, for the reference page and messages.
+pub(crate) fn kind_text(kind: KeyKind) -> String {
+    match kind {
+        Integer => "integer".into(),
+        Quantity(d) => d
+            .name()
+            .trim_start_matches("a ")
+            .trim_start_matches("an ")
+            .into(),
+        Text(names) => names
+            .iter()
+            .map(|n| format!("`\"{n}\"`"))
+            .collect::<Vec<_>>()
+            .join(", "),
+        Path => "path".into(),
+        Points => "array of [time, current]".into(),
+        Bool => "boolean".into(),
+    }
+}
+
+/// The reference page of every key (the content of `docs/CONFIG.md`).
+pub fn reference_markdown() -> String {
+    let mut s = String::new();
+    s.push_str("# Configuration reference\n\n");
+    s.push_str(
+        "<!-- Generated by smasim::config::reference_markdown() from the schema in src/config/schema.rs. \
+         Do not edit: regenerate with `SMASIM_BLESS=1 cargo test --test config`. -->\n\n",
+    );
+    s.push_str(
+        "A configuration is a TOML file of the tables below. Every key is optional unless marked \
+         required. Keys are addressed by their dotted path (`actuator.disks`), which is also what \
+         `--set KEY=VALUE` takes on the command line (`--set actuator.disks=12`, \
+         `--set environment.medium=water`, `--set environment.heat_transfer=\"150 W/m^2/K\"`). \
+         An unknown table or key is an error, with a suggestion when one is close.\n\n",
+    );
+    s.push_str("## Values and units\n\n");
+    s.push_str(
+        "A dimensional value is either a plain number in the SI unit of the table below, or a string \
+         with a unit: `\"100 um\"`, `\"100um\"`, `\"100 µm\"`, `\"17 mm\"`, `\"60 deg\"`, `\"20 degC\"`, \
+         `\"293.15 K\"`, `\"68 degF\"`, `\"500 mA\"`, `\"50 ms\"`, `\"3 %\"`, `\"10.3 MPa/K\"`, \
+         `\"150 W/m^2/K\"`, `\"150 W/(m^2*K)\"`, `\"80 uohm cm\"`, `\"80e-8 ohm*m\"`, `\"24.2 kJ/kg\"`, \
+         `\"3000 K/A^2/s\"`, `\"1.1 1/s\"`, `\"4 bar\"`, `\"0.2 N/mm\"`.\n\n\
+         - Units: m, g, s, min, h, Hz, A, K, degC (°C), degF (°F), N, Pa, bar, J, W, V, ohm (Ω), %, deg (°), rad.\n\
+         - Prefixes: p n u µ μ m c k M G (not on min, h, degC, degF, %, deg).\n\
+         - Products by `*`, `·` or a space, quotients by `/`, powers by `^n`, `²` or `³`, and parentheses. \
+           A `/` takes everything up to the next `*` or `/`: `J/kg K` is J/(kg·K).\n\
+         - An absolute temperature (the keys of type *temperature*) takes `K`, `degC` or `degF` as its whole unit, \
+           with the offset: `\"20 degC\"` is 293.15 K. Inside a compound unit they are differences: \
+           `\"10.3 MPa/degC\"` is 10.3 MPa/K. A plain temperature is kelvin; below 150 it is accepted with a \
+           warning (it looks like °C).\n\
+         - Plain angles are radians: write `\"60 deg\"`.\n\
+         - NaN and infinity (`nan`, `inf`, `\"inf\"`) are rejected.\n\n",
+    );
+    for (table, intro) in TABLES {
+        s.push_str(&format!("## `[{table}]`\n\n{intro}\n\n"));
+        s.push_str("| key | type | SI unit | default | meaning |\n|---|---|---|---|---|\n");
+        for d in schema()
+            .iter()
+            .filter(|d| d.key.split('.').next() == Some(*table))
+        {
+            let default = match d.default {
+                "" => "required".to_string(),
+                x if d.key.starts_with("antagonist")
+                    && (x.starts_with("actuator.") || x.starts_with("electrical.")) =>
+                {
+                    format!("`{x}`")
+                }
+                x => match d.kind {
+                    Text(_) => format!("`\"{x}\"`"),
+                    _ => x.to_string(),
+                },
+            };
+            s.push_str(&format!(
+                "| `{}` | {} | {} | {} | {} |\n",
+                d.key,
+                kind_text(d.kind),
+                d.unit,
+                default,
+                d.doc
+            ));
+        }
+        s.push('\n');
+    }
+    s.push_str("## Material presets\n\n");
+    s.push_str(
+        "`material.preset` starts from one of these (files in `data/materials/`); any `[material]` key \
+         overrides its value.\n\n",
+    );
+    let presets = super::presets::presets();
+    s.push_str("| key |");
+    for p in &presets {
+        s.push_str(&format!(" `{}` |", p.name));
+    }
+    s.push_str("\n|---|");
+    for _ in &presets {
+        s.push_str("---|");
+    }
+    s.push('\n');
+    for (field, dim) in MATERIAL_FIELDS {
+        s.push_str(&format!("| `{field}` |"));
+        for p in &presets {
+            let v = super::presets::get_field(&p.material, field).unwrap_or(f64::NAN);
+            s.push_str(&format!(" {} |", format_quantity(v, *dim)));
+        }
+        s.push('\n');
+    }
+    s.push('\n');
+    for p in &presets {
+        s.push_str(&format!(
+            "- `{}`: {}\n",
+            p.name,
+            p.source.replace('\n', " ").trim()
+        ));
+    }
+    s
+}
