@@ -4,6 +4,7 @@
 //! Data flows one way: configuration file → validated [`scenario::Scenario`] → [`sim`] → trace → outputs.
 pub mod error;
 pub mod model;
+pub mod output;
 pub mod scenario;
 
 pub use error::{Error, Result};
