@@ -5,6 +5,7 @@
 pub mod error;
 pub mod model;
 pub mod output;
+pub mod plot;
 pub mod scenario;
 
 pub use error::{Error, Result};

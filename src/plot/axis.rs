@@ -1,0 +1,292 @@
+//! Axis ranges, 1–2–5 ticks and their labels, and the plotters coordinate that uses them.
+
+use plotters::coord::ranged1d::{KeyPointHint, NoDefaultFormatting, Ranged, ValueFormatter};
+
+/// Range covering `values` with `pad` (fraction of the span) either side, or the fixed range if
+/// one is given; never empty, never inverted.
+pub(super) fn axis_range(
+    fixed: Option<(f64, f64)>,
+    values: impl Iterator<Item = f64>,
+    pad: f64,
+) -> (f64, f64) {
+    if let Some((a, b)) = fixed {
+        if a.is_finite() && b.is_finite() {
+            return widen(a.min(b), a.max(b));
+        }
+    }
+    let (lo, hi) = values
+        .filter(|v| v.is_finite())
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), v| {
+            (lo.min(v), hi.max(v))
+        });
+    if lo > hi {
+        return (0.0, 1.0);
+    }
+    let span = hi - lo;
+    if span <= hi.abs().max(lo.abs()) * 1e-12 {
+        return widen(lo, hi);
+    }
+    (lo - pad * span, hi + pad * span)
+}
+
+/// Makes a degenerate range usable.
+pub(super) fn widen(lo: f64, hi: f64) -> (f64, f64) {
+    let m = lo.abs().max(hi.abs());
+    if hi - lo > m * 1e-12 && hi > lo {
+        return (lo, hi);
+    }
+    let half = if m > 0.0 { m * 0.05 } else { 0.5 };
+    (lo - half, hi + half)
+}
+
+/// Tick positions on a 1–2–5 step inside a range, and how to write them.
+#[derive(Debug, Clone)]
+pub(super) struct Ticks {
+    pub(super) values: Vec<f64>,
+    pub(super) fmt: TickFormat,
+}
+
+impl Ticks {
+    /// About `target` ticks (at least two) on a 1, 2 or 5 × 10ᵏ step.
+    pub(super) fn new(lo: f64, hi: f64, target: usize) -> Ticks {
+        let target = target.max(2);
+        let span = hi - lo;
+        let mag = 10f64.powf((span / target as f64).log10().floor());
+        // Of the round steps near span/target, the one whose tick count is nearest the target.
+        let mut step = [1.0, 2.0, 5.0, 10.0]
+            .map(|f| f * mag)
+            .into_iter()
+            .min_by_key(|st| multiples(lo, hi, *st).len().abs_diff(target))
+            .unwrap_or(mag);
+        loop {
+            let values = multiples(lo, hi, step);
+            if values.len() >= 2 || step <= span * 1e-6 {
+                return Ticks {
+                    fmt: TickFormat::new(lo, hi, step),
+                    values,
+                };
+            }
+            step = smaller_step(step);
+        }
+    }
+}
+
+/// The next round step below `step` (5 → 2 → 1 → 0.5 …).
+fn smaller_step(step: f64) -> f64 {
+    let mag = 10f64.powf((step.log10() + 1e-9).floor());
+    let f = (step / mag).round();
+    if f >= 5.0 {
+        2.0 * mag
+    } else if f >= 2.0 {
+        mag
+    } else {
+        0.5 * mag
+    }
+}
+
+/// Multiples of `step` (a 1, 2 or 5 × 10ᵏ step) in `[lo, hi]`, computed as (k·f)/10ⁿ from integers
+/// so that they are the nearest doubles to the decimal values (0.6, not 0.6000000000000001).
+pub(super) fn multiples(lo: f64, hi: f64, step: f64) -> Vec<f64> {
+    let eps = 1e-9;
+    let e = (step.log10() + eps).floor() as i32;
+    let f = (step / 10f64.powi(e)).round();
+    let value = |k: i64| {
+        if e >= 0 {
+            k as f64 * f * 10f64.powi(e)
+        } else {
+            k as f64 * f / 10f64.powi(-e)
+        }
+    };
+    let k0 = (lo / step - eps).ceil() as i64;
+    let k1 = (hi / step + eps).floor() as i64;
+    (k0..=k1.min(k0 + 1000))
+        .map(value)
+        .filter(|v| *v >= lo - step * eps && *v <= hi + step * eps)
+        .collect()
+}
+
+/// Writes tick values with the decimals their step needs, in `m×10ⁿ` form for magnitudes
+/// ≥ 10⁵ or < 10⁻³.
+#[derive(Debug, Clone, Copy)]
+pub(super) struct TickFormat {
+    step: f64,
+    exp: i32,
+}
+
+impl TickFormat {
+    pub(super) fn new(lo: f64, hi: f64, step: f64) -> TickFormat {
+        let m = lo.abs().max(hi.abs());
+        let exp = if m >= 1e5 || (m > 0.0 && m < 1e-3) {
+            (m.log10() + 1e-9).floor() as i32
+        } else {
+            0
+        };
+        TickFormat { step, exp }
+    }
+
+    /// A format for arbitrary listed values (contour levels): the step is their smallest gap.
+    pub(super) fn for_values(values: &[f64]) -> TickFormat {
+        let mut sorted: Vec<f64> = values.to_vec();
+        sorted.sort_by(f64::total_cmp);
+        let m = sorted.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+        let gap = sorted
+            .windows(2)
+            .map(|w| w[1] - w[0])
+            .filter(|d| *d > 0.0)
+            .fold(f64::INFINITY, f64::min);
+        let step = if gap.is_finite() {
+            gap
+        } else if m > 0.0 {
+            m / 10.0
+        } else {
+            1.0
+        };
+        // Enough decimals for the smallest gap, and for the values themselves.
+        let mut decimals_step = 10f64.powf((step.log10() + 1e-9).floor());
+        for v in &sorted {
+            while decimals_step > m * 1e-9
+                && ((v / decimals_step).round() * decimals_step - v).abs() > m * 1e-9
+            {
+                decimals_step /= 10.0;
+            }
+        }
+        TickFormat::new(-m, m, decimals_step)
+    }
+
+    pub(super) fn format(&self, v: f64) -> String {
+        if v.abs() < self.step * 1e-6 {
+            return "0".into();
+        }
+        let scale = 10f64.powi(self.exp);
+        let decimals = (-((self.step / scale).log10() + 1e-9).floor()).max(0.0) as usize;
+        let text = format!("{:.*}", decimals.min(15), v / scale).replace('-', "\u{2212}");
+        if self.exp == 0 {
+            text
+        } else {
+            format!("{text}×10{}", superscript(self.exp))
+        }
+    }
+}
+
+fn superscript(n: i32) -> String {
+    n.to_string()
+        .chars()
+        .map(|c| match c {
+            '-' => '⁻',
+            '0' => '⁰',
+            '1' => '¹',
+            '2' => '²',
+            '3' => '³',
+            '4' => '⁴',
+            '5' => '⁵',
+            '6' => '⁶',
+            '7' => '⁷',
+            '8' => '⁸',
+            _ => '⁹',
+        })
+        .collect()
+}
+
+/// A linear f64 axis whose grid lines and labels are exactly our ticks.
+#[derive(Debug, Clone)]
+pub(super) struct Axis {
+    lo: f64,
+    hi: f64,
+    pub(super) ticks: Ticks,
+}
+
+impl Axis {
+    pub(super) fn new((lo, hi): (f64, f64), target: usize) -> Axis {
+        Axis {
+            lo,
+            hi,
+            ticks: Ticks::new(lo, hi, target),
+        }
+    }
+
+    pub(super) fn label(&self, v: f64) -> String {
+        self.ticks.fmt.format(v)
+    }
+}
+
+impl Ranged for Axis {
+    type ValueType = f64;
+    type FormatOption = NoDefaultFormatting;
+
+    fn map(&self, v: &f64, limit: (i32, i32)) -> i32 {
+        let f = (v - self.lo) / (self.hi - self.lo);
+        let len = (limit.1 - limit.0) as f64;
+        if !f.is_finite() {
+            return limit.0;
+        }
+        // Same rounding as plotters' own f64 axis.
+        if len >= 0.0 {
+            limit.0 + (len * f + 1e-3).floor() as i32
+        } else {
+            limit.0 + (len * f - 1e-3).ceil() as i32
+        }
+    }
+
+    fn key_points<Hint: KeyPointHint>(&self, hint: Hint) -> Vec<f64> {
+        if hint.weight().allow_light_points() {
+            Vec::new()
+        } else {
+            self.ticks.values.clone()
+        }
+    }
+
+    fn range(&self) -> std::ops::Range<f64> {
+        self.lo..self.hi
+    }
+}
+
+impl ValueFormatter<f64> for Axis {
+    fn format_ext(&self, v: &f64) -> String {
+        self.label(*v)
+    }
+}
+
+/// Number of ticks to aim for on an axis `len` logical pixels long with labels about `label_len`
+/// logical pixels apart.
+pub(super) fn tick_target(len_px: u32, s: f64, label_len: f64) -> usize {
+    ((len_px as f64 / s / label_len).round() as usize).clamp(3, 10)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn ticks_are_round_and_formatted_by_step() {
+        let t = Ticks::new(-0.03, 1.03, 6);
+        assert_eq!(t.values, vec![0.0, 0.2, 0.4, 0.6, 0.8, 1.0]);
+        let labels: Vec<String> = t.values.iter().map(|v| t.fmt.format(*v)).collect();
+        assert_eq!(labels, ["0", "0.2", "0.4", "0.6", "0.8", "1.0"]);
+        let t = Ticks::new(0.0, 4e8, 4);
+        assert_eq!(t.fmt.format(2e8), "2×10⁸");
+        let t = Ticks::new(0.0, 4e-4, 4);
+        assert_eq!(t.fmt.format(1e-4), "1×10⁻⁴");
+        let t = Ticks::new(-20.0, 20.0, 4);
+        assert_eq!(t.fmt.format(-10.0), "\u{2212}10");
+    }
+
+    #[test]
+    fn listed_levels_get_enough_decimals() {
+        let f = TickFormat::for_values(&[0.25, 0.5, 0.75]);
+        assert_eq!(f.format(0.25), "0.25");
+        assert_eq!(f.format(0.5), "0.50");
+    }
+
+    #[test]
+    fn ranges_have_margins_and_survive_degenerate_data() {
+        let (a, b) = axis_range(None, [0.0, 10.0].into_iter(), 0.05);
+        assert!((a + 0.5).abs() < 1e-12 && (b - 10.5).abs() < 1e-12);
+        let (a, b) = axis_range(None, [3.0].into_iter(), 0.05);
+        assert!(a < 3.0 && b > 3.0);
+        assert_eq!(axis_range(None, std::iter::empty(), 0.05), (0.0, 1.0));
+        assert_eq!(
+            axis_range(Some((2.0, 1.0)), std::iter::empty(), 0.05),
+            (1.0, 2.0)
+        );
+    }
+}
