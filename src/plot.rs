@@ -1351,6 +1351,14 @@ mod tests {
     use super::*;
 
     #[test]
+    fn figure_paths_come_from_the_stem() {
+        let p = |s: &str, e: &str| with_extension(Path::new(s), e);
+        assert_eq!(p("out/trace", "svg"), Path::new("out/trace.svg"));
+        assert_eq!(p("out/trace.svg", "png"), Path::new("out/trace.png"));
+        assert_eq!(p("run.v2", "png"), Path::new("run.v2.png"));
+    }
+
+    #[test]
     fn clipping_splits_lines_at_the_bounds() {
         let b = Bounds::new((0.0, 1.0), (0.0, 1.0));
         let pieces = b.clip_polyline(&[(0.5, 0.5), (0.5, 2.0), (0.6, 0.5), (0.7, 0.5)]);

@@ -334,6 +334,17 @@ fn heat_map_with_failed_points_and_contours() {
     );
     assert_texts(&svg, &["1.0", "2.5"]);
 
+    // Axes may run downwards.
+    let mut down = map.clone();
+    down.y.reverse();
+    down.z.reverse();
+    let stem_down = stem.with_file_name("heatmap_down");
+    check_figure(
+        &write_heatmap(&down, &stem_down).unwrap(),
+        &stem_down,
+        HEATMAP_SIZE,
+    );
+
     // Degenerate maps still draw; inconsistent ones are refused.
     let tiny = HeatMap {
         x: vec![1.0],
