@@ -15,6 +15,8 @@ pub mod curves;
 pub mod error;
 pub mod examples;
 pub mod model;
+pub mod output;
+pub mod plot;
 pub mod reproduce;
 pub mod scenario;
 pub mod sim;
