@@ -17,9 +17,10 @@ fn prototype_pulse(c: &mut Criterion) {
         out.stats.rejected,
         out.stats.evaluations
     );
-    c.bench_function("prototype 6 A 50 ms pulse + 1 s cooling, antagonist, 1 ms output", |b| {
-        b.iter(|| smasim::sim::simulate(black_box(&sc)).expect("simulates"))
-    });
+    c.bench_function(
+        "prototype 6 A 50 ms pulse + 1 s cooling, antagonist, 1 ms output",
+        |b| b.iter(|| smasim::sim::simulate(black_box(&sc)).expect("simulates")),
+    );
     let mut fig2 = example_config("fig2-fibre").expect("embedded");
     fig2.set("drive.current=1.1").expect("valid");
     let sc2 = fig2.build().expect("builds").scenario;

@@ -52,9 +52,13 @@ pub struct CheckReport {
     /// Peak terminal current of the drive, A, and C i²/a for its fibre current, K.
     pub drive_peak_current_A: f64,
     pub steady_rise_K: f64,
+    /// Temperature rise the drive can reach (end of a single pulse, duty-averaged steady value of a train), K.
+    pub drive_rise_K: f64,
     /// Fibre stress at rest, cold (ξ = 1) and hot (ξ = 0), Pa.
     pub cold_stress_Pa: f64,
     pub hot_stress_Pa: f64,
+    /// Hot fibre stress against the load, Pa (None if there is no hot equilibrium).
+    pub hot_loaded_stress_Pa: Option<f64>,
     /// Pull at the rest length, cold and hot, N.
     pub cold_force_N: f64,
     pub hot_force_N: f64,
@@ -108,6 +112,14 @@ pub fn check(sc: &Scenario) -> Result<CheckReport> {
     let i_peak = peak_current(&sc.drive);
     let i_f = i_peak / spec.paths as f64;
     let rise = c * i_f * i_f / a;
+    // the temperature rise the drive itself can reach: steady for a constant current, the duty-averaged
+    // steady value for a pulse train, the end of the pulse for a single pulse (eq. 3), C i²/a otherwise
+    let reachable = match &sc.drive {
+        Drive::Off => 0.0,
+        Drive::Pulse { width, .. } => rise * (1.0 - (-a * width).exp()),
+        Drive::Pwm { duty, .. } => rise * duty,
+        _ => rise,
+    };
     let r_cold =
         spec.terminal_resistance(spec.fiber_resistance(m, 1.0, sc.environment.ambient, strain));
     let r_hot =
@@ -115,6 +127,11 @@ pub fn check(sc: &Scenario) -> Result<CheckReport> {
     let mut sys = System::new(sc)?;
     let y0 = sys.initial_state()?;
     let initial_length = sys.equilibrium(y0[1], y0[3])?.length;
+    // hot against the load (antagonist as at t = 0); a lost equilibrium here is reported, not fatal
+    let hot_loaded = sys
+        .equilibrium(0.0, y0[3])
+        .ok()
+        .and_then(|e| e.unit(0).map(|m| m.stress));
     let seg_len = match g {
         Geometry::Woven(w) => w.segment_length_at_gap(w.rest_gap),
         Geometry::Wire(w) => w.rest_length,
@@ -122,10 +139,21 @@ pub fn check(sc: &Scenario) -> Result<CheckReport> {
     let mut warnings = Vec::new();
     if hot.stress > LONG_LIFE_STRESS {
         warnings.push(format!(
-            "hot fibre stress at rest {:.0} MPa exceeds the {:.0} MPa long-life limit",
+            "held at its rest length, the hot fibres would carry {:.0} MPa, above the {:.0} MPa long-life limit",
             hot.stress / 1e6,
             LONG_LIFE_STRESS / 1e6
         ));
+    }
+    match hot_loaded {
+        Some(s) if s > LONG_LIFE_STRESS && !matches!(sc.load, crate::model::load::Load::Blocked) => {
+            warnings.push(format!(
+                "against its load the hot fibres carry {:.0} MPa, above the {:.0} MPa long-life limit",
+                s / 1e6,
+                LONG_LIFE_STRESS / 1e6
+            ))
+        }
+        None => warnings.push("no hot equilibrium against the load (the load is too heavy or too stiff)".into()),
+        _ => {}
     }
     if strain > LONG_LIFE_STRAIN {
         warnings.push(format!(
@@ -135,20 +163,20 @@ pub fn check(sc: &Scenario) -> Result<CheckReport> {
         ));
     }
     if i_peak > 0.0 {
-        if !(1.0..=500.0).contains(&rise) {
+        let steady = matches!(sc.drive, Drive::Constant { .. } | Drive::Pwm { .. });
+        if steady && !(1.0..=500.0).contains(&reachable) {
             warnings.push(format!(
-                "a steady drive of {i_peak:.3} A gives C i²/a = {rise:.3} K, outside 1–500 K"
+                "the drive ({i_peak:.3} A) settles at C i²/a = {reachable:.3} K above ambient, outside 1–500 K"
             ));
         }
-        let t_steady = sc.environment.ambient + rise - ZERO_CELSIUS;
-        if t_steady > 200.0 {
+        let t_reach = sc.environment.ambient + reachable - ZERO_CELSIUS;
+        if t_reach > 200.0 {
             warnings.push(format!(
-                "a steady drive of {i_peak:.3} A would heat the fibres to ≈ {t_steady:.0} °C (above 200 °C)"
+                "the drive ({i_peak:.3} A) can heat the fibres to ≈ {t_reach:.0} °C before latent heat and stress (above 200 °C)"
             ));
         }
     }
-    if sc.environment.lumped.is_some() {
-        let a_c = sc.environment.lumped.unwrap();
+    if let Some(a_c) = sc.environment.lumped {
         let rise1 = a_c.c / a_c.a;
         if !(1.0..=500.0).contains(&rise1) {
             warnings.push(format!(
@@ -193,8 +221,10 @@ pub fn check(sc: &Scenario) -> Result<CheckReport> {
         heat_transfer_W_per_m2K: h,
         drive_peak_current_A: i_peak,
         steady_rise_K: rise,
+        drive_rise_K: reachable,
         cold_stress_Pa: cold.stress,
         hot_stress_Pa: hot.stress,
+        hot_loaded_stress_Pa: hot_loaded,
         cold_force_N: cold.force,
         hot_force_N: hot.force,
         initial_length_m: initial_length,

@@ -18,7 +18,8 @@ pub const EXAMPLES: &[Example] = &[
     },
     Example {
         name: "prototype",
-        description: "LGH97 §4.2 prototype (8 disks, 6 notches, 100 µm) pulsed against a cold antagonist",
+        description:
+            "LGH97 §4.2 prototype (8 disks, 6 notches, 100 µm) pulsed against a cold antagonist",
         text: include_str!("../examples/prototype.toml"),
     },
     Example {

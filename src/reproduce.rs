@@ -138,34 +138,89 @@ pub fn reproduce(progress: &(dyn Fn(&str) + Sync)) -> Result<Reproduction> {
         .map(|&i| {
             let sc = with(&fib, &[format!("drive.current={i}")])?;
             let out = simulate(&sc)?;
-            let dry = with(&fib, &[format!("drive.current={i}"), "material.latent_heat=0".into()])?;
-            let rise = simulate(&dry)?.summary.peak_temperature_C - (dry.environment.ambient - 273.15);
+            let dry = with(
+                &fib,
+                &[
+                    format!("drive.current={i}"),
+                    "material.latent_heat=0".into(),
+                ],
+            )?;
+            let rise =
+                simulate(&dry)?.summary.peak_temperature_C - (dry.environment.ambient - 273.15);
             Ok((i, out, rise))
         })
         .collect();
-    let mut chart = Chart::new("LGH97 Fig. 2: 100 µm fibre, 50 ms pulses", "time (s)", "temperature (°C)");
+    let mut chart = Chart::new(
+        "LGH97 Fig. 2: 100 µm fibre, 50 ms pulses",
+        "time (s)",
+        "temperature (°C)",
+    );
     let mut rises = Vec::new();
     for r in runs {
         let (i, out, rise) = r?;
         simulations += 2;
-        chart = chart.series(&format!("{i:.1} A"), series_of(&out, |s| s.temperature - 273.15), Style::Line);
+        chart = chart.series(
+            format!("{i:.1} A"),
+            series_of(&out, |s| s.temperature - 273.15),
+            Style::Line,
+        );
         rises.push((i, rise));
     }
-    figures.push(Figure { stem: "fig2-pulse-family".into(), label: "Fig. 2".into(), chart });
+    figures.push(Figure {
+        stem: "fig2-pulse-family".into(),
+        label: "Fig. 2".into(),
+        chart,
+    });
     let first = rises.first().expect("six amplitudes").1;
     let last = rises.last().expect("six amplitudes").1;
-    rows.push(Row::new("Fig. 2", "100 µm fibre", "ΔT at 0.6 A, 50 ms (no latent heat)", "K", Relation::About, 53.0, first));
-    rows.push(Row::new("Fig. 2", "100 µm fibre", "ΔT at 1.1 A, 50 ms (no latent heat)", "K", Relation::About, 176.0, last));
+    rows.push(Row::new(
+        "Fig. 2",
+        "100 µm fibre",
+        "ΔT at 0.6 A, 50 ms (no latent heat)",
+        "K",
+        Relation::About,
+        53.0,
+        first,
+    ));
+    rows.push(Row::new(
+        "Fig. 2",
+        "100 µm fibre",
+        "ΔT at 1.1 A, 50 ms (no latent heat)",
+        "K",
+        Relation::About,
+        176.0,
+        last,
+    ));
 
     // Figs. 7, 10, 11: force–displacement curves of the four designs
     progress("Figs. 7, 10, 11: force–displacement curves");
     let fractions = [0.0, 0.25, 0.5, 0.75, 1.0];
     let designs: [(&str, &str, &'static str, &'static str); 5] = [
         ("prototype", "fig7-prototype", "Fig. 7", "prototype"),
-        ("microgripper-a", "fig10-microgripper-a", "Fig. 10", "microgripper A"),
-        ("microgripper-b", "fig10-microgripper-b", "Fig. 10", "microgripper B"),
-        ("muscle-100um", "fig11-muscle-100um", "Fig. 11", "muscle, 100 µm"),
-        ("muscle-200um", "fig11-muscle-200um", "Fig. 11", "muscle, 200 µm"),
+        (
+            "microgripper-a",
+            "fig10-microgripper-a",
+            "Fig. 10",
+            "microgripper A",
+        ),
+        (
+            "microgripper-b",
+            "fig10-microgripper-b",
+            "Fig. 10",
+            "microgripper B",
+        ),
+        (
+            "muscle-100um",
+            "fig11-muscle-100um",
+            "Fig. 11",
+            "muscle, 100 µm",
+        ),
+        (
+            "muscle-200um",
+            "fig11-muscle-200um",
+            "Fig. 11",
+            "muscle, 200 µm",
+        ),
     ];
     for (name, stem, fig, case) in designs {
         let sc = build(&example_config(name)?)?;
@@ -174,42 +229,124 @@ pub fn reproduce(progress: &(dyn Fn(&str) + Sync)) -> Result<Reproduction> {
         let xs = extensions(1.5 * rest, 61, Some(rest));
         let cs = curves(&sc, &fractions.map(Family::Fraction), &xs);
         let mut chart = Chart::new(
-            &format!("LGH97 {fig}: {case} (stroke {:.2} mm)", rest * 1e3),
+            format!("LGH97 {fig}: {case} (stroke {:.2} mm)", rest * 1e3),
             "extension from the memorized length (mm)",
             "force (N)",
         );
         for c in &cs {
-            let Family::Fraction(xi) = c.family else { continue };
+            let Family::Fraction(xi) = c.family else {
+                continue;
+            };
             chart = chart.series(
-                &format!("ξ = {xi:.2}"),
-                c.points.iter().map(|p| (p.displacement_m * 1e3, p.force_N)).collect(),
+                format!("ξ = {xi:.2}"),
+                c.points.iter().map(|p| (p.displacement_m * 1e3, p.force_N)),
                 Style::Line,
             );
         }
-        chart = chart.marker(rest * 1e3, rep.hot_force_N, &format!("{:.1} N at the stroke", rep.hot_force_N));
-        figures.push(Figure { stem: stem.into(), label: fig.into(), chart });
+        chart = chart.marker(
+            rest * 1e3,
+            rep.hot_force_N,
+            format!("{:.1} N at the stroke", rep.hot_force_N),
+        );
+        figures.push(Figure {
+            stem: stem.into(),
+            label: fig.into(),
+            chart,
+        });
         match name {
             "prototype" => {
-                rows.push(Row::new(fig, case, "maximum pulling force", "N", Relation::About, 4.0, rep.hot_force_N));
+                rows.push(Row::new(
+                    fig,
+                    case,
+                    "maximum pulling force",
+                    "N",
+                    Relation::About,
+                    4.0,
+                    rep.hot_force_N,
+                ));
             }
             "microgripper-a" => {
-                rows.push(Row::new(fig, case, "force at 0.3 mm stroke", "N", Relation::AtLeast, 5.0, rep.hot_force_N));
-                rows.push(Row::new(fig, case, "fibre strain", "%", Relation::AtMost, 1.0, rep.prestrain * 100.0));
+                rows.push(Row::new(
+                    fig,
+                    case,
+                    "force at 0.3 mm stroke",
+                    "N",
+                    Relation::AtLeast,
+                    5.0,
+                    rep.hot_force_N,
+                ));
+                rows.push(Row::new(
+                    fig,
+                    case,
+                    "fibre strain",
+                    "%",
+                    Relation::AtMost,
+                    1.0,
+                    rep.prestrain * 100.0,
+                ));
             }
             "microgripper-b" => {
-                rows.push(Row::new(fig, case, "force at 0.3 mm stroke", "N", Relation::AtLeast, 15.0, rep.hot_force_N));
-                rows.push(Row::new(fig, case, "fibre strain", "%", Relation::About, 1.7, rep.prestrain * 100.0));
+                rows.push(Row::new(
+                    fig,
+                    case,
+                    "force at 0.3 mm stroke",
+                    "N",
+                    Relation::AtLeast,
+                    15.0,
+                    rep.hot_force_N,
+                ));
+                rows.push(Row::new(
+                    fig,
+                    case,
+                    "fibre strain",
+                    "%",
+                    Relation::About,
+                    1.7,
+                    rep.prestrain * 100.0,
+                ));
             }
             "muscle-100um" | "muscle-200um" => {
                 let paper_force = if name == "muscle-100um" { 38.0 } else { 150.0 };
                 if name == "muscle-100um" {
-                    rows.push(Row::new(fig, case, "displacement gain", "–", Relation::About, 3.4, rep.gain));
+                    rows.push(Row::new(
+                        fig,
+                        case,
+                        "displacement gain",
+                        "–",
+                        Relation::About,
+                        3.4,
+                        rep.gain,
+                    ));
                     if let Geometry::Woven(w) = &sc.actuator.geometry {
-                        rows.push(Row::new(fig, case, "fibre strain at 25 mm (eq. 8, linearised)", "%", Relation::About, 2.0, w.linearised_strain(rest) * 100.0));
+                        rows.push(Row::new(
+                            fig,
+                            case,
+                            "fibre strain at 25 mm (eq. 8, linearised)",
+                            "%",
+                            Relation::About,
+                            2.0,
+                            w.linearised_strain(rest) * 100.0,
+                        ));
                     }
-                    rows.push(Row::new(fig, case, "fibre strain at 25 mm (exact)", "%", Relation::About, 2.0, rep.prestrain * 100.0));
+                    rows.push(Row::new(
+                        fig,
+                        case,
+                        "fibre strain at 25 mm (exact)",
+                        "%",
+                        Relation::About,
+                        2.0,
+                        rep.prestrain * 100.0,
+                    ));
                 }
-                rows.push(Row::new(fig, case, "maximum tension", "N", Relation::About, paper_force, rep.hot_force_N));
+                rows.push(Row::new(
+                    fig,
+                    case,
+                    "maximum tension",
+                    "N",
+                    Relation::About,
+                    paper_force,
+                    rep.hot_force_N,
+                ));
             }
             _ => {}
         }
@@ -222,26 +359,70 @@ pub fn reproduce(progress: &(dyn Fn(&str) + Sync)) -> Result<Reproduction> {
     let widths: Vec<f64> = (0..10).map(|k| 0.020 + 0.005 * k as f64).collect();
     let fam_a: Vec<Result<(f64, crate::sim::Outcome)>> = amps
         .par_iter()
-        .map(|&i| Ok((i, simulate(&with(&proto, &[format!("drive.current={i}"), "drive.width=0.05".into()])?)?)))
+        .map(|&i| {
+            Ok((
+                i,
+                simulate(&with(
+                    &proto,
+                    &[format!("drive.current={i}"), "drive.width=0.05".into()],
+                )?)?,
+            ))
+        })
         .collect();
     let fam_w: Vec<Result<(f64, crate::sim::Outcome)>> = widths
         .par_iter()
-        .map(|&w| Ok((w, simulate(&with(&proto, &[format!("drive.width={w}"), "drive.current=6".into()])?)?)))
+        .map(|&w| {
+            Ok((
+                w,
+                simulate(&with(
+                    &proto,
+                    &[format!("drive.width={w}"), "drive.current=6".into()],
+                )?)?,
+            ))
+        })
         .collect();
-    let mut ca = Chart::new("LGH97 Figs. 8/9 (left): 50 ms pulses, 4.2–7.8 A", "time (s)", "stroke (mm)");
+    let mut ca = Chart::new(
+        "LGH97 Figs. 8/9 (left): 50 ms pulses, 4.2–7.8 A",
+        "time (s)",
+        "stroke (mm)",
+    );
     for r in fam_a {
         let (i, out) = r?;
         simulations += 1;
-        ca = ca.series(&format!("{i:.1} A"), series_of(&out, |s| s.stroke * 1e3), Style::Line);
+        ca = ca.series(
+            format!("{i:.1} A"),
+            series_of(&out, |s| s.stroke * 1e3),
+            Style::Line,
+        );
     }
-    let mut cw = Chart::new("LGH97 Figs. 8/9 (right): 6 A pulses, 20–65 ms", "time (s)", "stroke (mm)");
+    let mut cw = Chart::new(
+        "LGH97 Figs. 8/9 (right): 6 A pulses, 20–65 ms",
+        "time (s)",
+        "stroke (mm)",
+    );
     for r in fam_w {
         let (w, out) = r?;
         simulations += 1;
-        cw = cw.series(&format!("{:.0} ms", w * 1e3), series_of(&out, |s| s.stroke * 1e3), Style::Line);
+        cw = cw.series(
+            format!("{:.0} ms", w * 1e3),
+            series_of(&out, |s| s.stroke * 1e3),
+            Style::Line,
+        );
     }
-    figures.push(Figure { stem: "fig9-amplitudes".into(), label: "Figs. 8/9".into(), chart: ca });
-    figures.push(Figure { stem: "fig9-widths".into(), label: "Figs. 8/9".into(), chart: cw });
+    figures.push(Figure {
+        stem: "fig9-amplitudes".into(),
+        label: "Figs. 8/9".into(),
+        chart: ca,
+    });
+    figures.push(Figure {
+        stem: "fig9-widths".into(),
+        label: "Figs. 8/9".into(),
+        chart: cw,
+    });
 
-    Ok(Reproduction { rows, figures, simulations })
+    Ok(Reproduction {
+        rows,
+        figures,
+        simulations,
+    })
 }

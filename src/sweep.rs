@@ -80,7 +80,11 @@ impl Metric {
             .ok_or_else(|| {
                 Error::Input(format!(
                     "unknown metric `{name}`; known: {}",
-                    Metric::ALL.iter().map(|m| m.1).collect::<Vec<_>>().join(", ")
+                    Metric::ALL
+                        .iter()
+                        .map(|m| m.1)
+                        .collect::<Vec<_>>()
+                        .join(", ")
                 ))
             })
     }
@@ -96,13 +100,18 @@ impl Metric {
     }
 
     fn transient(self) -> bool {
-        matches!(self, Metric::RiseTime | Metric::FallTime | Metric::PeakTemperature | Metric::MaxStroke)
+        matches!(
+            self,
+            Metric::RiseTime | Metric::FallTime | Metric::PeakTemperature | Metric::MaxStroke
+        )
     }
 }
 
 /// Parses `KEY=A..B[:N][:log]` against the key schema (units allowed on A and B).
 pub fn parse_vary(spec: &str) -> Result<Vary> {
-    let bad = |m: &str| Error::Input(format!("--vary `{spec}`: {m} (expected KEY=A..B[:N][:log], e.g. actuator.gap=\"1 mm..4 mm:31\")"));
+    let bad = |m: &str| {
+        Error::Input(format!("--vary `{spec}`: {m} (expected KEY=A..B[:N][:log], e.g. actuator.gap=\"1 mm..4 mm:31\")"))
+    };
     let (key, range) = spec.split_once('=').ok_or_else(|| bad("no `=`"))?;
     let key = key.trim();
     let doc = key_doc(key).ok_or_else(|| bad(&format!("unknown key `{key}`")))?;
@@ -122,12 +131,19 @@ pub fn parse_vary(spec: &str) -> Result<Vary> {
         } else if p == "lin" {
             spacing = Spacing::Linear;
         } else {
-            n = Some(p.parse().map_err(|_| bad(&format!("`{p}` is not a count")))?);
+            n = Some(
+                p.parse()
+                    .map_err(|_| bad(&format!("`{p}` is not a count")))?,
+            );
         }
     }
     let (a, b) = span.split_once("..").ok_or_else(|| bad("no `..`"))?;
-    let a = units::parse(a.trim().trim_matches('"'), dim).map_err(|e| bad(&e.to_string()))?.value;
-    let b = units::parse(b.trim().trim_matches('"'), dim).map_err(|e| bad(&e.to_string()))?.value;
+    let a = units::parse(a.trim().trim_matches('"'), dim)
+        .map_err(|e| bad(&e.to_string()))?
+        .value;
+    let b = units::parse(b.trim().trim_matches('"'), dim)
+        .map_err(|e| bad(&e.to_string()))?
+        .value;
     if !(a.is_finite() && b.is_finite()) || b < a {
         return Err(bad("B must not be below A"));
     }
@@ -170,7 +186,11 @@ pub fn parse_vary(spec: &str) -> Result<Vary> {
             })
             .collect()
     };
-    Ok(Vary { key: key.to_string(), values, integer })
+    Ok(Vary {
+        key: key.to_string(),
+        values,
+        integer,
+    })
 }
 
 /// One point of a sweep: the varied values, the metrics (None where failed) and why it failed.
@@ -185,7 +205,9 @@ pub struct Point {
 pub fn force_at_stroke(sc: &crate::scenario::Scenario, stroke: f64) -> f64 {
     let law = Constitutive::new(&sc.material);
     let g = &sc.actuator.geometry;
-    sc.actuator.mechanics(&law, g.memorized_length() + stroke, 0.0).force
+    sc.actuator
+        .mechanics(&law, g.memorized_length() + stroke, 0.0)
+        .force
 }
 
 fn evaluate(cfg: &Config, metrics: &[Metric], stroke: Option<f64>) -> Result<Vec<Option<f64>>> {
@@ -201,7 +223,9 @@ fn evaluate(cfg: &Config, metrics: &[Metric], stroke: Option<f64>) -> Result<Vec
         .map(|m| {
             Ok(match m {
                 Metric::ForceAtStroke => {
-                    let s = stroke.ok_or_else(|| Error::Input("metric force_at_stroke needs --stroke".into()))?;
+                    let s = stroke.ok_or_else(|| {
+                        Error::Input("metric force_at_stroke needs --stroke".into())
+                    })?;
                     Some(force_at_stroke(&sc, s))
                 }
                 Metric::MaxForce => Some(rep.hot_force_N),
@@ -259,8 +283,16 @@ pub fn sweep(
                 .and_then(|_| evaluate(&cfg, metrics, stroke));
             progress();
             match result {
-                Ok(m) => Point { values, metrics: m, error: None },
-                Err(e) => Point { values, metrics: vec![None; metrics.len()], error: Some(e.to_string()) },
+                Ok(m) => Point {
+                    values,
+                    metrics: m,
+                    error: None,
+                },
+                Err(e) => Point {
+                    values,
+                    metrics: vec![None; metrics.len()],
+                    error: Some(e.to_string()),
+                },
             }
         })
         .collect())

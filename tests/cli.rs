@@ -18,7 +18,10 @@ fn json(out: &Output) -> serde_json::Value {
         String::from_utf8_lossy(&out.stderr)
     );
     serde_json::from_slice(&out.stdout).unwrap_or_else(|e| {
-        panic!("stdout is one JSON document ({e}):\n{}", String::from_utf8_lossy(&out.stdout))
+        panic!(
+            "stdout is one JSON document ({e}):\n{}",
+            String::from_utf8_lossy(&out.stdout)
+        )
     })
 }
 
@@ -43,23 +46,61 @@ fn every_example_checks_simulates_and_draws_curves() {
         let out = tmp.path().join(stem);
         let o = out.to_str().unwrap();
         let s = json(&smasim(&["simulate", p, "--json", "--out", o]));
-        for key in ["peak_temperature_C", "max_stroke_m", "rise_time_s", "fall_time_s", "peak_force_N", "energy_J", "steps", "wall_time_s"] {
+        for key in [
+            "peak_temperature_C",
+            "max_stroke_m",
+            "rise_time_s",
+            "fall_time_s",
+            "peak_force_N",
+            "energy_J",
+            "steps",
+            "wall_time_s",
+        ] {
             assert!(s.get(key).is_some(), "{stem}: summary lacks {key}");
         }
-        assert!(s["energy_J"].as_f64().unwrap() > 0.0, "{stem}: no energy in");
-        assert!(s["energy_balance_error"].as_f64().unwrap() < 1e-3, "{stem}: energy balance");
+        assert!(
+            s["energy_J"].as_f64().unwrap() > 0.0,
+            "{stem}: no energy in"
+        );
+        assert!(
+            s["energy_balance_error"].as_f64().unwrap() < 1e-3,
+            "{stem}: energy balance"
+        );
         let trace = std::fs::read_to_string(out.join("trace.csv")).unwrap();
         let header = trace.lines().next().unwrap();
         assert!(header.starts_with("time_s,current_A,voltage_V,power_W,temperature_C,martensite_fraction,stress_Pa,strain,force_N,length_m,stroke_m,resistance_ohm"), "{stem}: {header}");
-        assert!(!trace.contains("NaN") && !trace.contains("inf"), "{stem}: non-finite value in the trace");
-        for f in ["summary.json", "response.svg", "response.png", "hysteresis.svg", "hysteresis.png", "force-displacement.svg", "force-displacement.png"] {
+        assert!(
+            !trace.contains("NaN") && !trace.contains("inf"),
+            "{stem}: non-finite value in the trace"
+        );
+        for f in [
+            "summary.json",
+            "response.svg",
+            "response.png",
+            "hysteresis.svg",
+            "hysteresis.png",
+            "force-displacement.svg",
+            "force-displacement.png",
+        ] {
             assert!(out.join(f).is_file(), "{stem}: {f} not written");
         }
-        let cv = json(&smasim(&["curves", p, "--json", "--fractions", "0,1", "--out", o]));
+        let cv = json(&smasim(&[
+            "curves",
+            p,
+            "--json",
+            "--fractions",
+            "0,1",
+            "--out",
+            o,
+        ]));
         let curves = cv["curves"].as_array().unwrap();
         assert_eq!(curves.len(), 2);
         let hot = &curves[0]["points"];
-        assert!(hot.as_array().unwrap().iter().all(|pt| pt["force_N"].as_f64().unwrap() >= 0.0 || stem.contains("spring")));
+        assert!(hot
+            .as_array()
+            .unwrap()
+            .iter()
+            .all(|pt| pt["force_N"].as_f64().unwrap() >= 0.0 || stem.contains("spring")));
     }
     assert!(n >= 6, "only {n} examples");
 }
@@ -67,57 +108,110 @@ fn every_example_checks_simulates_and_draws_curves() {
 #[test]
 fn embedded_examples_match_the_files() {
     for e in smasim::examples::EXAMPLES {
-        let text = std::fs::read_to_string(examples_dir().join(format!("{}.toml", e.name))).unwrap();
+        let text =
+            std::fs::read_to_string(examples_dir().join(format!("{}.toml", e.name))).unwrap();
         assert_eq!(text, e.text, "{}", e.name);
         let out = smasim(&["check", "--example", e.name, "--json"]);
-        assert!(out.status.success(), "{}: {}", e.name, String::from_utf8_lossy(&out.stderr));
+        assert!(
+            out.status.success(),
+            "{}: {}",
+            e.name,
+            String::from_utf8_lossy(&out.stderr)
+        );
     }
 }
 
 #[test]
 fn check_json_has_the_contract_fields_and_hand_values() {
     let v = json(&smasim(&["check", "--example", "muscle-100um", "--json"]));
-    for key in ["fiber_count", "fiber_length_m", "total_fiber_length_m", "sin_alpha", "gain", "length_m", "prestrain", "fiber_mass_kg", "resistance_ohm", "thermal_C", "thermal_a", "time_constant_s", "warnings"] {
+    for key in [
+        "fiber_count",
+        "fiber_length_m",
+        "total_fiber_length_m",
+        "sin_alpha",
+        "gain",
+        "length_m",
+        "prestrain",
+        "fiber_mass_kg",
+        "resistance_ohm",
+        "thermal_C",
+        "thermal_a",
+        "time_constant_s",
+        "warnings",
+    ] {
         assert!(v.get(key).is_some(), "check --json lacks {key}");
     }
     // 24 notches × 2 × 34 cells; gain 3.4007 and exact strain 1.7751 % by hand (PHYSICS §8)
     assert_eq!(v["fiber_count"], 24 * 2 * 34);
     assert!((v["gain"].as_f64().unwrap() - 3.400686).abs() < 1e-4);
     assert!((v["prestrain"].as_f64().unwrap() - 0.017751).abs() < 1e-5);
-    assert!((v["length_m"].as_f64().unwrap() - 0.147).abs() < 1e-9);
-    // 100 µm Flexinol-type: C ≈ 3.0e3 K/(A² s) with ρ_e = 1e-6 and a ≈ 1.1 1/s (PHYSICS §1)
+    assert!((v["length_m"].as_f64().unwrap() - 0.147).abs() < 1e-8);
+    // 100 µm fibre, ρ_e = 1e-6: C = ρ_e/(ρ c_p s²) = 3003.4 K/(A² s) unstretched (PHYSICS §1), times
+    // (1 + ε)² = 1.017751² for the constant-volume stretch at rest: 3110.9; a ≈ 1.1 1/s
     let c = v["thermal_C"].as_f64().unwrap();
     let a = v["thermal_a"].as_f64().unwrap();
-    assert!((c / 3003.0 - 1.0).abs() < 0.03, "C = {c}");
+    assert!(
+        (c / (3003.4 * 1.017751f64.powi(2)) - 1.0).abs() < 1e-3,
+        "C = {c}"
+    );
     assert!(a > 0.9 && a < 1.4, "a = {a}");
     // the hot stress at rest (17 GPa × 1.775 % ≈ 302 MPa) is above the long-life figure: a warning
     let warnings = v["warnings"].as_array().unwrap();
-    assert!(warnings.iter().any(|w| w.as_str().unwrap().contains("172 MPa")), "{warnings:?}");
+    assert!(
+        warnings
+            .iter()
+            .any(|w| w.as_str().unwrap().contains("172 MPa")),
+        "{warnings:?}"
+    );
 }
 
 #[test]
 fn curves_json_contract_and_rest_extension_point() {
     let tmp = tempfile::tempdir().unwrap();
-    let v = json(&smasim(&["curves", "--example", "microgripper-a", "--json", "--out", tmp.path().to_str().unwrap()]));
+    let v = json(&smasim(&[
+        "curves",
+        "--example",
+        "microgripper-a",
+        "--json",
+        "--out",
+        tmp.path().to_str().unwrap(),
+    ]));
     let curves = v["curves"].as_array().unwrap();
     assert_eq!(curves.len(), 5);
-    let hot = curves.iter().find(|c| c["martensite_fraction"] == 0.0).unwrap();
+    let hot = curves
+        .iter()
+        .find(|c| c["martensite_fraction"] == 0.0)
+        .unwrap();
     let pts = hot["points"].as_array().unwrap();
     for key in ["displacement_m", "force_N", "strain", "stress_Pa"] {
         assert!(pts[0].get(key).is_some());
     }
     // the rest extension (the 0.3 mm stroke) is among the points, with the hand-computed 5.55 N
-    let at = pts.iter().find(|p| (p["displacement_m"].as_f64().unwrap() - 0.3e-3).abs() < 1e-12).expect("0.3 mm point");
+    let at = pts
+        .iter()
+        .find(|p| (p["displacement_m"].as_f64().unwrap() - 0.3e-3).abs() < 1e-12)
+        .expect("0.3 mm point");
     assert!((at["force_N"].as_f64().unwrap() - 5.5496).abs() < 5e-3);
     // zero force at zero extension, monotone after
     assert_eq!(pts[0]["force_N"].as_f64().unwrap(), 0.0);
-    assert!(pts.windows(2).all(|w| w[1]["force_N"].as_f64() >= w[0]["force_N"].as_f64()));
+    assert!(pts
+        .windows(2)
+        .all(|w| w[1]["force_N"].as_f64() >= w[0]["force_N"].as_f64()));
 }
 
 #[test]
 fn set_overrides_reach_the_simulation() {
     let a = json(&smasim(&["check", "--example", "prototype", "--json"]));
-    let b = json(&smasim(&["check", "--example", "prototype", "--json", "--set", "actuator.disks=12", "--set", "electrical.paths=11"]));
+    let b = json(&smasim(&[
+        "check",
+        "--example",
+        "prototype",
+        "--json",
+        "--set",
+        "actuator.disks=12",
+        "--set",
+        "electrical.paths=11",
+    ]));
     assert_eq!(a["fiber_count"], 2 * 6 * 7);
     assert_eq!(b["fiber_count"], 2 * 6 * 11);
 }
@@ -125,7 +219,12 @@ fn set_overrides_reach_the_simulation() {
 #[test]
 fn materials_lists_the_presets() {
     let v = json(&smasim(&["materials", "--json"]));
-    let names: Vec<&str> = v["materials"].as_array().unwrap().iter().map(|m| m["name"].as_str().unwrap()).collect();
+    let names: Vec<&str> = v["materials"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|m| m["name"].as_str().unwrap())
+        .collect();
     for p in ["flexinol-lt", "flexinol-ht", "lgh97"] {
         assert!(names.contains(&p), "{names:?}");
     }
@@ -148,10 +247,20 @@ fn malformed_configurations_exit_2_with_a_message() {
             .map(|s| s.trim().to_string());
         let out = smasim(&["check", path.to_str().unwrap()]);
         let stderr = String::from_utf8_lossy(&out.stderr);
-        assert_eq!(out.status.code(), Some(2), "{}: status {:?}, stderr {stderr}", path.display(), out.status);
+        assert_eq!(
+            out.status.code(),
+            Some(2),
+            "{}: status {:?}, stderr {stderr}",
+            path.display(),
+            out.status
+        );
         assert!(!stderr.contains("panicked"), "{}: {stderr}", path.display());
         if let Some(e) = expect {
-            assert!(stderr.contains(&e), "{}: stderr lacks `{e}`:\n{stderr}", path.display());
+            assert!(
+                stderr.contains(&e),
+                "{}: stderr lacks `{e}`:\n{stderr}",
+                path.display()
+            );
         }
         n += 1;
     }
@@ -162,7 +271,9 @@ fn malformed_configurations_exit_2_with_a_message() {
     for p in [empty.clone(), tmp.path().join("missing.toml")] {
         let out = smasim(&["check", p.to_str().unwrap()]);
         assert_eq!(out.status.code(), Some(2), "{}", p.display());
-        assert!(String::from_utf8_lossy(&out.stderr).contains(p.file_name().unwrap().to_str().unwrap()));
+        assert!(
+            String::from_utf8_lossy(&out.stderr).contains(p.file_name().unwrap().to_str().unwrap())
+        );
         n += 1;
     }
     assert!(n >= 15, "only {n} malformed configurations");
@@ -173,14 +284,31 @@ fn bad_usage_exits_2() {
     for args in [
         vec!["check"],
         vec!["simulate", "--example", "nonesuch"],
-        vec!["check", "--example", "prototype", "--set", "actuator.notches=1"],
+        vec![
+            "check",
+            "--example",
+            "prototype",
+            "--set",
+            "actuator.notches=1",
+        ],
         vec!["check", "--example", "prototype", "--set", "nokey"],
         vec!["curves", "--example", "prototype", "--fractions", "2"],
-        vec!["curves", "--example", "prototype", "--extension", "3 mm..1 mm:5"],
+        vec![
+            "curves",
+            "--example",
+            "prototype",
+            "--extension",
+            "3 mm..1 mm:5",
+        ],
         vec!["frobnicate"],
     ] {
         let out = smasim(&args);
-        assert_eq!(out.status.code(), Some(2), "{args:?}: {}", String::from_utf8_lossy(&out.stderr));
+        assert_eq!(
+            out.status.code(),
+            Some(2),
+            "{args:?}: {}",
+            String::from_utf8_lossy(&out.stderr)
+        );
     }
 }
 
@@ -188,9 +316,20 @@ fn bad_usage_exits_2() {
 fn a_lost_equilibrium_exits_1() {
     // a dead weight far beyond what the wire can hold below 20 % strain
     let tmp = tempfile::tempdir().unwrap();
-    let out = smasim(&["simulate", "--example", "fig2-fibre", "--set", "load.force=500", "--out", tmp.path().to_str().unwrap()]);
+    let out = smasim(&[
+        "simulate",
+        "--example",
+        "fig2-fibre",
+        "--set",
+        "load.force=500",
+        "--out",
+        tmp.path().to_str().unwrap(),
+    ]);
     let stderr = String::from_utf8_lossy(&out.stderr);
     assert_eq!(out.status.code(), Some(1), "{stderr}");
     assert!(stderr.contains("equilibrium"), "{stderr}");
-    assert!(!tmp.path().join("trace.csv").exists(), "no half-written output");
+    assert!(
+        !tmp.path().join("trace.csv").exists(),
+        "no half-written output"
+    );
 }

@@ -485,7 +485,10 @@ fn warnings_for_doubtful_values() {
     );
     let b = build_str(&format!(
         "[material]\nmartensite_modulus = \"40 GPa\"\n{}",
-        WOVEN.replace("\"3 %\"", "\"5 %\"")
+        // a wider gap: at 2 mm a 5 % prestrain would leave the fibres taut with the disks touching
+        WOVEN
+            .replace("\"3 %\"", "\"5 %\"")
+            .replace("gap = \"2 mm\"", "gap = \"4 mm\"")
     ))
     .unwrap();
     assert!(

@@ -756,6 +756,14 @@ impl B<'_> {
                 &pk,
                 format!("expected a prestrain in (-50 %, 50 %), found {}", fmt_num(p)),
             ),
+            GeometryError::TautAtContact { prestrain, max } => b.err(
+                &pk,
+                format!(
+                    "a prestrain of {} leaves the fibres taut even with the disks touching: it must be below {}",
+                    fmt_num(prestrain),
+                    fmt_num(max)
+                ),
+            ),
             GeometryError::Disks(m) => b.err(disks_key, m),
         }
         };

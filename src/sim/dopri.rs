@@ -110,6 +110,7 @@ fn axpy<const N: usize>(y: &[f64; N], h: f64, terms: &[(f64, &[f64; N])]) -> [f6
 
 /// Integrates from (t0, y0) to t1 without crossing t1, calling `on_step` after every accepted step.
 /// `h` is the proposed first step (0 = choose); returns the state at t1 and the last step size used.
+#[allow(clippy::too_many_arguments)]
 pub fn integrate<const N: usize, S: OdeSystem<N>>(
     sys: &mut S,
     t0: f64,

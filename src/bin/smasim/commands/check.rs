@@ -26,24 +26,94 @@ pub fn exec(args: CheckArgs) -> anyhow::Result<u8> {
     let r = &rep;
     println!("{} ({} actuator): valid", r.name, r.kind);
     let lines: Vec<(&str, String)> = vec![
-        ("fibres (segments)", format!("{} in {} parallel paths of {}", r.fiber_count, r.paths, r.fibers_per_path)),
-        ("fibre length (one cell, at rest)", eng(r.fiber_length_m, "m")),
-        ("memorized fibre length", eng(r.memorized_fiber_length_m, "m")),
+        (
+            "fibres (segments)",
+            format!(
+                "{} in {} parallel paths of {}",
+                r.fiber_count, r.paths, r.fibers_per_path
+            ),
+        ),
+        (
+            "fibre length (one cell, at rest)",
+            eng(r.fiber_length_m, "m"),
+        ),
+        (
+            "memorized fibre length",
+            eng(r.memorized_fiber_length_m, "m"),
+        ),
         ("total fibre length", eng(r.total_fiber_length_m, "m")),
-        ("sin α / displacement gain", format!("{:.4} / {:.4}", r.sin_alpha, r.gain)),
-        ("length at rest / memorized", format!("{} / {}", eng(r.length_m, "m"), eng(r.memorized_length_m, "m"))),
+        (
+            "sin α / displacement gain",
+            format!("{:.4} / {:.4}", r.sin_alpha, r.gain),
+        ),
+        (
+            "length at rest / memorized",
+            format!(
+                "{} / {}",
+                eng(r.length_m, "m"),
+                eng(r.memorized_length_m, "m")
+            ),
+        ),
         ("free stroke", eng(r.free_stroke_m, "m")),
-        ("fibre strain at rest", format!("{:.3} %", r.prestrain * 100.0)),
+        (
+            "fibre strain at rest",
+            format!("{:.3} %", r.prestrain * 100.0),
+        ),
         ("fibre mass", eng(r.fiber_mass_kg * 1e3, "g")),
-        ("resistance cold / hot", format!("{} / {}", eng(r.resistance_ohm, "Ω"), eng(r.resistance_hot_ohm, "Ω"))),
-        ("thermal C (per fibre)", format!("{:.4e} K/(A²·s)", r.thermal_C)),
-        ("thermal a (90 °C surface)", format!("{:.4} 1/s", r.thermal_a)),
+        (
+            "resistance cold / hot",
+            format!(
+                "{} / {}",
+                eng(r.resistance_ohm, "Ω"),
+                eng(r.resistance_hot_ohm, "Ω")
+            ),
+        ),
+        (
+            "thermal C (per fibre)",
+            format!("{:.4e} K/(A²·s)", r.thermal_C),
+        ),
+        (
+            "thermal a (90 °C surface)",
+            format!("{:.4} 1/s", r.thermal_a),
+        ),
         ("time constant", eng(r.time_constant_s, "s")),
-        ("h at 90 °C (with radiation)", format!("{:.1} W/(m²·K)", r.heat_transfer_W_per_m2K)),
-        ("drive peak current / C i²/a", format!("{} / {:.1} K", eng(r.drive_peak_current_A, "A"), r.steady_rise_K)),
-        ("stress at rest cold / hot", format!("{} / {}", eng(r.cold_stress_Pa, "Pa"), eng(r.hot_stress_Pa, "Pa"))),
-        ("pull at rest cold / hot", format!("{} / {}", eng(r.cold_force_N, "N"), eng(r.hot_force_N, "N"))),
-        ("length at t = 0 (against the load)", eng(r.initial_length_m, "m")),
+        (
+            "h at 90 °C (with radiation)",
+            format!("{:.1} W/(m²·K)", r.heat_transfer_W_per_m2K),
+        ),
+        (
+            "drive peak current / C i²/a",
+            format!(
+                "{} / {:.1} K",
+                eng(r.drive_peak_current_A, "A"),
+                r.steady_rise_K
+            ),
+        ),
+        (
+            "temperature rise the drive reaches",
+            format!("{:.1} K (before latent heat)", r.drive_rise_K),
+        ),
+        (
+            "stress at rest cold / hot",
+            format!(
+                "{} / {}",
+                eng(r.cold_stress_Pa, "Pa"),
+                eng(r.hot_stress_Pa, "Pa")
+            ),
+        ),
+        (
+            "hot stress against the load",
+            r.hot_loaded_stress_Pa
+                .map_or("no equilibrium".into(), |s| eng(s, "Pa")),
+        ),
+        (
+            "pull at rest cold / hot",
+            format!("{} / {}", eng(r.cold_force_N, "N"), eng(r.hot_force_N, "N")),
+        ),
+        (
+            "length at t = 0 (against the load)",
+            eng(r.initial_length_m, "m"),
+        ),
     ];
     for (k, v) in lines {
         println!("  {k:<36} {v}");

@@ -38,7 +38,9 @@ impl ScenarioArgs {
                     .unwrap_or_else(|| "scenario".into()),
             ),
             (None, None) => {
-                return Err(smasim::Error::Input("give a CONFIG file or --example NAME".into()).into())
+                return Err(
+                    smasim::Error::Input("give a CONFIG file or --example NAME".into()).into(),
+                )
             }
         };
         for s in &self.set {
@@ -87,7 +89,9 @@ pub fn finite_json(v: serde_json::Value) -> serde_json::Value {
     match v {
         Value::Number(n) if n.as_f64().is_some_and(|x| !x.is_finite()) => Value::Null,
         Value::Array(a) => Value::Array(a.into_iter().map(finite_json).collect()),
-        Value::Object(o) => Value::Object(o.into_iter().map(|(k, v)| (k, finite_json(v))).collect()),
+        Value::Object(o) => {
+            Value::Object(o.into_iter().map(|(k, v)| (k, finite_json(v))).collect())
+        }
         other => other,
     }
 }
@@ -100,11 +104,29 @@ pub fn eng(value: f64, unit: &str) -> String {
     if value == 0.0 {
         return format!("0 {unit}");
     }
-    let prefixes = [(-9, "n"), (-6, "µ"), (-3, "m"), (0, ""), (3, "k"), (6, "M"), (9, "G")];
+    let prefixes = [
+        (-9, "n"),
+        (-6, "µ"),
+        (-3, "m"),
+        (0, ""),
+        (3, "k"),
+        (6, "M"),
+        (9, "G"),
+    ];
     let exp = (value.abs().log10() / 3.0).floor() as i32 * 3;
     let exp = exp.clamp(-9, 9);
-    let p = prefixes.iter().find(|(e, _)| *e == exp).map(|x| x.1).unwrap_or("");
+    let p = prefixes
+        .iter()
+        .find(|(e, _)| *e == exp)
+        .map(|x| x.1)
+        .unwrap_or("");
     let scaled = value / 10f64.powi(exp);
-    let digits = if scaled.abs() >= 100.0 { 1 } else if scaled.abs() >= 10.0 { 2 } else { 3 };
+    let digits = if scaled.abs() >= 100.0 {
+        1
+    } else if scaled.abs() >= 10.0 {
+        2
+    } else {
+        3
+    };
     format!("{scaled:.digits$} {p}{unit}")
 }

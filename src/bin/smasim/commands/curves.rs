@@ -30,15 +30,34 @@ pub struct CurvesArgs {
 }
 
 /// Parses "A..B:N" (A and B lengths with optional units) into (a, b, n).
-pub fn parse_range(text: &str, kind: smasim::units::Dimension, what: &str) -> Result<(f64, f64, usize), Error> {
-    let bad = |m: String| Error::Input(format!("{what} `{text}`: {m} (expected A..B:N, e.g. \"0 mm..3 mm:61\")"));
+pub fn parse_range(
+    text: &str,
+    kind: smasim::units::Dimension,
+    what: &str,
+) -> Result<(f64, f64, usize), Error> {
+    let bad = |m: String| {
+        Error::Input(format!(
+            "{what} `{text}`: {m} (expected A..B:N, e.g. \"0 mm..3 mm:61\")"
+        ))
+    };
     let (range, n) = match text.rsplit_once(':') {
-        Some((r, n)) => (r, n.trim().parse::<usize>().map_err(|_| bad(format!("`{n}` is not a count")))?),
+        Some((r, n)) => (
+            r,
+            n.trim()
+                .parse::<usize>()
+                .map_err(|_| bad(format!("`{n}` is not a count")))?,
+        ),
         None => (text, 61),
     };
-    let (a, b) = range.split_once("..").ok_or_else(|| bad("no `..`".into()))?;
-    let a = smasim::units::parse(a.trim(), kind).map(|p| p.value).map_err(|e| bad(e.to_string()))?;
-    let b = smasim::units::parse(b.trim(), kind).map(|p| p.value).map_err(|e| bad(e.to_string()))?;
+    let (a, b) = range
+        .split_once("..")
+        .ok_or_else(|| bad("no `..`".into()))?;
+    let a = smasim::units::parse(a.trim(), kind)
+        .map(|p| p.value)
+        .map_err(|e| bad(e.to_string()))?;
+    let b = smasim::units::parse(b.trim(), kind)
+        .map(|p| p.value)
+        .map_err(|e| bad(e.to_string()))?;
     if n < 2 {
         return Err(bad("at least 2 points".into()));
     }
@@ -54,16 +73,20 @@ pub fn exec(args: CurvesArgs) -> anyhow::Result<u8> {
     let sc = &loaded.scenario;
     let families: Vec<Family> = if let Some(t) = &args.temperatures {
         t.split(',')
-            .map(|v| smasim::units::parse(v.trim(), smasim::units::Dimension::Temperature)
-                .map(|p| Family::Temperature(p.value))
-                .map_err(|e| Error::Input(format!("--temperatures `{v}`: {e}"))))
+            .map(|v| {
+                smasim::units::parse(v.trim(), smasim::units::Dimension::Temperature)
+                    .map(|p| Family::Temperature(p.value))
+                    .map_err(|e| Error::Input(format!("--temperatures `{v}`: {e}")))
+            })
             .collect::<Result<_, _>>()?
     } else {
         let list = args.fractions.as_deref().unwrap_or("0,0.25,0.5,0.75,1");
         list.split(',')
             .map(|v| match v.trim().parse::<f64>() {
                 Ok(x) if (0.0..=1.0).contains(&x) => Ok(Family::Fraction(x)),
-                _ => Err(Error::Input(format!("--fractions `{v}`: expected a number in [0, 1]"))),
+                _ => Err(Error::Input(format!(
+                    "--fractions `{v}`: expected a number in [0, 1]"
+                ))),
             })
             .collect::<Result<_, _>>()?
     };
@@ -82,12 +105,16 @@ pub fn exec(args: CurvesArgs) -> anyhow::Result<u8> {
     let dir = out_dir(&args.out, "curves");
     let mut rows = Vec::new();
     let mut chart = Chart::new(
-        &format!("{}: force against displacement", sc.name),
+        format!("{}: force against displacement", sc.name),
         "extension from the memorized length (mm)",
         "force (N)",
     );
     for c in &cs {
-        chart = chart.series(&label(&c.family), c.points.iter().map(|p| (p.displacement_m * 1e3, p.force_N)).collect(), Style::Line);
+        chart = chart.series(
+            label(&c.family),
+            c.points.iter().map(|p| (p.displacement_m * 1e3, p.force_N)),
+            Style::Line,
+        );
         let (xi_s, t_s) = match c.family {
             Family::Fraction(x) => (x.to_string(), String::new()),
             Family::Temperature(t) => (String::new(), (t - 273.15).to_string()),
@@ -105,10 +132,19 @@ pub fn exec(args: CurvesArgs) -> anyhow::Result<u8> {
             ]);
         }
     }
-    let header: Vec<String> = ["curve", "curve_fraction", "curve_temperature_C", "martensite_fraction", "displacement_m", "force_N", "strain", "stress_Pa"]
-        .iter()
-        .map(|s| s.to_string())
-        .collect();
+    let header: Vec<String> = [
+        "curve",
+        "curve_fraction",
+        "curve_temperature_C",
+        "martensite_fraction",
+        "displacement_m",
+        "force_N",
+        "strain",
+        "stress_Pa",
+    ]
+    .iter()
+    .map(|s| s.to_string())
+    .collect();
     let mut written = Vec::new();
     let csv = dir.join("curves.csv");
     write_csv_records(&csv, &header, &rows)?;
@@ -134,8 +170,18 @@ pub fn exec(args: CurvesArgs) -> anyhow::Result<u8> {
         print_json(&finite_json(serde_json::json!({ "curves": json })))?;
     } else {
         for c in &cs {
-            let hot = c.points.iter().find(|p| (p.displacement_m - rest).abs() < 1e-15).map(|p| p.force_N);
-            println!("{}: {} points, force at the rest extension ({:.3} mm): {}", label(&c.family), c.points.len(), rest * 1e3, hot.map_or("—".into(), |f| format!("{f:.4} N")));
+            let hot = c
+                .points
+                .iter()
+                .find(|p| (p.displacement_m - rest).abs() < 1e-15)
+                .map(|p| p.force_N);
+            println!(
+                "{}: {} points, force at the rest extension ({:.3} mm): {}",
+                label(&c.family),
+                c.points.len(),
+                rest * 1e3,
+                hot.map_or("—".into(), |f| format!("{f:.4} N"))
+            );
         }
     }
     report_written(&written);

@@ -15,7 +15,11 @@ pub fn exec(args: ExamplesArgs) -> anyhow::Result<u8> {
             let ex = smasim::examples::example(&name).ok_or_else(|| {
                 smasim::Error::Input(format!(
                     "no example `{name}`; known: {}",
-                    smasim::examples::EXAMPLES.iter().map(|e| e.name).collect::<Vec<_>>().join(", ")
+                    smasim::examples::EXAMPLES
+                        .iter()
+                        .map(|e| e.name)
+                        .collect::<Vec<_>>()
+                        .join(", ")
                 ))
             })?;
             print!("{}", ex.text);

@@ -18,16 +18,46 @@ fn fields(m: &Material) -> Vec<(&'static str, f64, &'static str, f64)> {
         ("density", m.density, "kg/m³", 1.0),
         ("specific_heat", m.specific_heat, "J/(kg·K)", 1.0),
         ("latent_heat", m.latent_heat, "kJ/kg", 1e-3),
-        ("resistivity_martensite", m.resistivity_martensite, "µΩ·cm", 1e8),
-        ("resistivity_austenite", m.resistivity_austenite, "µΩ·cm", 1e8),
-        ("resistivity_temperature_coefficient", m.resistivity_temperature_coefficient, "1/K", 1.0),
-        ("resistivity_reference_temperature", c(m.resistivity_reference_temperature), "°C", 1.0),
+        (
+            "resistivity_martensite",
+            m.resistivity_martensite,
+            "µΩ·cm",
+            1e8,
+        ),
+        (
+            "resistivity_austenite",
+            m.resistivity_austenite,
+            "µΩ·cm",
+            1e8,
+        ),
+        (
+            "resistivity_temperature_coefficient",
+            m.resistivity_temperature_coefficient,
+            "1/K",
+            1.0,
+        ),
+        (
+            "resistivity_reference_temperature",
+            c(m.resistivity_reference_temperature),
+            "°C",
+            1.0,
+        ),
         ("austenite_start", c(m.austenite_start), "°C", 1.0),
         ("austenite_finish", c(m.austenite_finish), "°C", 1.0),
         ("martensite_start", c(m.martensite_start), "°C", 1.0),
         ("martensite_finish", c(m.martensite_finish), "°C", 1.0),
-        ("stress_slope_austenite", m.stress_slope_austenite, "MPa/K", 1e-6),
-        ("stress_slope_martensite", m.stress_slope_martensite, "MPa/K", 1e-6),
+        (
+            "stress_slope_austenite",
+            m.stress_slope_austenite,
+            "MPa/K",
+            1e-6,
+        ),
+        (
+            "stress_slope_martensite",
+            m.stress_slope_martensite,
+            "MPa/K",
+            1e-6,
+        ),
         ("austenite_modulus", m.austenite_modulus, "GPa", 1e-9),
         ("martensite_modulus", m.martensite_modulus, "GPa", 1e-9),
         ("detwinning_stress", m.detwinning_stress, "MPa", 1e-6),
@@ -35,7 +65,12 @@ fn fields(m: &Material) -> Vec<(&'static str, f64, &'static str, f64)> {
         ("transformation_strain", m.transformation_strain, "%", 100.0),
         ("detwinned_modulus", m.detwinned_modulus, "GPa", 1e-9),
         ("emissivity", m.emissivity, "–", 1.0),
-        ("thermal_conductivity", m.thermal_conductivity, "W/(m·K)", 1.0),
+        (
+            "thermal_conductivity",
+            m.thermal_conductivity,
+            "W/(m·K)",
+            1.0,
+        ),
     ]
 }
 
@@ -54,8 +89,14 @@ pub fn exec(args: MaterialsArgs) -> anyhow::Result<u8> {
                     ("latent_heat", m.latent_heat),
                     ("resistivity_martensite", m.resistivity_martensite),
                     ("resistivity_austenite", m.resistivity_austenite),
-                    ("resistivity_temperature_coefficient", m.resistivity_temperature_coefficient),
-                    ("resistivity_reference_temperature", m.resistivity_reference_temperature),
+                    (
+                        "resistivity_temperature_coefficient",
+                        m.resistivity_temperature_coefficient,
+                    ),
+                    (
+                        "resistivity_reference_temperature",
+                        m.resistivity_reference_temperature,
+                    ),
                     ("austenite_start", m.austenite_start),
                     ("austenite_finish", m.austenite_finish),
                     ("martensite_start", m.martensite_start),
@@ -82,7 +123,10 @@ pub fn exec(args: MaterialsArgs) -> anyhow::Result<u8> {
     }
     for p in &presets {
         println!("{}", p.name);
-        println!("  source: {}", p.source.trim().replace('\n', "\n          "));
+        println!(
+            "  source: {}",
+            p.source.trim().replace('\n', "\n          ")
+        );
         for (k, v, unit, scale) in fields(&p.material) {
             println!("  {k:<38} {:>10.4} {unit}", v * scale);
         }

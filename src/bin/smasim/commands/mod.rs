@@ -7,6 +7,7 @@ mod examples;
 mod materials;
 mod reproduce;
 mod simulate;
+mod sweep;
 
 use clap::{Parser, Subcommand};
 
@@ -26,6 +27,8 @@ pub enum Command {
     Simulate(simulate::SimulateArgs),
     /// Force–displacement curves at fixed martensite fractions or temperatures
     Curves(curves::CurvesArgs),
+    /// Any scalar output against one or two varied configuration keys (LGH97 Fig. 6)
+    Sweep(sweep::SweepArgs),
     /// List the material presets and their values
     Materials(materials::MaterialsArgs),
     /// List the embedded examples (or print one)
@@ -40,6 +43,7 @@ pub fn run(cli: Cli) -> anyhow::Result<u8> {
         Command::Check(a) => check::exec(a),
         Command::Simulate(a) => simulate::exec(a),
         Command::Curves(a) => curves::exec(a),
+        Command::Sweep(a) => sweep::exec(a),
         Command::Materials(a) => materials::exec(a),
         Command::Examples(a) => examples::exec(a),
         Command::Reproduce(a) => reproduce::exec(a),

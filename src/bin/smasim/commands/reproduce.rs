@@ -29,10 +29,20 @@ pub fn exec(args: ReproduceArgs) -> anyhow::Result<u8> {
     for f in &rep.figures {
         written.extend(write_chart(&f.chart, &dir.join(&f.stem))?);
     }
-    let header: Vec<String> = ["figure", "case", "quantity", "unit", "relation", "paper", "tool", "relative_difference", "agrees"]
-        .iter()
-        .map(|s| s.to_string())
-        .collect();
+    let header: Vec<String> = [
+        "figure",
+        "case",
+        "quantity",
+        "unit",
+        "relation",
+        "paper",
+        "tool",
+        "relative_difference",
+        "agrees",
+    ]
+    .iter()
+    .map(|s| s.to_string())
+    .collect();
     let rows: Vec<Vec<String>> = rep
         .rows
         .iter()
@@ -61,7 +71,10 @@ pub fn exec(args: ReproduceArgs) -> anyhow::Result<u8> {
         print_json(&json)?;
     } else {
         println!("LGH97 (Lu, Grant & Hayward, ICRA 1997): the paper's figures beside smasim's");
-        println!("{:<10} {:<16} {:<44} {:>10} {:>10} {:>8}  ", "figure", "case", "quantity", "paper", "smasim", "diff");
+        println!(
+            "{:<10} {:<16} {:<44} {:>10} {:>10} {:>8}  ",
+            "figure", "case", "quantity", "paper", "smasim", "diff"
+        );
         for r in &rep.rows {
             println!(
                 "{:<10} {:<16} {:<44} {:>10} {:>10} {:>7.1}%  {}",
@@ -74,7 +87,11 @@ pub fn exec(args: ReproduceArgs) -> anyhow::Result<u8> {
                 if r.agrees { "ok" } else { "differs" }
             );
         }
-        println!("{} simulations in {:.2} s", rep.simulations, started.elapsed().as_secs_f64());
+        println!(
+            "{} simulations in {:.2} s",
+            rep.simulations,
+            started.elapsed().as_secs_f64()
+        );
     }
     report_written(&written);
     Ok(0)

@@ -52,16 +52,39 @@ pub fn exec(args: SimulateArgs) -> anyhow::Result<u8> {
         let t = |f: &dyn Fn(&smasim::sim::Sample) -> f64| -> Vec<(f64, f64)> {
             out.samples.iter().map(|s| (s.time, f(s))).collect()
         };
-        let mut temp = Chart::new("temperature", "time (s)", "temperature (°C)")
-            .series("actuator", t(&|s| s.temperature - 273.15), Style::Line);
-        let mut frac = Chart::new("martensite fraction", "time (s)", "martensite fraction ξ (–)")
-            .series("actuator", t(&|s| s.martensite_fraction), Style::Line);
+        let mut temp = Chart::new("temperature", "time (s)", "temperature (°C)").series(
+            "actuator",
+            t(&|s| s.temperature - 273.15),
+            Style::Line,
+        );
+        let mut frac = Chart::new(
+            "martensite fraction",
+            "time (s)",
+            "martensite fraction ξ (–)",
+        )
+        .series("actuator", t(&|s| s.martensite_fraction), Style::Line);
         if antagonist {
-            temp = temp.series("antagonist", t(&|s| s.antagonist.map_or(f64::NAN, |a| a.0 - 273.15)), Style::Dashed);
-            frac = frac.series("antagonist", t(&|s| s.antagonist.map_or(f64::NAN, |a| a.1)), Style::Dashed);
+            temp = temp.series(
+                "antagonist",
+                t(&|s| s.antagonist.map_or(f64::NAN, |a| a.0 - 273.15)),
+                Style::Dashed,
+            );
+            frac = frac.series(
+                "antagonist",
+                t(&|s| s.antagonist.map_or(f64::NAN, |a| a.1)),
+                Style::Dashed,
+            );
         }
-        let force = Chart::new("force", "time (s)", "force (N)").series("pull", t(&|s| s.force), Style::Line);
-        let stroke = Chart::new("stroke", "time (s)", "stroke (mm)").series("stroke", t(&|s| s.stroke * 1e3), Style::Line);
+        let force = Chart::new("force", "time (s)", "force (N)").series(
+            "pull",
+            t(&|s| s.force),
+            Style::Line,
+        );
+        let stroke = Chart::new("stroke", "time (s)", "stroke (mm)").series(
+            "stroke",
+            t(&|s| s.stroke * 1e3),
+            Style::Line,
+        );
         written.extend(write_panels(
             &format!("{}: response to the drive", sc.name),
             &[temp, frac, force, stroke],
@@ -69,24 +92,26 @@ pub fn exec(args: SimulateArgs) -> anyhow::Result<u8> {
             &dir.join("response"),
         )?);
         let loop_chart = Chart::new(
-            &format!("{}: hysteresis", sc.name),
+            format!("{}: hysteresis", sc.name),
             "temperature (°C)",
             "martensite fraction ξ (–)",
         )
         .series(
             "ξ against T",
-            out.samples.iter().map(|s| (s.temperature - 273.15, s.martensite_fraction)).collect(),
+            out.samples
+                .iter()
+                .map(|s| (s.temperature - 273.15, s.martensite_fraction)),
             Style::Line,
         );
         written.extend(write_chart(&loop_chart, &dir.join("hysteresis"))?);
         let fd = Chart::new(
-            &format!("{}: force against displacement", sc.name),
+            format!("{}: force against displacement", sc.name),
             "stroke (mm)",
             "force (N)",
         )
         .series(
             "trajectory",
-            out.samples.iter().map(|s| (s.stroke * 1e3, s.force)).collect(),
+            out.samples.iter().map(|s| (s.stroke * 1e3, s.force)),
             Style::Line,
         );
         written.extend(write_chart(&fd, &dir.join("force-displacement"))?);
@@ -95,13 +120,31 @@ pub fn exec(args: SimulateArgs) -> anyhow::Result<u8> {
         print_json(&summary)?;
     } else {
         let s = &out.summary;
-        println!("{}: {} samples, {} steps ({} rejected), {:.3} ms wall", sc.name, out.samples.len(), s.steps, s.rejected_steps, s.wall_time_s * 1e3);
+        println!(
+            "{}: {} samples, {} steps ({} rejected), {:.3} ms wall",
+            sc.name,
+            out.samples.len(),
+            s.steps,
+            s.rejected_steps,
+            s.wall_time_s * 1e3
+        );
         println!("  peak temperature   {:.2} °C", s.peak_temperature_C);
         println!("  max stroke         {:.4} mm", s.max_stroke_m * 1e3);
         println!("  peak force         {:.4} N", s.peak_force_N);
-        println!("  rise time          {}", s.rise_time_s.map_or("—".into(), |t| format!("{:.2} ms", t * 1e3)));
-        println!("  fall time          {}", s.fall_time_s.map_or("—".into(), |t| format!("{:.2} ms", t * 1e3)));
-        println!("  electrical energy  {:.4} J (balance error {:.1e})", s.energy_J, s.energy_balance_error);
+        println!(
+            "  rise time          {}",
+            s.rise_time_s
+                .map_or("—".into(), |t| format!("{:.2} ms", t * 1e3))
+        );
+        println!(
+            "  fall time          {}",
+            s.fall_time_s
+                .map_or("—".into(), |t| format!("{:.2} ms", t * 1e3))
+        );
+        println!(
+            "  electrical energy  {:.4} J (balance error {:.1e})",
+            s.energy_J, s.energy_balance_error
+        );
     }
     report_written(&written);
     Ok(0)
