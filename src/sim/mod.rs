@@ -81,10 +81,6 @@ pub(crate) struct Unit {
 /// Per-evaluation quantities of one actuator.
 #[derive(Debug, Clone, Copy, Default)]
 pub(crate) struct Heat {
-    /// Current in one fibre, A.
-    pub fiber_current: f64,
-    /// Resistance of one fibre segment, Ω.
-    pub fiber_resistance: f64,
     /// Joule power of one segment, W.
     pub joule: f64,
     /// Heat lost by one segment, W.
@@ -168,8 +164,6 @@ impl System {
         if let Some(l) = env.lumped {
             let r = l.c * mcp;
             return Heat {
-                fiber_current: i_f,
-                fiber_resistance: r,
                 joule: i_f * i_f * r,
                 loss: l.a * mcp * (temp - env.ambient),
             };
@@ -182,8 +176,6 @@ impl System {
             self.material.emissivity,
         );
         Heat {
-            fiber_current: i_f,
-            fiber_resistance: r,
             joule: i_f * i_f * r,
             loss: q * u.spec.fiber_surface(strain),
         }
@@ -206,7 +198,7 @@ impl System {
         Ok([amb, xi[0], amb, xi[1], 0.0, 0.0])
     }
 
-    /// Full derived state at (t, y): equilibrium, heat and rates.
+    /// Right-hand side at (t, y): force balance, heat and the exact rate coupling.
     pub(crate) fn evaluate(
         &mut self,
         t: f64,
@@ -235,16 +227,21 @@ impl System {
             dy[4] += self.units[k].fibers * heat[k].joule;
             dy[5] += self.units[k].fibers * heat[k].loss;
         }
-        Ok((eq, heat, dy))
+        Ok(dy)
     }
 
-    /// Output sample at (t, y).
+    /// Output sample at (t, y): the force balance and the electrical state (no rates, no losses).
     pub(crate) fn sample(&mut self, t: f64, y: &[f64; N], l0: f64) -> Result<Sample> {
-        let (eq, heat, _) = self.evaluate(t, y)?;
+        self.now = t;
+        let eq = self.equilibrium(y[1].clamp(0.0, 1.0), y[3].clamp(0.0, 1.0))?;
         let u = &self.units[0];
         let m = eq.unit(0).expect("unit 0");
-        let current = heat[0].fiber_current * u.spec.paths as f64;
-        let resistance = u.spec.terminal_resistance(heat[0].fiber_resistance);
+        let current = self.terminal_current(0, t);
+        let fiber_r = match self.scenario.environment.lumped {
+            Some(l) => l.c * u.segment_mass * self.material.specific_heat,
+            None => u.spec.fiber_resistance(&self.material, y[1].clamp(0.0, 1.0), y[0], m.kin.strain),
+        };
+        let resistance = u.spec.terminal_resistance(fiber_r);
         let voltage = current * resistance;
         let force = match self.load {
             Load::None => 0.0,
@@ -284,7 +281,7 @@ impl Unit {
 
 impl OdeSystem<N> for System {
     fn rhs(&mut self, t: f64, y: &[f64; N]) -> Result<[f64; N]> {
-        Ok(self.evaluate(t, y)?.2)
+        self.evaluate(t, y)
     }
 }
 
