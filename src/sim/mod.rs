@@ -203,7 +203,7 @@ impl System {
         &mut self,
         t: f64,
         y: &[f64; N],
-    ) -> Result<(Equilibrium, [Heat; 2], [f64; N])> {
+    ) -> Result<[f64; N]> {
         self.now = t;
         let xi = [y[1].clamp(0.0, 1.0), y[3].clamp(0.0, 1.0)];
         let eq = self.equilibrium(xi[0], xi[1])?;
