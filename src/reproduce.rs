@@ -94,6 +94,8 @@ pub struct Reproduction {
     pub figures: Vec<Figure>,
     /// Integrator steps and simulations run, for the record.
     pub simulations: usize,
+    /// What the figures imply that the paper does not say (fibre stresses above the long-life figure).
+    pub warnings: Vec<String>,
 }
 
 /// The embedded example `name` as a configuration.
@@ -128,6 +130,7 @@ pub fn reproduce(progress: &(dyn Fn(&str) + Sync)) -> Result<Reproduction> {
     let mut rows = Vec::new();
     let mut figures = Vec::new();
     let mut simulations = 0usize;
+    let mut warnings = Vec::new();
 
     // Fig. 2: a 100 µm fibre, 50 ms pulses 0.6 … 1.1 A
     progress("Fig. 2: pulse family on one fibre");
@@ -226,6 +229,13 @@ pub fn reproduce(progress: &(dyn Fn(&str) + Sync)) -> Result<Reproduction> {
         let sc = build(&example_config(name)?)?;
         let rep = check(&sc)?;
         let rest = rep.free_stroke_m;
+        if rep.hot_stress_Pa > crate::check::LONG_LIFE_STRESS {
+            warnings.push(format!(
+                "{case}: the hot force at the stroke means {:.0} MPa in the fibres, above the {:.0} MPa long-life figure",
+                rep.hot_stress_Pa / 1e6,
+                crate::check::LONG_LIFE_STRESS / 1e6
+            ));
+        }
         let xs = extensions(1.5 * rest, 61, Some(rest));
         let cs = curves(&sc, &fractions.map(Family::Fraction), &xs);
         let mut chart = Chart::new(
@@ -424,5 +434,6 @@ pub fn reproduce(progress: &(dyn Fn(&str) + Sync)) -> Result<Reproduction> {
         rows,
         figures,
         simulations,
+        warnings,
     })
 }

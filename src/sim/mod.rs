@@ -199,11 +199,7 @@ impl System {
     }
 
     /// Right-hand side at (t, y): force balance, heat and the exact rate coupling.
-    pub(crate) fn evaluate(
-        &mut self,
-        t: f64,
-        y: &[f64; N],
-    ) -> Result<[f64; N]> {
+    pub(crate) fn evaluate(&mut self, t: f64, y: &[f64; N]) -> Result<[f64; N]> {
         self.now = t;
         let xi = [y[1].clamp(0.0, 1.0), y[3].clamp(0.0, 1.0)];
         let eq = self.equilibrium(xi[0], xi[1])?;
@@ -239,7 +235,10 @@ impl System {
         let current = self.terminal_current(0, t);
         let fiber_r = match self.scenario.environment.lumped {
             Some(l) => l.c * u.segment_mass * self.material.specific_heat,
-            None => u.spec.fiber_resistance(&self.material, y[1].clamp(0.0, 1.0), y[0], m.kin.strain),
+            None => {
+                u.spec
+                    .fiber_resistance(&self.material, y[1].clamp(0.0, 1.0), y[0], m.kin.strain)
+            }
         };
         let resistance = u.spec.terminal_resistance(fiber_r);
         let voltage = current * resistance;

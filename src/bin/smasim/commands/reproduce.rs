@@ -63,7 +63,7 @@ pub fn exec(args: ReproduceArgs) -> anyhow::Result<u8> {
     let csv = dir.join("table.csv");
     write_csv_records(&csv, &header, &rows)?;
     written.push(csv);
-    let json = serde_json::json!({ "rows": rep.rows, "simulations": rep.simulations });
+    let json = serde_json::json!({ "rows": rep.rows, "warnings": rep.warnings, "simulations": rep.simulations });
     let jp = dir.join("table.json");
     write_json(&jp, &json)?;
     written.push(jp);
@@ -86,6 +86,9 @@ pub fn exec(args: ReproduceArgs) -> anyhow::Result<u8> {
                 r.relative_difference * 100.0,
                 if r.agrees { "ok" } else { "differs" }
             );
+        }
+        for w in &rep.warnings {
+            println!("note: {w}");
         }
         println!(
             "{} simulations in {:.2} s",
