@@ -1113,3 +1113,25 @@ fn outcome_serialises_with_the_contract_fields() {
         }
     }
 }
+
+/// The material built by hand here is the configuration layer's `lgh97` preset in everything
+/// the search uses (the stress–strain law and the density), so the CLI searches the same physics.
+#[test]
+fn the_hand_built_material_is_the_lgh97_preset_mechanically() {
+    let p = smasim::config::preset("lgh97")
+        .expect("lgh97 preset")
+        .material;
+    let m = lgh97();
+    assert_eq!(Constitutive::new(&p), Constitutive::new(&m));
+    assert_eq!(p.density, m.density);
+    let req = Requirement::new(30.0, 25e-3, 15e-3, 147e-3);
+    let space = SearchSpace {
+        fiber_diameters: vec![100e-6],
+        angles: Angles::degrees(&[90.0]),
+        disk_thickness: 1.03e-3,
+        ..SearchSpace::default()
+    };
+    let a = search(&p, &req, &space, Objective::Margin, None).unwrap();
+    let b = search(&m, &req, &space, Objective::Margin, None).unwrap();
+    assert_eq!(a.designs, b.designs);
+}
