@@ -256,7 +256,8 @@ fn check_design(m: &Material, req: &Requirement, space: &SearchSpace, d: &Design
     if let Some(s) = req.max_stress {
         assert!(mech.stress <= s * (1.0 + tol), "stress {}", mech.stress);
     }
-    assert_eq!(d.short_lived, d.fiber_stress_Pa > 172e6);
+    // flagged above 172 MPa, with designs solved onto a 172 MPa limit not flagged by rounding
+    assert_eq!(d.short_lived, d.fiber_stress_Pa > 172e6 * (1.0 + 1e-9));
     assert!(
         d.length_m <= req.length * (1.0 + 1e-12),
         "length {}",

@@ -29,6 +29,7 @@ mod curves;
 pub mod kernel;
 mod search;
 pub mod speed;
+pub mod transient;
 
 pub use curves::{
     force_at_stroke, force_vs_disks, force_vs_length, length_roots, Choice, LengthRoots,
@@ -417,6 +418,9 @@ pub struct Design {
     pub heating_time_estimate_s: Option<f64>,
     /// Simulated rise time, s: filled by the caller ([`SearchOutcome::apply_rise_times`]).
     pub rise_time_s: Option<f64>,
+    /// Simulated cooling time (current off at the rise time until the pull is back within 10 % of
+    /// its cold value), s; filled by [`transient::speed`].
+    pub cooling_time_s: Option<f64>,
 }
 
 impl Design {

@@ -339,7 +339,20 @@ pub fn search(
         .reduce(Local::new, |a, b| a.merge(b, top));
     let mut entries = local.heap.into_vec();
     entries.sort();
-    let designs = entries.iter().map(|e| make_design(&ctx, e)).collect();
+    let mut designs: Vec<Design> = entries.iter().map(|e| make_design(&ctx, e)).collect();
+    // Scores that agree to 1e-9 are ties (the mass optimum is degenerate: mass ∝ F S/(σ ε) at the
+    // limits); among ties prefer fewer parts: fewer disks, then fewer notches. The sort is stable.
+    let score = |k: usize| entries[k].score;
+    let mut order: Vec<usize> = (0..designs.len()).collect();
+    order.sort_by(|&a, &b| {
+        let (sa, sb) = (score(a), score(b));
+        if (sa - sb).abs() <= 1e-9 * sa.abs().max(sb.abs()) {
+            (designs[a].disks, designs[a].notches).cmp(&(designs[b].disks, designs[b].notches))
+        } else {
+            sa.total_cmp(&sb)
+        }
+    });
+    designs = order.into_iter().map(|k| designs[k].clone()).collect();
     let infeasible = if local.stats.feasible == 0 {
         local.closest.map(|c| shortfall(&ctx, &c))
     } else {
@@ -859,7 +872,8 @@ fn design_at(ctx: &Ctx, ci: usize, nn: u32, fi: usize, d: f64, c: f64) -> Design
         fiber_mass_kg: ctx.material.density * fib.area * p.la * (2 * nn * ns) as f64,
         fiber_count: 2 * nn * ns,
         notch_pitch_m: PI * dn / nn as f64,
-        short_lived: stress > LONG_LIFE_STRESS,
+        // a design solved onto a 172 MPa stress limit is not short-lived by rounding
+        short_lived: stress > LONG_LIFE_STRESS * (1.0 + 1e-9),
         force_root_short_m: roots.short.map(len),
         force_root_long_m: roots.long.map(len),
         max_force_N: roots.max_force,
@@ -868,6 +882,7 @@ fn design_at(ctx: &Ctx, ci: usize, nn: u32, fi: usize, d: f64, c: f64) -> Design
         feasible_length_max_m: len(hi),
         heating_time_estimate_s: heating,
         rise_time_s: None,
+        cooling_time_s: None,
     }
 }
 

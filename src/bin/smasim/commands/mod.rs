@@ -3,6 +3,7 @@
 mod check;
 mod common;
 mod curves;
+mod design;
 mod examples;
 mod materials;
 mod reproduce;
@@ -29,6 +30,8 @@ pub enum Command {
     Curves(curves::CurvesArgs),
     /// Any scalar output against one or two varied configuration keys (LGH97 Fig. 6)
     Sweep(sweep::SweepArgs),
+    /// Find woven geometries that meet force, stroke, envelope and speed requirements, ranked
+    Design(Box<design::DesignArgs>),
     /// List the material presets and their values
     Materials(materials::MaterialsArgs),
     /// List the embedded examples (or print one)
@@ -44,6 +47,7 @@ pub fn run(cli: Cli) -> anyhow::Result<u8> {
         Command::Simulate(a) => simulate::exec(a),
         Command::Curves(a) => curves::exec(a),
         Command::Sweep(a) => sweep::exec(a),
+        Command::Design(a) => design::exec(*a),
         Command::Materials(a) => materials::exec(a),
         Command::Examples(a) => examples::exec(a),
         Command::Reproduce(a) => reproduce::exec(a),

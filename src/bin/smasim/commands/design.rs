@@ -1,0 +1,402 @@
+//! `smasim design --force F --stroke S --diameter D --length L`: woven geometries that meet force,
+//! stroke, envelope and speed requirements, ranked (LGH97 §4.1); speeds from transient simulations.
+
+use super::common::{finite_json, out_dir, print_json, report_written};
+use clap::Args;
+use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
+use smasim::design::{search, transient, Angles, Objective, Requirement, SearchSpace, Speed};
+use smasim::model::thermal::{Cooling, Fluid};
+use smasim::output::{write_csv_records, write_json};
+use smasim::plot::{write_chart, Chart, Style};
+use smasim::units::{parse, Dimension};
+use smasim::Error;
+use std::path::PathBuf;
+
+#[derive(Debug, Args)]
+pub struct DesignArgs {
+    /// Least hot pull at the extended end of the stroke ("5 N")
+    #[arg(long)]
+    pub force: String,
+    /// Stroke ("0.3 mm")
+    #[arg(long)]
+    pub stroke: String,
+    /// Envelope diameter ("6 mm")
+    #[arg(long)]
+    pub diameter: String,
+    /// Envelope length ("13 mm")
+    #[arg(long)]
+    pub length: String,
+    /// Radial clearance: the notch circle is at most diameter − clearance (default 0)
+    #[arg(long)]
+    pub clearance: Option<String>,
+    /// Fibre strain limit (default "4 %")
+    #[arg(long)]
+    pub max_strain: Option<String>,
+    /// Fibre stress limit ("172 MPa"); designs above 172 MPa are flagged short-lived either way
+    #[arg(long)]
+    pub max_stress: Option<String>,
+    /// Least notch pitch π D/N_n (default the larger of 0.5 mm and four fibre diameters)
+    #[arg(long)]
+    pub min_notch_pitch: Option<String>,
+    /// Fibre diameters, comma-separated ("100 um,200 um"; default the catalogue 25 … 510 µm)
+    #[arg(long, value_delimiter = ',')]
+    pub fiber: Vec<String>,
+    /// Material preset (flexinol-lt, flexinol-ht, lgh97)
+    #[arg(long, default_value = "flexinol-lt")]
+    pub material: String,
+    /// Disk thickness (default 0)
+    #[arg(long)]
+    pub disk_thickness: Option<String>,
+    /// Range of notches per disk, A..B (default what the envelope allows)
+    #[arg(long, value_name = "A..B")]
+    pub notches: Option<String>,
+    /// Range of disks, A..B (default what the envelope allows)
+    #[arg(long, value_name = "A..B")]
+    pub disks: Option<String>,
+    /// Offset angles in degrees: a list (60,90,108) or a range A..B:N (10..170:161); default continuous in (0°, 180°]
+    #[arg(long)]
+    pub angles: Option<String>,
+    /// Current per fibre for the speed simulations (default: the current whose steady rise is 200 K)
+    #[arg(long)]
+    pub current: Option<String>,
+    /// Longest acceptable rise time ("50 ms"), checked by simulation
+    #[arg(long)]
+    pub max_rise_time: Option<String>,
+    /// Surrounding medium for the speed simulations (air, water, oil)
+    #[arg(long, default_value = "air")]
+    pub medium: String,
+    /// Ambient temperature (default "20 degC")
+    #[arg(long)]
+    pub ambient: Option<String>,
+    /// Ranking: mass, margin, strain or rise-time
+    #[arg(long, default_value = "mass")]
+    pub objective: String,
+    /// Number of designs to report
+    #[arg(long, default_value_t = 10)]
+    pub top: usize,
+    /// Output directory (default out/design/)
+    #[arg(long, value_name = "DIR")]
+    pub out: Option<PathBuf>,
+    /// Print the designs as JSON on stdout
+    #[arg(long)]
+    pub json: bool,
+}
+
+fn q(flag: &str, text: &str, dim: Dimension) -> Result<f64, Error> {
+    parse(text, dim)
+        .map(|p| p.value)
+        .map_err(|e| Error::Input(format!("--{flag} `{text}`: {e}")))
+}
+
+fn int_range(flag: &str, text: &str) -> Result<(u32, u32), Error> {
+    let bad = || {
+        Error::Input(format!(
+            "--{flag} `{text}`: expected A..B with whole numbers, A ≤ B"
+        ))
+    };
+    let (a, b) = text.split_once("..").ok_or_else(bad)?;
+    let a: u32 = a.trim().parse().map_err(|_| bad())?;
+    let b: u32 = b.trim().parse().map_err(|_| bad())?;
+    if a > b {
+        return Err(bad());
+    }
+    Ok((a, b))
+}
+
+fn angles(text: &str) -> Result<Angles, Error> {
+    let bad = |m: &str| {
+        Error::Input(format!(
+            "--angles `{text}`: {m} (expected 60,90,108 or 10..170:161, degrees)"
+        ))
+    };
+    if let Some((range, n)) = text.split_once(':') {
+        let (a, b) = range.split_once("..").ok_or_else(|| bad("no `..`"))?;
+        let a: f64 = a.trim().parse().map_err(|_| bad("bad start"))?;
+        let b: f64 = b.trim().parse().map_err(|_| bad("bad end"))?;
+        let n: usize = n.trim().parse().map_err(|_| bad("bad count"))?;
+        if n < 1 || b < a {
+            return Err(bad("empty range"));
+        }
+        let step = if n == 1 {
+            1.0
+        } else {
+            (b - a) / (n - 1) as f64
+        };
+        return Angles::range(a.to_radians(), b.to_radians(), step.to_radians())
+            .map_err(Error::from);
+    }
+    if let Some((a, b)) = text.split_once("..") {
+        let a: f64 = a.trim().parse().map_err(|_| bad("bad start"))?;
+        let b: f64 = b.trim().parse().map_err(|_| bad("bad end"))?;
+        return Ok(Angles::Continuous {
+            min: a.to_radians(),
+            max: b.to_radians(),
+        });
+    }
+    let list = text
+        .split(',')
+        .map(|v| {
+            v.trim()
+                .trim_end_matches("deg")
+                .trim()
+                .parse::<f64>()
+                .map_err(|_| bad(&format!("`{v}` is not a number")))
+        })
+        .collect::<Result<Vec<_>, _>>()?;
+    Ok(Angles::degrees(&list))
+}
+
+pub fn exec(args: DesignArgs) -> anyhow::Result<u8> {
+    let mut req = Requirement::new(
+        q("force", &args.force, Dimension::Force)?,
+        q("stroke", &args.stroke, Dimension::Length)?,
+        q("diameter", &args.diameter, Dimension::Length)?,
+        q("length", &args.length, Dimension::Length)?,
+    );
+    if let Some(c) = &args.clearance {
+        req.clearance = q("clearance", c, Dimension::Length)?;
+    }
+    if let Some(s) = &args.max_strain {
+        req.max_strain = q("max-strain", s, Dimension::Dimensionless)?;
+    }
+    if let Some(s) = &args.max_stress {
+        req.max_stress = Some(q("max-stress", s, Dimension::Pressure)?);
+    }
+    if let Some(p) = &args.min_notch_pitch {
+        req.min_notch_pitch = Some(q("min-notch-pitch", p, Dimension::Length)?);
+    }
+    if let Some(t) = &args.max_rise_time {
+        req.max_rise_time = Some(q("max-rise-time", t, Dimension::Time)?);
+    }
+    let material = smasim::config::preset(&args.material)
+        .ok_or_else(|| {
+            Error::Input(format!(
+                "--material `{}`: no such preset (flexinol-lt, flexinol-ht, lgh97)",
+                args.material
+            ))
+        })?
+        .material;
+    let cooling = match args.medium.as_str() {
+        "air" => Cooling::Natural(Fluid::Air),
+        "water" => Cooling::Natural(Fluid::Water),
+        "oil" => Cooling::Natural(Fluid::Oil),
+        other => {
+            return Err(
+                Error::Input(format!("--medium `{other}`: expected air, water or oil")).into(),
+            )
+        }
+    };
+    let ambient = match &args.ambient {
+        Some(a) => q("ambient", a, Dimension::Temperature)?,
+        None => 293.15,
+    };
+    let mut space = SearchSpace {
+        top: args.top.max(1),
+        ..SearchSpace::default()
+    };
+    if !args.fiber.is_empty() {
+        space.fiber_diameters = args
+            .fiber
+            .iter()
+            .map(|f| q("fiber", f, Dimension::Length))
+            .collect::<Result<_, _>>()?;
+    }
+    if let Some(t) = &args.disk_thickness {
+        space.disk_thickness = q("disk-thickness", t, Dimension::Length)?;
+    }
+    if let Some(n) = &args.notches {
+        space.notches = Some(int_range("notches", n)?);
+    }
+    if let Some(n) = &args.disks {
+        space.disks = Some(int_range("disks", n)?);
+    }
+    if let Some(a) = &args.angles {
+        space.angles = angles(a)?;
+    }
+    let objective: Objective = args.objective.parse().map_err(Error::from)?;
+    // the per-fibre current: given, or the one whose steady rise C i²/a is 200 K for the thinnest fibre
+    let current = match &args.current {
+        Some(c) => Some(q("current", c, Dimension::Current)?),
+        None => None,
+    };
+    let speed_for = |d_f: f64| -> Speed {
+        let probe = Speed {
+            current_per_fiber: 1.0,
+            ambient,
+            cooling: cooling.clone(),
+        };
+        let i = current.unwrap_or_else(|| {
+            let (c, a) = smasim::design::speed::heating_constants(&material, d_f, &probe);
+            (200.0 * a / c).sqrt()
+        });
+        Speed {
+            current_per_fiber: i,
+            ambient,
+            cooling: cooling.clone(),
+        }
+    };
+    if current.is_some() {
+        space.speed = Some(speed_for(space.fiber_diameters[0]));
+    }
+    let total = smasim::design::candidate_count(&req, &space).map_err(Error::from)?;
+    let bar = ProgressBar::with_draw_target(Some(total), ProgressDrawTarget::stderr());
+    bar.set_style(
+        ProgressStyle::with_template("{bar:40} {human_pos}/{human_len} candidates {eta}")
+            .expect("valid template"),
+    );
+    let started = std::time::Instant::now();
+    let inc = |n: u64| bar.inc(n);
+    let mut outcome =
+        search(&material, &req, &space, objective, Some(&inc)).map_err(Error::from)?;
+    bar.finish_and_clear();
+    let search_time = started.elapsed().as_secs_f64();
+    // speeds of the reported designs from transient simulations
+    let speeds: Vec<(Option<f64>, Option<f64>)> = {
+        use rayon::prelude::*;
+        outcome
+            .designs
+            .par_iter()
+            .map(|d| {
+                transient::speed(&material, d, &speed_for(d.fiber_diameter_m))
+                    .map(|s| (s.rise_time, s.cooling_time))
+                    .unwrap_or((None, None))
+            })
+            .collect()
+    };
+    for (d, (rise, cool)) in outcome.designs.iter_mut().zip(&speeds) {
+        d.rise_time_s = *rise;
+        d.cooling_time_s = *cool;
+    }
+    outcome.apply_rise_times(&req, |d| d.rise_time_s);
+    let dir = out_dir(&args.out, "design");
+    let mut written = Vec::new();
+    let json = finite_json(serde_json::to_value(&outcome)?);
+    let jp = dir.join("designs.json");
+    write_json(&jp, &json)?;
+    written.push(jp);
+    let header: Vec<String> = [
+        "rank",
+        "disks",
+        "notches",
+        "offset_angle_deg",
+        "notch_diameter_m",
+        "fiber_diameter_m",
+        "gap_m",
+        "length_m",
+        "force_N",
+        "margin",
+        "fiber_strain",
+        "fiber_stress_Pa",
+        "gain",
+        "fiber_mass_kg",
+        "short_lived",
+        "rise_time_s",
+        "cooling_time_s",
+    ]
+    .iter()
+    .map(|s| s.to_string())
+    .collect();
+    let f = |x: f64| smasim::output::format_f64(x);
+    let o = |x: Option<f64>| x.map(smasim::output::format_f64).unwrap_or_default();
+    let rows: Vec<Vec<String>> = outcome
+        .designs
+        .iter()
+        .enumerate()
+        .map(|(k, d)| {
+            vec![
+                (k + 1).to_string(),
+                d.disks.to_string(),
+                d.notches.to_string(),
+                f(d.offset_angle_deg),
+                f(d.notch_diameter_m),
+                f(d.fiber_diameter_m),
+                f(d.gap_m),
+                f(d.length_m),
+                f(d.force_N),
+                f(d.margin),
+                f(d.fiber_strain),
+                f(d.fiber_stress_Pa),
+                f(d.gain),
+                f(d.fiber_mass_kg),
+                d.short_lived.to_string(),
+                o(d.rise_time_s),
+                o(d.cooling_time_s),
+            ]
+        })
+        .collect();
+    let cp = dir.join("designs.csv");
+    write_csv_records(&cp, &header, &rows)?;
+    written.push(cp);
+    if !outcome.designs.is_empty() {
+        let mut chart = Chart::new(
+            "hot force against extension of the best designs",
+            "extension from the memorized length (mm)",
+            "force (N)",
+        );
+        for (k, d) in outcome.designs.iter().take(6).enumerate() {
+            let sc = transient::scenario(
+                &material,
+                d,
+                &speed_for(d.fiber_diameter_m),
+                smasim::model::load::Load::Blocked,
+                smasim::model::drive::Drive::Off,
+                1.0,
+            )?;
+            let xs = smasim::curves::extensions(1.5 * req.stroke, 61, Some(req.stroke));
+            let c = smasim::curves::curves(&sc, &[smasim::curves::Family::Fraction(0.0)], &xs);
+            chart = chart.series(
+                format!(
+                    "#{} {}d {}n {:.0}° {:.0} µm",
+                    k + 1,
+                    d.disks,
+                    d.notches,
+                    d.offset_angle_deg,
+                    d.fiber_diameter_m * 1e6
+                ),
+                c[0].points
+                    .iter()
+                    .map(|p| (p.displacement_m * 1e3, p.force_N)),
+                Style::Line,
+            );
+        }
+        chart = chart.marker(req.stroke * 1e3, req.force, "requirement");
+        written.extend(write_chart(&chart, &dir.join("designs"))?);
+    }
+    if args.json {
+        print_json(&json)?;
+    } else {
+        println!(
+            "{} candidates in {:.1} ms ({} feasible); objective {}",
+            outcome.evaluated,
+            search_time * 1e3,
+            outcome.stats.feasible,
+            outcome.objective
+        );
+        if !outcome.designs.is_empty() {
+            println!(
+                "{:>3} {:>5} {:>7} {:>7} {:>8} {:>7} {:>8} {:>8} {:>9} {:>7} {:>8} {:>6} {:>9} {:>9} {:>9}",
+                "#", "disks", "notches", "angle°", "D (mm)", "fibre", "gap(mm)", "L (mm)", "force (N)", "margin", "strain", "gain", "mass (mg)", "rise (ms)", "cool (ms)"
+            );
+            for (k, d) in outcome.designs.iter().enumerate() {
+                let ms =
+                    |x: Option<f64>| x.map_or("—".to_string(), |v| format!("{:.1}", v * 1e3));
+                println!(
+                    "{:>3} {:>5} {:>7} {:>7.1} {:>8.3} {:>5.0}µm {:>8.3} {:>8.3} {:>9.3} {:>7.3} {:>7.3}% {:>6.3} {:>9.3} {:>9} {:>9}{}",
+                    k + 1, d.disks, d.notches, d.offset_angle_deg, d.notch_diameter_m * 1e3, d.fiber_diameter_m * 1e6,
+                    d.gap_m * 1e3, d.length_m * 1e3, d.force_N, d.margin, d.fiber_strain * 100.0, d.gain,
+                    d.fiber_mass_kg * 1e6, ms(d.rise_time_s), ms(d.cooling_time_s),
+                    if d.short_lived { "  short-lived (> 172 MPa)" } else { "" }
+                );
+            }
+        }
+    }
+    report_written(&written);
+    if outcome.designs.is_empty() {
+        match &outcome.infeasible {
+            Some(s) => eprintln!("no feasible design: {}", s.message),
+            None => eprintln!("no design meets the rise-time requirement at this current"),
+        }
+        return Ok(1);
+    }
+    Ok(0)
+}
