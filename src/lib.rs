@@ -10,6 +10,7 @@
 //! assert!(out.summary.max_stroke_m > 0.0);
 //! ```
 pub mod check;
+pub mod compare;
 pub mod config;
 pub mod curves;
 pub mod design;

@@ -87,6 +87,33 @@ pub struct Figure {
     pub chart: Chart,
 }
 
+/// The current a case needs for the paper's rise time, with what that current implies.
+#[allow(non_snake_case)]
+#[derive(Debug, Clone, serde::Serialize)]
+pub struct SpeedRow {
+    pub case: &'static str,
+    /// The paper's rise time, s.
+    pub paper_rise_time_s: f64,
+    /// Current per fibre whose simulated rise (blocked at rest) is the paper's, A.
+    pub current_per_fiber_A: f64,
+    /// The same at the terminals (all parallel paths), A.
+    pub terminal_current_A: f64,
+    /// Simulated rise and cooling (in still air) at that current, s.
+    pub rise_time_s: Option<f64>,
+    pub cooling_time_s: Option<f64>,
+    /// Steady temperature rise C i²/a that current would reach if held, K.
+    pub steady_rise_K: f64,
+}
+
+/// A comparison of SMA actuators with another technology in one envelope (LGH97 §4.3–4.4).
+#[derive(Debug, Clone, serde::Serialize)]
+pub struct ComparisonTable {
+    pub title: String,
+    pub rows: Vec<crate::compare::Row>,
+    /// Figures the paper quotes without a model here: (what, maximum force in N).
+    pub quoted: Vec<(String, f64)>,
+}
+
 /// Everything `reproduce` computed.
 #[derive(Debug, Clone)]
 pub struct Reproduction {
@@ -96,6 +123,8 @@ pub struct Reproduction {
     pub simulations: usize,
     /// What the figures imply that the paper does not say (fibre stresses above the long-life figure).
     pub warnings: Vec<String>,
+    pub speeds: Vec<SpeedRow>,
+    pub comparisons: Vec<ComparisonTable>,
 }
 
 /// The embedded example `name` as a configuration.
@@ -430,10 +459,353 @@ pub fn reproduce(progress: &(dyn Fn(&str) + Sync)) -> Result<Reproduction> {
         chart: cw,
     });
 
+    let (speeds, comparisons) = paper_comparisons(&mut rows, &mut figures, progress)?;
+    fig6(&mut figures)?;
     Ok(Reproduction {
         rows,
         figures,
         simulations,
         warnings,
+        speeds,
+        comparisons,
     })
+}
+
+/// The LGH97-calibrated material of the reproduction.
+fn lgh97() -> Result<crate::model::material::Material> {
+    crate::config::preset("lgh97")
+        .map(|p| p.material)
+        .ok_or_else(|| Error::Input("the lgh97 preset is missing".into()))
+}
+
+/// Fig. 6: hot pull at a 0.3 mm stroke of configuration A's class (4 notches, 90°, Ø6 mm, 100 µm)
+/// against the rest length (4 cells) with the two roots of F = 5 N, and against the number of
+/// disks at 13 mm.
+fn fig6(figures: &mut Vec<Figure>) -> Result<()> {
+    use crate::design::{force_vs_disks, force_vs_length, length_roots, Choice};
+    let m = lgh97()?;
+    let choice = Choice {
+        fiber_diameter: 100e-6,
+        disks: 5,
+        notches: 4,
+        offset_angle: 90f64.to_radians(),
+        notch_diameter: 6e-3,
+        disk_thickness: 0.0,
+    };
+    let stroke = 0.3e-3;
+    let lengths: Vec<f64> = (1..=240).map(|k| k as f64 * 0.3e-3).collect();
+    let curve = force_vs_length(&m, &choice, stroke, &lengths)?;
+    let roots = length_roots(&m, &choice, stroke, 5.0)?;
+    let mut left = Chart::new(
+        "LGH97 Fig. 6 (left): force against length at a 0.3 mm stroke",
+        "actuator length (mm)",
+        "hot force at the stroke (N)",
+    )
+    .series(
+        "4 notches, 4 cells, 90°, Ø6 mm, 100 µm",
+        curve.iter().map(|p| (p.length_m * 1e3, p.force_N)),
+        Style::Line,
+    )
+    .series("required 5 N", [(0.0, 5.0), (72.0, 5.0)], Style::Dashed);
+    for (r, side) in [(roots.shorter_m, "shorter"), (roots.longer_m, "longer")] {
+        if let Some(l) = r {
+            left = left.marker(l * 1e3, 5.0, format!("{side} root {:.2} mm", l * 1e3));
+        }
+    }
+    left = left.marker(
+        roots.max_force_length_m * 1e3,
+        roots.max_force_N,
+        format!("peak {:.2} N", roots.max_force_N),
+    );
+    figures.push(Figure {
+        stem: "fig6-force-length".into(),
+        label: "Fig. 6".into(),
+        chart: left,
+    });
+    let disks = force_vs_disks(&m, &choice, stroke, 13e-3, 2..=16)?;
+    let right = Chart::new(
+        "LGH97 Fig. 6 (right): force against disks, 13 mm, 0.3 mm stroke",
+        "disks",
+        "hot force at the stroke (N)",
+    )
+    .series(
+        "100 µm fibres, 4 notches, 90°",
+        disks.iter().map(|p| (p.disks as f64, p.force_N)),
+        Style::LinePoints,
+    );
+    figures.push(Figure {
+        stem: "fig6-force-disks".into(),
+        label: "Fig. 6".into(),
+        chart: right,
+    });
+    Ok(())
+}
+
+/// §4.3–4.4: the paper's SMA actuators against the solenoid and the McKibben muscle, and the
+/// currents their quoted rise times need.
+fn paper_comparisons(
+    rows: &mut Vec<Row>,
+    figures: &mut Vec<Figure>,
+    progress: &(dyn Fn(&str) + Sync),
+) -> Result<(Vec<SpeedRow>, Vec<ComparisonTable>)> {
+    use crate::compare::{row as table_row, SmaActuator};
+    use crate::design::{transient, Speed};
+    use crate::model::comparison::{Comparable, McKibben, Solenoid};
+    use crate::model::thermal::{Cooling, Fluid};
+    progress("§4.3–4.4: comparisons and rise times");
+    let m = lgh97()?;
+    let air = Speed {
+        current_per_fiber: 1.0,
+        ambient: 293.15,
+        cooling: Cooling::Natural(Fluid::Air),
+    };
+    // rise times: microgripper B ≈ 30 ms, muscle with 200 µm fibres ≈ 60 ms, in still air
+    let mut speeds = Vec::new();
+    let actuator = |name: &str| -> Result<crate::model::actuator::ActuatorSpec> {
+        Ok(build(&example_config(name)?)?.actuator)
+    };
+    let specs = [
+        ("microgripper A", "microgripper-a", None),
+        ("microgripper B", "microgripper-b", Some(0.030)),
+        ("muscle, 100 µm", "muscle-100um", None),
+        ("muscle, 200 µm", "muscle-200um", Some(0.060)),
+    ];
+    let mut currents = std::collections::HashMap::new();
+    for (case, name, target) in specs {
+        let spec = actuator(name)?;
+        let d_f = spec.geometry.fiber_diameter();
+        let i0 = crate::compare::default_current(&m, d_f, air.ambient, &air.cooling);
+        let i = match target {
+            Some(t) => {
+                let i = transient::current_for_rise(&m, &spec, &air, t, i0, 40.0 * i0)?;
+                let sp = Speed {
+                    current_per_fiber: i,
+                    ..air.clone()
+                };
+                let res = transient::speed_of(&m, &spec, &sp)?;
+                let (c, a) = crate::design::speed::heating_constants(&m, d_f, &sp);
+                speeds.push(SpeedRow {
+                    case,
+                    paper_rise_time_s: t,
+                    current_per_fiber_A: i,
+                    terminal_current_A: i * spec.paths as f64,
+                    rise_time_s: res.rise_time,
+                    cooling_time_s: res.cooling_time,
+                    steady_rise_K: c * i * i / a,
+                });
+                i
+            }
+            None => i0,
+        };
+        currents.insert(name, (spec, i));
+    }
+    let sma = |name: &str, label: &str, envelope: f64| -> Result<SmaActuator> {
+        let (spec, i) = currents
+            .get(name)
+            .cloned()
+            .ok_or_else(|| Error::Run(format!("no case {name}")))?;
+        let sp = Speed {
+            current_per_fiber: i,
+            ..air.clone()
+        };
+        let rise = transient::rise_time(&m, &spec, &sp)?;
+        Ok(SmaActuator::new(
+            format!("{label} at {:.2} A per fibre", i),
+            &m,
+            spec,
+            envelope,
+            rise,
+            i,
+        ))
+    };
+    // §4.3 microgripper: A and B against the Ku & Salcudean solenoid
+    let a = sma("microgripper-a", "SMA configuration A", 6e-3)?;
+    let b = sma("microgripper-b", "SMA configuration B", 6e-3)?;
+    let sol = Solenoid::microgripper();
+    let list: Vec<&dyn Comparable> = vec![&a, &b, &sol];
+    let mut chart = Chart::new(
+        "LGH97 §4.3: microgripper actuators in Ø6 × 13 mm",
+        "travel from the start of the stroke (mm)",
+        "force (N)",
+    );
+    for x in &list {
+        chart = chart.series(
+            x.name(),
+            x.curve(121).into_iter().map(|(t, f)| (t * 1e3, f)),
+            Style::Line,
+        );
+    }
+    figures.push(Figure {
+        stem: "compare-microgripper".into(),
+        label: "§4.3".into(),
+        chart,
+    });
+    let sol_row = table_row(&sol, 0.3e-3);
+    rows.push(Row::new(
+        "§4.3",
+        "solenoid",
+        "force at 0.3 mm (calibrated preset)",
+        "N",
+        Relation::AtMost,
+        1.0,
+        sol_row.force_at_stroke_N.unwrap_or(f64::NAN),
+    ));
+    let mg = ComparisonTable {
+        title: "§4.3 microgripper: SMA configurations A and B against the solenoid".into(),
+        rows: list.iter().map(|x| table_row(*x, 0.3e-3)).collect(),
+        quoted: vec![],
+    };
+    // §4.4 muscle: 100 and 200 µm against the Bridgestone McKibben muscle
+    let m100 = sma("muscle-100um", "SMA muscle, 100 µm", 15e-3)?;
+    let m200 = sma("muscle-200um", "SMA muscle, 200 µm", 15e-3)?;
+    let bridgestone = McKibben::bridgestone();
+    let list: Vec<&dyn Comparable> = vec![&m100, &m200, &bridgestone];
+    let mut chart = Chart::new(
+        "LGH97 §4.4: muscle-size actuators in Ø15 × 147 mm",
+        "travel from the start of the stroke (mm)",
+        "force (N)",
+    );
+    for x in &list {
+        chart = chart.series(
+            x.name(),
+            x.curve(121).into_iter().map(|(t, f)| (t * 1e3, f)),
+            Style::Line,
+        );
+    }
+    figures.push(Figure {
+        stem: "compare-muscle".into(),
+        label: "§4.4".into(),
+        chart,
+    });
+    let b_row = table_row(&bridgestone, 25e-3);
+    rows.push(Row::new(
+        "§4.4",
+        "Bridgestone",
+        "pull at 4 bar, 25 mm (calibrated preset)",
+        "N",
+        Relation::About,
+        50.0,
+        b_row.force_at_stroke_N.unwrap_or(f64::NAN),
+    ));
+    rows.push(Row::new(
+        "§4.4",
+        "Bridgestone",
+        "maximum tension (rated pressure, calibrated)",
+        "N",
+        Relation::About,
+        260.0,
+        bridgestone.rated_max_force(),
+    ));
+    let m200_max = table_row(&m200, 25e-3).max_force_N.unwrap_or(f64::NAN);
+    rows.push(Row::new(
+        "§4.4",
+        "muscle, 200 µm",
+        "max tension vs nylon-shell McKibben",
+        "N",
+        Relation::AtLeast,
+        110.0,
+        m200_max,
+    ));
+    rows.push(Row::new(
+        "§4.4",
+        "muscle, 200 µm",
+        "max tension vs fibreglass-shell McKibben",
+        "N",
+        Relation::AtLeast,
+        56.0,
+        m200_max,
+    ));
+    let mu = ComparisonTable {
+        title: "§4.4 muscle: SMA 100 µm and 200 µm against the Bridgestone McKibben muscle".into(),
+        rows: list.iter().map(|x| table_row(*x, 25e-3)).collect(),
+        quoted: vec![
+            (
+                "McKibben, nylon shell (Chou & Hannaford, quoted)".into(),
+                110.0,
+            ),
+            ("McKibben, fibreglass shell (quoted)".into(), 56.0),
+        ],
+    };
+    Ok((speeds, vec![mg, mu]))
+}
+
+/// Escapes text for HTML.
+fn esc(s: &str) -> String {
+    s.replace('&', "&amp;")
+        .replace('<', "&lt;")
+        .replace('>', "&gt;")
+        .replace('"', "&quot;")
+}
+
+/// The self-contained HTML report: every figure inline (the SVG text given per stem), labelled with
+/// the paper's figure number and linked to its PNG, the paper-against-tool table, rise times and the
+/// comparisons. `svg(stem)` returns the SVG of a written figure.
+pub fn html_report(rep: &Reproduction, svg: &dyn Fn(&str) -> Option<String>) -> String {
+    let mut h = String::new();
+    h.push_str("<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><title>smasim: LGH97 reproduced</title>\n<style>body{font-family:sans-serif;max-width:1100px;margin:2em auto;color:#222}table{border-collapse:collapse;margin:1em 0}td,th{border:1px solid #ccc;padding:3px 8px;text-align:right}td:first-child,td:nth-child(2),td:nth-child(3),th{text-align:left}.differs{background:#fde2e2}.ok{background:#e6f4e6}figure{margin:2em 0}figure svg{width:100%;height:auto}figcaption{font-weight:bold}</style></head><body>\n");
+    h.push_str("<h1>Lu, Grant &amp; Hayward (ICRA 1997), reproduced by smasim</h1>\n");
+    h.push_str("<p>Every case study of the paper run from the embedded examples. The reconstructions the paper leaves open are stated in each example file. Relative difference = (smasim − paper)/paper; bounds (&gt;, &lt;) are met or not.</p>\n");
+    h.push_str("<h2>The paper's figures beside smasim's</h2>\n<table><tr><th>figure</th><th>case</th><th>quantity</th><th>paper</th><th>smasim</th><th>difference</th><th></th></tr>\n");
+    for r in &rep.rows {
+        let class = if r.agrees { "ok" } else { "differs" };
+        h.push_str(&format!(
+            "<tr class=\"{class}\"><td>{}</td><td>{}</td><td>{} ({})</td><td>{} {}</td><td>{:.4}</td><td>{:+.1} %</td><td>{}</td></tr>\n",
+            esc(r.figure), esc(r.case), esc(r.quantity), esc(r.unit), r.relation_symbol(), r.paper, r.tool, r.relative_difference * 100.0,
+            if r.agrees { "agrees" } else { "differs" }
+        ));
+    }
+    h.push_str("</table>\n");
+    if !rep.warnings.is_empty() {
+        h.push_str("<ul>");
+        for w in &rep.warnings {
+            h.push_str(&format!("<li>{}</li>", esc(w)));
+        }
+        h.push_str("</ul>\n");
+    }
+    h.push_str("<h2>Rise times and the current they need (still air, output held at its rest length)</h2>\n<table><tr><th>case</th><th>paper rise</th><th>current per fibre</th><th>terminal current</th><th>simulated rise</th><th>cooling</th><th>steady C i²/a if held</th></tr>\n");
+    for s in &rep.speeds {
+        let ms = |x: Option<f64>| x.map_or("—".into(), |v| format!("{:.1} ms", v * 1e3));
+        h.push_str(&format!(
+            "<tr><td>{}</td><td>{:.0} ms</td><td>{:.3} A</td><td>{:.1} A</td><td>{}</td><td>{}</td><td>{:.0} K</td></tr>\n",
+            esc(s.case), s.paper_rise_time_s * 1e3, s.current_per_fiber_A, s.terminal_current_A, ms(s.rise_time_s), ms(s.cooling_time_s), s.steady_rise_K
+        ));
+    }
+    h.push_str("</table>\n");
+    for c in &rep.comparisons {
+        h.push_str(&format!("<h2>{}</h2>\n<table><tr><th>kind</th><th>actuator</th><th>force at the stroke (N)</th><th>max force (N)</th><th>stroke (mm)</th><th>mass (g)</th><th>rise (ms)</th><th>work (mJ)</th><th>work/mass (J/kg)</th><th>power (W)</th></tr>\n", esc(&c.title)));
+        let f = |x: Option<f64>, k: f64| x.map_or("—".into(), |v| format!("{:.3}", v * k));
+        for r in &c.rows {
+            h.push_str(&format!(
+                "<tr><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td></tr>\n",
+                r.kind, esc(&r.name), f(r.force_at_stroke_N, 1.0), f(r.max_force_N, 1.0), f(r.stroke_m, 1e3), f(r.mass_kg, 1e3),
+                f(r.rise_time_s, 1e3), f(r.work_J, 1e3), f(r.work_per_mass_J_per_kg, 1.0), f(r.power_W, 1.0)
+            ));
+        }
+        for (what, force) in &c.quoted {
+            h.push_str(&format!("<tr><td>quoted</td><td>{}</td><td>—</td><td>{force:.0}</td><td colspan=\"6\">as quoted by LGH97</td></tr>\n", esc(what)));
+        }
+        h.push_str("</table>\n");
+    }
+    h.push_str("<h2>Figures</h2>\n");
+    for f in &rep.figures {
+        h.push_str(&format!(
+            "<figure id=\"{}\"><figcaption>{}: {}</figcaption>\n",
+            esc(&f.stem),
+            esc(&f.label),
+            esc(&f.chart.title)
+        ));
+        match svg(&f.stem) {
+            Some(s) => {
+                let body = s.find("<svg").map_or(s.as_str(), |k| &s[k..]);
+                h.push_str(body);
+            }
+            None => h.push_str("<p>(figure not written)</p>"),
+        }
+        h.push_str(&format!(
+            "\n<p><a href=\"{0}.png\">{0}.png</a> · <a href=\"{0}.svg\">{0}.svg</a></p></figure>\n",
+            esc(&f.stem)
+        ));
+    }
+    h.push_str("</body></html>\n");
+    h
 }

@@ -1,5 +1,5 @@
-//! Speed of a design from real transient simulations: the actuator held at its rest length (the
-//! extended end of the stroke, where the design pulls `force_N` hot) under a constant current per
+//! Speed of an actuator from real transient simulations: the actuator held at its rest length (the
+//! extended end of the stroke, where a design pulls `force_N` hot) under a constant current per
 //! fibre switched on at t = 0. The rise time is `simulate`'s for a blocked output: until the pull has
 //! risen by 90 % of its largest rise. The cooling time is the fall time of a second run whose current
 //! is switched off at that rise time: until the pull is back within 10 % of its cold value.
@@ -15,29 +15,37 @@ use crate::model::material::Material;
 use crate::scenario::{Environment, Scenario, SimulationSettings};
 use crate::sim::simulate;
 
-/// The simulated speed of one design.
+/// The simulated speed of one actuator.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct SpeedResult {
-    /// s; None when the pull never reaches the required force at this current.
+    /// s; None when the pull never rises at this current within the horizon.
     pub rise_time: Option<f64>,
     /// s; None when it does not cool back within the simulated horizon.
     pub cooling_time: Option<f64>,
 }
 
-/// A design lifting `load` at a drive given per fibre (one electrical path per helical fibre).
+/// The actuator of a design with one electrical path per helical fibre (2 N_n paths).
+pub fn design_spec(d: &Design) -> Result<ActuatorSpec> {
+    let geometry = d
+        .to_geometry()
+        .map_err(|e| Error::Input(format!("design cannot be built: {e}")))?;
+    Ok(ActuatorSpec {
+        geometry,
+        paths: 2 * d.notches,
+        springs: None,
+    })
+}
+
+/// A scenario of `spec` against `load` with a drive given per fibre (scaled by the paths).
 pub fn scenario(
     m: &Material,
-    d: &Design,
+    spec: &ActuatorSpec,
     speed: &Speed,
     load: Load,
     drive_per_fiber: Drive,
     duration: f64,
-) -> Result<Scenario> {
-    let geometry = d
-        .to_geometry()
-        .map_err(|e| Error::Input(format!("design cannot be built: {e}")))?;
-    let paths = 2 * d.notches;
-    let scale = paths as f64;
+) -> Scenario {
+    let scale = spec.paths as f64;
     let drive = match drive_per_fiber {
         Drive::Constant { current } => Drive::Constant {
             current: current * scale,
@@ -53,20 +61,10 @@ pub fn scenario(
         },
         other => other,
     };
-    Ok(Scenario {
-        name: format!(
-            "{}d-{}n-{:.0}deg-{:.0}um",
-            d.disks,
-            d.notches,
-            d.offset_angle_deg,
-            d.fiber_diameter_m * 1e6
-        ),
+    Scenario {
+        name: "speed".into(),
         material: m.clone(),
-        actuator: ActuatorSpec {
-            geometry,
-            paths,
-            springs: None,
-        },
+        actuator: spec.clone(),
         environment: Environment {
             ambient: speed.ambient,
             cooling: speed.cooling.clone(),
@@ -80,46 +78,103 @@ pub fn scenario(
             output_interval: duration / 4000.0,
             ..SimulationSettings::default()
         },
-    })
+    }
 }
 
-/// Simulated rise and cooling times of a design held at its rest length (SI).
-pub fn speed(m: &Material, d: &Design, speed: &Speed) -> Result<SpeedResult> {
-    let (c, a) = heating_constants(m, d.fiber_diameter_m, speed);
+/// Heating horizon: 4 × the adiabatic time to A_f + 30 K, between 1 ms and 10 time constants, s.
+fn horizon(m: &Material, fiber_diameter: f64, speed: &Speed) -> (f64, f64) {
+    let (c, a) = heating_constants(m, fiber_diameter, speed);
     let i = speed.current_per_fiber;
-    // time scale: adiabatic heating to A_f + 30 K, at least 1 ms, at most 10 time constants
     let dt_needed = (m.austenite_finish + 30.0 - speed.ambient).max(1.0);
-    let horizon = (4.0 * dt_needed / (c * i * i)).clamp(1e-3, 10.0 / a);
-    let heat = simulate(&scenario(
+    ((4.0 * dt_needed / (c * i * i)).clamp(1e-3, 10.0 / a), a)
+}
+
+/// Simulated rise time of an actuator held at its rest length, s (None if the pull never rises).
+pub fn rise_time(m: &Material, spec: &ActuatorSpec, speed: &Speed) -> Result<Option<f64>> {
+    let (span, _) = horizon(m, spec.geometry.fiber_diameter(), speed);
+    let sc = scenario(
         m,
-        d,
+        spec,
         speed,
         Load::Blocked,
-        Drive::Constant { current: i },
-        horizon,
-    )?)?;
-    let Some(t_r) = heat.summary.rise_time_s else {
+        Drive::Constant {
+            current: speed.current_per_fiber,
+        },
+        span,
+    );
+    Ok(simulate(&sc)?.summary.rise_time_s)
+}
+
+/// Simulated rise and cooling times of an actuator held at its rest length (SI).
+pub fn speed_of(m: &Material, spec: &ActuatorSpec, speed: &Speed) -> Result<SpeedResult> {
+    let Some(t_r) = rise_time(m, spec, speed)? else {
         return Ok(SpeedResult {
             rise_time: None,
             cooling_time: None,
         });
     };
-    let cool_span = (8.0 / a).min(120.0);
+    let (_, a) = horizon(m, spec.geometry.fiber_diameter(), speed);
     let pulse = Drive::Pulse {
-        current: i,
+        current: speed.current_per_fiber,
         width: t_r,
         start: 0.0,
     };
     let run = simulate(&scenario(
         m,
-        d,
+        spec,
         speed,
         Load::Blocked,
         pulse,
-        t_r + cool_span,
-    )?)?;
+        t_r + (8.0 / a).min(120.0),
+    ))?;
     Ok(SpeedResult {
         rise_time: Some(t_r),
         cooling_time: run.summary.fall_time_s,
+    })
+}
+
+/// Simulated rise and cooling times of a design (one path per helical fibre).
+pub fn speed(m: &Material, d: &Design, speed: &Speed) -> Result<SpeedResult> {
+    speed_of(m, &design_spec(d)?, speed)
+}
+
+/// The current per fibre whose simulated rise time is `target`, A: Brent's method (roots crate) on
+/// t_rise(i) − target, which falls monotonically with i, bracketed between i_lo and i_hi.
+pub fn current_for_rise(
+    m: &Material,
+    spec: &ActuatorSpec,
+    base: &Speed,
+    target: f64,
+    i_lo: f64,
+    i_hi: f64,
+) -> Result<f64> {
+    let mut failure: Option<Error> = None;
+    let f = |i: f64| -> f64 {
+        let sp = Speed {
+            current_per_fiber: i,
+            ..base.clone()
+        };
+        match rise_time(m, spec, &sp) {
+            Ok(Some(t)) => t / target - 1.0,
+            Ok(None) => 10.0,
+            Err(e) => {
+                failure.get_or_insert(e);
+                f64::NAN
+            }
+        }
+    };
+    let mut conv = roots::SimpleConvergency {
+        eps: 1e-6,
+        max_iter: 80,
+    };
+    let root = roots::find_root_brent(i_lo, i_hi, f, &mut conv);
+    if let Some(e) = failure {
+        return Err(e);
+    }
+    root.map_err(|e| {
+        Error::Run(format!(
+            "no current in {i_lo:.3}–{i_hi:.3} A gives a {:.1} ms rise: {e:?}",
+            target * 1e3
+        ))
     })
 }

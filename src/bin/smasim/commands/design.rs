@@ -334,14 +334,15 @@ pub fn exec(args: DesignArgs) -> anyhow::Result<u8> {
             "force (N)",
         );
         for (k, d) in outcome.designs.iter().take(6).enumerate() {
+            let spec = transient::design_spec(d)?;
             let sc = transient::scenario(
                 &material,
-                d,
+                &spec,
                 &speed_for(d.fiber_diameter_m),
                 smasim::model::load::Load::Blocked,
                 smasim::model::drive::Drive::Off,
                 1.0,
-            )?;
+            );
             let xs = smasim::curves::extensions(1.5 * req.stroke, 61, Some(req.stroke));
             let c = smasim::curves::curves(&sc, &[smasim::curves::Family::Fraction(0.0)], &xs);
             chart = chart.series(

@@ -2,6 +2,7 @@
 
 mod check;
 mod common;
+mod compare;
 mod curves;
 mod design;
 mod examples;
@@ -32,6 +33,8 @@ pub enum Command {
     Sweep(sweep::SweepArgs),
     /// Find woven geometries that meet force, stroke, envelope and speed requirements, ranked
     Design(Box<design::DesignArgs>),
+    /// SMA designs against a solenoid and a McKibben muscle of the same envelope (LGH97 §4.3–4.4)
+    Compare(compare::CompareArgs),
     /// List the material presets and their values
     Materials(materials::MaterialsArgs),
     /// List the embedded examples (or print one)
@@ -48,6 +51,7 @@ pub fn run(cli: Cli) -> anyhow::Result<u8> {
         Command::Curves(a) => curves::exec(a),
         Command::Sweep(a) => sweep::exec(a),
         Command::Design(a) => design::exec(*a),
+        Command::Compare(a) => compare::exec(a),
         Command::Materials(a) => materials::exec(a),
         Command::Examples(a) => examples::exec(a),
         Command::Reproduce(a) => reproduce::exec(a),

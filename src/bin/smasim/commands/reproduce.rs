@@ -63,10 +63,21 @@ pub fn exec(args: ReproduceArgs) -> anyhow::Result<u8> {
     let csv = dir.join("table.csv");
     write_csv_records(&csv, &header, &rows)?;
     written.push(csv);
-    let json = serde_json::json!({ "rows": rep.rows, "warnings": rep.warnings, "simulations": rep.simulations });
+    let json = super::common::finite_json(serde_json::json!({
+        "rows": rep.rows,
+        "warnings": rep.warnings,
+        "rise_times": rep.speeds,
+        "comparisons": rep.comparisons,
+        "simulations": rep.simulations,
+    }));
     let jp = dir.join("table.json");
     write_json(&jp, &json)?;
     written.push(jp);
+    let svg = |stem: &str| std::fs::read_to_string(dir.join(format!("{stem}.svg"))).ok();
+    let html = smasim::reproduce::html_report(&rep, &svg);
+    let hp = dir.join("report.html");
+    smasim::output::write_atomic(&hp, html.as_bytes())?;
+    written.push(hp);
     if args.json {
         print_json(&json)?;
     } else {
@@ -89,6 +100,41 @@ pub fn exec(args: ReproduceArgs) -> anyhow::Result<u8> {
         }
         for w in &rep.warnings {
             println!("note: {w}");
+        }
+        println!();
+        println!(
+            "rise times in still air (output held at its rest length) and the current they need:"
+        );
+        for sp in &rep.speeds {
+            println!(
+                "  {:<16} paper ≈ {:.0} ms: {:.3} A per fibre ({:.1} A at the terminals), simulated rise {}, cooling {}, steady C i²/a {:.0} K if held",
+                sp.case,
+                sp.paper_rise_time_s * 1e3,
+                sp.current_per_fiber_A,
+                sp.terminal_current_A,
+                sp.rise_time_s.map_or("—".into(), |t| format!("{:.1} ms", t * 1e3)),
+                sp.cooling_time_s.map_or("—".into(), |t| format!("{:.0} ms", t * 1e3)),
+                sp.steady_rise_K
+            );
+        }
+        for c in &rep.comparisons {
+            println!();
+            println!("{}", c.title);
+            for r in &c.rows {
+                let f = |x: Option<f64>| x.map_or("—".to_string(), |v| format!("{v:.3}"));
+                println!(
+                    "  [{:<8}] {:<44} force at the stroke {:>9} N, max {:>9} N, mass {:>8} g, rise {:>8} ms",
+                    r.kind,
+                    r.name,
+                    f(r.force_at_stroke_N),
+                    f(r.max_force_N),
+                    f(r.mass_kg.map(|m| m * 1e3)),
+                    f(r.rise_time_s.map(|t| t * 1e3))
+                );
+            }
+            for (what, force) in &c.quoted {
+                println!("  [quoted  ] {what:<44} max {force:.0} N");
+            }
         }
         println!(
             "{} simulations in {:.2} s",

@@ -1,0 +1,193 @@
+//! `smasim compare --diameter D --length L --stroke S`: the best SMA designs against a solenoid and a
+//! McKibben muscle of the same envelope (LGH97 §4.3–4.4): one force–travel plot and a table.
+
+use super::common::{finite_json, out_dir, print_json, report_written};
+use clap::Args;
+use smasim::compare::{compare, Request};
+use smasim::model::thermal::{Cooling, Fluid};
+use smasim::output::{write_csv_records, write_json};
+use smasim::plot::{write_chart, Chart, Style};
+use smasim::units::{parse, Dimension};
+use smasim::Error;
+use std::path::PathBuf;
+
+#[derive(Debug, Args)]
+pub struct CompareArgs {
+    /// Envelope diameter ("6 mm")
+    #[arg(long)]
+    pub diameter: String,
+    /// Envelope length ("13 mm")
+    #[arg(long)]
+    pub length: String,
+    /// Stroke ("0.3 mm")
+    #[arg(long)]
+    pub stroke: String,
+    /// McKibben working pressure (default "4 bar")
+    #[arg(long, default_value = "4 bar")]
+    pub pressure: String,
+    /// Current per SMA fibre for its speed (default: the current whose steady rise is 200 K)
+    #[arg(long)]
+    pub current: Option<String>,
+    /// SMA fibre diameters, comma-separated (default "100 um")
+    #[arg(long, value_delimiter = ',', default_value = "100 um")]
+    pub fiber: Vec<String>,
+    /// SMA material preset
+    #[arg(long, default_value = "flexinol-lt")]
+    pub material: String,
+    /// Fibre stress limit for the SMA designs (default the 172 MPa long-life figure; "none" for no limit)
+    #[arg(long, default_value = "172 MPa")]
+    pub max_stress: String,
+    /// SMA designs per fibre diameter
+    #[arg(long, default_value_t = 2)]
+    pub top: usize,
+    /// Medium around the SMA fibres (air, water, oil)
+    #[arg(long, default_value = "air")]
+    pub medium: String,
+    /// Output directory (default out/compare/)
+    #[arg(long, value_name = "DIR")]
+    pub out: Option<PathBuf>,
+    /// Print the table as JSON on stdout
+    #[arg(long)]
+    pub json: bool,
+}
+
+fn q(flag: &str, text: &str, dim: Dimension) -> Result<f64, Error> {
+    parse(text, dim)
+        .map(|p| p.value)
+        .map_err(|e| Error::Input(format!("--{flag} `{text}`: {e}")))
+}
+
+pub fn exec(args: CompareArgs) -> anyhow::Result<u8> {
+    let material = smasim::config::preset(&args.material)
+        .ok_or_else(|| Error::Input(format!("--material `{}`: no such preset", args.material)))?
+        .material;
+    let cooling = match args.medium.as_str() {
+        "air" => Cooling::Natural(Fluid::Air),
+        "water" => Cooling::Natural(Fluid::Water),
+        "oil" => Cooling::Natural(Fluid::Oil),
+        other => {
+            return Err(
+                Error::Input(format!("--medium `{other}`: expected air, water or oil")).into(),
+            )
+        }
+    };
+    let req = Request {
+        diameter: q("diameter", &args.diameter, Dimension::Length)?,
+        length: q("length", &args.length, Dimension::Length)?,
+        stroke: q("stroke", &args.stroke, Dimension::Length)?,
+        pressure: q("pressure", &args.pressure, Dimension::Pressure)?,
+        fibers: args
+            .fiber
+            .iter()
+            .map(|f| q("fiber", f, Dimension::Length))
+            .collect::<Result<_, _>>()?,
+        current_per_fiber: args
+            .current
+            .as_deref()
+            .map(|c| q("current", c, Dimension::Current))
+            .transpose()?,
+        max_stress: match args.max_stress.as_str() {
+            "none" => None,
+            s => Some(q("max-stress", s, Dimension::Pressure)?),
+        },
+        top: args.top,
+        speed_ambient: 293.15,
+        cooling,
+    };
+    let cmp = compare(&material, &req)?;
+    let dir = out_dir(&args.out, "compare");
+    let mut written = Vec::new();
+    let mut chart = Chart::new(
+        format!(
+            "force against travel in Ø{:.1} × {:.1} mm",
+            req.diameter * 1e3,
+            req.length * 1e3
+        ),
+        "travel from the start of the stroke (mm)",
+        "force (N)",
+    );
+    for a in &cmp.actuators {
+        chart = chart.series(
+            a.name(),
+            a.curve(121).into_iter().map(|(x, f)| (x * 1e3, f)),
+            Style::Line,
+        );
+    }
+    written.extend(write_chart(&chart, &dir.join("compare"))?);
+    let json = finite_json(serde_json::json!({ "actuators": cmp.rows }));
+    let jp = dir.join("compare.json");
+    write_json(&jp, &json)?;
+    written.push(jp);
+    let o = |x: Option<f64>| x.map(smasim::output::format_f64).unwrap_or_default();
+    let header: Vec<String> = [
+        "kind",
+        "name",
+        "force_at_stroke_N",
+        "max_force_N",
+        "stroke_m",
+        "mass_kg",
+        "rise_time_s",
+        "work_J",
+        "work_per_mass_J_per_kg",
+        "power_W",
+    ]
+    .iter()
+    .map(|s| s.to_string())
+    .collect();
+    let rows: Vec<Vec<String>> = cmp
+        .rows
+        .iter()
+        .map(|r| {
+            vec![
+                r.kind.to_string(),
+                r.name.clone(),
+                o(r.force_at_stroke_N),
+                o(r.max_force_N),
+                o(r.stroke_m),
+                o(r.mass_kg),
+                o(r.rise_time_s),
+                o(r.work_J),
+                o(r.work_per_mass_J_per_kg),
+                o(r.power_W),
+            ]
+        })
+        .collect();
+    let cp = dir.join("compare.csv");
+    write_csv_records(&cp, &header, &rows)?;
+    written.push(cp);
+    if args.json {
+        print_json(&json)?;
+    } else {
+        let f = |x: Option<f64>, scale: f64, p: usize| {
+            x.map_or("—".to_string(), |v| format!("{:.p$}", v * scale))
+        };
+        println!(
+            "{:<56} {:>10} {:>9} {:>9} {:>9} {:>9} {:>9} {:>9} {:>9}",
+            "actuator",
+            "F@stroke N",
+            "max N",
+            "stroke mm",
+            "mass g",
+            "rise ms",
+            "work mJ",
+            "W/m J/kg",
+            "power W"
+        );
+        for r in &cmp.rows {
+            println!(
+                "{:<56} {:>10} {:>9} {:>9} {:>9} {:>9} {:>9} {:>9} {:>9}",
+                format!("[{}] {}", r.kind, r.name),
+                f(r.force_at_stroke_N, 1.0, 3),
+                f(r.max_force_N, 1.0, 2),
+                f(r.stroke_m, 1e3, 3),
+                f(r.mass_kg, 1e3, 3),
+                f(r.rise_time_s, 1e3, 1),
+                f(r.work_J, 1e3, 3),
+                f(r.work_per_mass_J_per_kg, 1.0, 2),
+                f(r.power_W, 1.0, 2)
+            );
+        }
+    }
+    report_written(&written);
+    Ok(0)
+}

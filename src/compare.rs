@@ -1,0 +1,252 @@
+//! SMA actuators beside a solenoid and a McKibben muscle of the same envelope (LGH97 §4.3–4.4).
+//!
+//! "Force at the stroke" is what the paper quotes for a stroke S: the SMA actuator's hot pull when
+//! extended S beyond its memorized length (it contracts through S as it pulls), the solenoid's pull at
+//! an air gap of S (it closes through S), the McKibben muscle's pull after contracting by S.
+
+use crate::design::{self, transient, Design, Requirement, SearchSpace, Speed};
+use crate::error::{Error, Result};
+use crate::model::actuator::ActuatorSpec;
+use crate::model::comparison::{Comparable, McKibben, Solenoid};
+use crate::model::constitutive::Constitutive;
+use crate::model::material::Material;
+use std::f64::consts::PI;
+
+/// Density of the disks (acetal), kg/m³, for the structural mass estimate.
+pub const DISK_DENSITY: f64 = 1410.0;
+/// Thinnest disk counted in the mass estimate, m.
+pub const MIN_DISK_THICKNESS: f64 = 0.5e-3;
+
+/// An SMA actuator as a comparison actuator: hot pull over its stroke, mass, speed and power.
+#[derive(Debug, Clone)]
+pub struct SmaActuator {
+    pub name: String,
+    pub spec: ActuatorSpec,
+    law: Constitutive,
+    /// Design stroke S (rest length − memorized length), m.
+    pub stroke: f64,
+    /// Fibres + disks, kg.
+    pub mass: f64,
+    pub rise_time: Option<f64>,
+    pub power: Option<f64>,
+}
+
+impl SmaActuator {
+    /// From an actuator: mass = fibres + disks of the envelope diameter (acetal, ≥ 0.5 mm thick);
+    /// power = fibres × i² R_hot at the rise-time current; speed from [`transient::speed`].
+    pub fn new(
+        name: String,
+        material: &Material,
+        spec: ActuatorSpec,
+        envelope_diameter: f64,
+        rise_time: Option<f64>,
+        current_per_fiber: f64,
+    ) -> Self {
+        let g = &spec.geometry;
+        let stroke = g.rest_length() - g.memorized_length();
+        let disks = match g {
+            crate::model::geometry::Geometry::Woven(w) => {
+                w.disks as f64 * PI * envelope_diameter.powi(2) / 4.0
+                    * w.disk_thickness.max(MIN_DISK_THICKNESS)
+                    * DISK_DENSITY
+            }
+            crate::model::geometry::Geometry::Wire(_) => 0.0,
+        };
+        let strain = g.kinematics(g.rest_length()).strain;
+        let r_hot = spec.fiber_resistance(material, 0.0, material.austenite_finish, strain);
+        let power = g.fiber_count() as f64 * current_per_fiber * current_per_fiber * r_hot;
+        SmaActuator {
+            name,
+            mass: g.fiber_mass(material.density) + disks,
+            law: Constitutive::new(material),
+            spec,
+            stroke,
+            rise_time,
+            power: (current_per_fiber > 0.0).then_some(power),
+        }
+    }
+
+    /// A reported design, with its simulated speed at `speed`.
+    pub fn from_design(
+        material: &Material,
+        d: &Design,
+        envelope_diameter: f64,
+        speed: &Speed,
+    ) -> Result<Self> {
+        let spec = transient::design_spec(d)?;
+        let rise = transient::rise_time(material, &spec, speed)?;
+        Ok(SmaActuator::new(
+            format!(
+                "SMA {} disks, {} notches, {:.0}°, {:.0} µm",
+                d.disks,
+                d.notches,
+                d.offset_angle_deg,
+                d.fiber_diameter_m * 1e6
+            ),
+            material,
+            spec,
+            envelope_diameter,
+            rise,
+            speed.current_per_fiber,
+        ))
+    }
+}
+
+impl Comparable for SmaActuator {
+    fn kind(&self) -> &'static str {
+        "sma"
+    }
+    fn name(&self) -> String {
+        self.name.clone()
+    }
+    /// Hot (ξ = 0) pull at length L_rest − x, N [PHYSICS §4].
+    fn force_at_travel(&self, travel: f64) -> f64 {
+        self.spec
+            .mechanics(&self.law, self.spec.geometry.rest_length() - travel, 0.0)
+            .force
+            .max(0.0)
+    }
+    fn stroke(&self) -> f64 {
+        self.stroke
+    }
+    fn mass(&self) -> f64 {
+        self.mass
+    }
+    fn rise_time(&self) -> Option<f64> {
+        self.rise_time
+    }
+    fn input_power(&self) -> Option<f64> {
+        self.power
+    }
+}
+
+/// One line of the comparison table (SI; None where a figure does not apply).
+#[allow(non_snake_case)]
+#[derive(Debug, Clone, serde::Serialize)]
+pub struct Row {
+    pub kind: &'static str,
+    pub name: String,
+    pub force_at_stroke_N: Option<f64>,
+    pub max_force_N: Option<f64>,
+    pub stroke_m: Option<f64>,
+    pub mass_kg: Option<f64>,
+    pub rise_time_s: Option<f64>,
+    pub work_J: Option<f64>,
+    pub work_per_mass_J_per_kg: Option<f64>,
+    pub power_W: Option<f64>,
+}
+
+/// Force at the stroke S as the paper quotes it (see the module doc), N; None when the actuator
+/// cannot be displaced by S (a solenoid whose largest gap is shorter, an SMA design of another stroke).
+pub fn force_at_stroke(a: &dyn Comparable, stroke: f64) -> Option<f64> {
+    match a.kind() {
+        // pull after contracting by S (zero beyond its free contraction)
+        "mckibben" => Some(a.force_at_travel(stroke)),
+        // the start of travel is S away from the closed / memorized end
+        _ => (a.stroke() >= stroke * (1.0 - 1e-9)).then(|| a.force_at_travel(a.stroke() - stroke)),
+    }
+}
+
+/// The table row of one actuator.
+pub fn row(a: &dyn Comparable, stroke: f64) -> Row {
+    let curve = a.curve(201);
+    let max = curve.iter().map(|p| p.1).fold(0.0, f64::max);
+    let work = a.work();
+    let mass = a.mass();
+    Row {
+        kind: a.kind(),
+        name: a.name(),
+        force_at_stroke_N: force_at_stroke(a, stroke),
+        max_force_N: Some(max),
+        stroke_m: Some(a.stroke()),
+        mass_kg: Some(mass),
+        rise_time_s: a.rise_time(),
+        work_J: Some(work),
+        work_per_mass_J_per_kg: (mass > 0.0).then(|| work / mass),
+        power_W: a.input_power(),
+    }
+}
+
+/// What `compare` is asked.
+#[derive(Debug, Clone)]
+pub struct Request {
+    pub diameter: f64,
+    pub length: f64,
+    pub stroke: f64,
+    /// McKibben working pressure, Pa.
+    pub pressure: f64,
+    pub fibers: Vec<f64>,
+    /// Current per fibre for the SMA speed; None: the one whose steady rise is 200 K.
+    pub current_per_fiber: Option<f64>,
+    pub max_stress: Option<f64>,
+    pub top: usize,
+    pub speed_ambient: f64,
+    pub cooling: crate::model::thermal::Cooling,
+}
+
+/// The actuators compared, with their table rows.
+pub struct Comparison {
+    pub actuators: Vec<Box<dyn Comparable>>,
+    pub rows: Vec<Row>,
+}
+
+/// The per-fibre current whose steady rise C i²/a is 200 K, A (a continuous "rated" current).
+pub fn default_current(
+    material: &Material,
+    fiber_diameter: f64,
+    ambient: f64,
+    cooling: &crate::model::thermal::Cooling,
+) -> f64 {
+    let probe = Speed {
+        current_per_fiber: 1.0,
+        ambient,
+        cooling: cooling.clone(),
+    };
+    let (c, a) = design::speed::heating_constants(material, fiber_diameter, &probe);
+    (200.0 * a / c).sqrt()
+}
+
+/// The strongest SMA designs (largest margin over a nominal 0.1 N) for each fibre, the solenoid
+/// scaled to the envelope and the Bridgestone McKibben muscle scaled to it.
+pub fn compare(material: &Material, req: &Request) -> Result<Comparison> {
+    let mut actuators: Vec<Box<dyn Comparable>> = Vec::new();
+    for &d_f in &req.fibers {
+        let mut r = Requirement::new(0.1, req.stroke, req.diameter, req.length);
+        r.max_stress = req.max_stress;
+        let space = SearchSpace {
+            fiber_diameters: vec![d_f],
+            top: req.top.max(1),
+            ..SearchSpace::default()
+        };
+        let out = design::search(material, &r, &space, design::Objective::Margin, None)?;
+        let i = req
+            .current_per_fiber
+            .unwrap_or_else(|| default_current(material, d_f, req.speed_ambient, &req.cooling));
+        let speed = Speed {
+            current_per_fiber: i,
+            ambient: req.speed_ambient,
+            cooling: req.cooling.clone(),
+        };
+        for d in out.designs.iter().take(req.top) {
+            actuators.push(Box::new(SmaActuator::from_design(
+                material,
+                d,
+                req.diameter,
+                &speed,
+            )?));
+        }
+    }
+    let solenoid = Solenoid::microgripper()
+        .scaled(req.diameter, req.length)
+        .map_err(|e| Error::Input(format!("solenoid: {e}")))?;
+    actuators.push(Box::new(solenoid));
+    let muscle = McKibben::bridgestone()
+        .scaled(req.length, req.diameter, req.pressure)
+        .map_err(|e| Error::Input(format!("McKibben muscle: {e}")))?;
+    actuators.push(Box::new(muscle));
+    let rows = actuators
+        .iter()
+        .map(|a| row(a.as_ref(), req.stroke))
+        .collect();
+    Ok(Comparison { actuators, rows })
+}
