@@ -192,6 +192,7 @@ fn infeasible_requirement_exits_1_with_its_reason() {
 fn sweeps_over_integer_and_unit_keys() {
     let tmp = tempfile::tempdir().unwrap();
     let out = tmp.path().to_str().unwrap();
+    // LGH97 Fig. 6 (right): force against the number of disks at the fixed 13 mm length
     let v = json(&smasim(&[
         "sweep",
         "--example",
@@ -199,7 +200,9 @@ fn sweeps_over_integer_and_unit_keys() {
         "--vary",
         "actuator.disks=3..6",
         "--metric",
-        "fiber_mass,gain",
+        "force_at_stroke,fiber_mass,gain",
+        "--stroke",
+        "0.3 mm",
         "--json",
         "--out",
         out,
@@ -207,28 +210,30 @@ fn sweeps_over_integer_and_unit_keys() {
     let pts = v["points"].as_array().unwrap();
     assert_eq!(pts.len(), 4);
     assert_eq!(pts[0]["actuator.disks"], 3.0);
-    // fibre mass ∝ N_s l_A with the 0.3 mm free stroke shared by the cells: d_A = 3.25 mm − 0.3 mm/N_s,
-    // l_A = √(d_A² + c²), c = 6 mm · sin 45° (hand formula of PHYSICS §4)
+    assert!(pts.iter().all(|p| p["error"].is_null()));
+    // 5 disks is configuration A: 5.5496 N by hand (PHYSICS §8)
+    assert!((pts[2]["force_at_stroke"].as_f64().unwrap() - 5.5496).abs() < 1e-3);
+    // fibre mass ∝ N_s l_A at gap d = 13 mm / N_s with the 0.3 mm free stroke shared by the cells:
+    // d_A = d − 0.3 mm / N_s, l_A = √(d_A² + c²), c = 6 mm · sin 45° (hand formula of PHYSICS §4)
     let m: Vec<f64> = pts
         .iter()
         .map(|p| p["fiber_mass"].as_f64().unwrap())
         .collect();
     let c = 6e-3 * std::f64::consts::FRAC_PI_4.sin();
-    let expect = |ns: f64| ns * (3.25e-3 - 0.3e-3 / ns).hypot(c);
+    let expect = |ns: f64| ns * (13e-3 / ns - 0.3e-3 / ns).hypot(c);
     for (k, ns) in [2.0, 3.0, 4.0, 5.0].iter().enumerate() {
         assert!(
             (m[k] / m[0] - expect(*ns) / expect(2.0)).abs() < 1e-9,
             "{m:?}"
         );
     }
-    assert!(pts.iter().all(|p| p["error"].is_null()));
     // a unit-carrying key with a two-key grid
     let v = json(&smasim(&[
         "sweep",
         "--example",
         "microgripper-a",
         "--vary",
-        "actuator.gap=2 mm..4 mm:3",
+        "actuator.length=8 mm..16 mm:3",
         "--vary",
         "actuator.notches=2..3",
         "--metric",
@@ -241,12 +246,35 @@ fn sweeps_over_integer_and_unit_keys() {
     ]));
     let pts = v["points"].as_array().unwrap();
     assert_eq!(pts.len(), 6);
-    assert!((pts[2]["actuator.gap"].as_f64().unwrap() - 3e-3).abs() < 1e-15);
-    // force is proportional to the number of notches at a fixed gap
+    assert!((pts[2]["actuator.length"].as_f64().unwrap() - 12e-3).abs() < 1e-15);
+    // force is proportional to the number of notches at a fixed length
     let f2 = pts[2]["force_at_stroke"].as_f64().unwrap();
     let f3 = pts[3]["force_at_stroke"].as_f64().unwrap();
     assert!((f3 / f2 - 1.5).abs() < 1e-9);
     assert!(tmp.path().join("sweep-force_at_stroke.svg").is_file());
+    // log spacing: 1, 10, 100 µm of free stroke
+    let v = json(&smasim(&[
+        "sweep",
+        "--example",
+        "microgripper-a",
+        "--vary",
+        "actuator.free_stroke=1 um..100 um:3:log",
+        "--metric",
+        "fiber_strain",
+        "--json",
+        "--out",
+        out,
+    ]));
+    let xs: Vec<f64> = v["points"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|p| p["actuator.free_stroke"].as_f64().unwrap())
+        .collect();
+    assert!(
+        (xs[1] - 1e-5).abs() < 1e-18 && (xs[2] - 1e-4).abs() < 1e-17,
+        "{xs:?}"
+    );
 }
 
 #[test]
@@ -278,8 +306,8 @@ fn a_failing_sweep_point_records_why_and_exits_1() {
 #[test]
 fn bad_vary_syntax_exits_2() {
     for vary in [
-        "actuator.gap",
-        "actuator.gap=1 mm",
+        "actuator.length",
+        "actuator.length=1 mm",
         "actuator.gap=1 A..2 A",
         "nokey=1..2",
         "actuator.disks=2.5..4",

@@ -37,6 +37,7 @@ const ACTUATOR_APPLIES: Applies = &[
             "notch_diameter",
             "disk_thickness",
             "gap",
+            "length",
             "prestrain",
             "free_stroke",
             "spring_stiffness",
@@ -809,9 +810,34 @@ impl B<'_> {
                 let tk = src("disk_thickness");
                 let t = self.q_or(&tk, 0.0)?;
                 let t = self.non_negative(&tk, t)?;
+                // the rest state: a gap, or the overall length with the gap derived from it
                 let gk = src("gap");
-                let gap = self.q_req(&gk, &ctx)?;
-                let gap = self.positive(&gk, gap)?;
+                let lk = src("length");
+                let gap = if self.is_set(&lk) {
+                    if self.is_set(&gk) {
+                        return Err(self.err(
+                            &lk,
+                            format!("give {gk} or {lk} for a woven actuator, not both"),
+                        ));
+                    }
+                    let l = self.q_req(&lk, &ctx)?;
+                    let l = self.positive(&lk, l)?;
+                    let gap = (l - disks as f64 * t) / (disks as f64 - 1.0);
+                    if gap <= 0.0 {
+                        return Err(self.err(
+                            &lk,
+                            format!(
+                                "{} leaves no gap between {disks} disks {} thick",
+                                format_quantity(l, Dimension::Length),
+                                format_quantity(t, Dimension::Length)
+                            ),
+                        ));
+                    }
+                    gap
+                } else {
+                    let gap = self.q_req(&gk, &format!("{ctx} (or {lk})"))?;
+                    self.positive(&gk, gap)?
+                };
                 let memory = self.memory(&pk, &fk)?;
                 let w = Woven::new(d_f, disks, notches, beta, dn, t, gap, memory)
                     .map_err(|e| geometry_err(self, e, &disks_key))?;

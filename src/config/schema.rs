@@ -264,7 +264,7 @@ const BASE: &[KeyDoc] = &[
         "actuator.gap",
         Quantity(D::Length),
         "",
-        "Required for woven: gap d between successive disks at rest (> 0).",
+        "Woven: gap d between successive disks at rest (> 0); required unless `actuator.length` is given.",
     ),
     k(
         "actuator.prestrain",
@@ -300,7 +300,7 @@ const BASE: &[KeyDoc] = &[
         "actuator.length",
         Quantity(D::Length),
         "",
-        "Required for wire: wire length at rest (> 0).",
+        "Wire (required): wire length at rest (> 0). Woven (instead of `gap`): overall length at rest, L = N_s d + (N_s + 1) t, so the gap follows from the disks and their thickness.",
     ),
     k(
         "actuator.count",
