@@ -453,3 +453,147 @@ fn woven_kinematic_derivatives_match_finite_differences() {
         }
     }
 }
+
+#[test]
+fn a_negative_stiffness_load_with_several_equilibria_is_reported() {
+    // 150 µm wire, 3 % prestrain: the martensite plateau (E_T s / l_A ≈ 150 N/m) is softer than a
+    // −2000 N/m mechanism, the elastic branches (≈ 3700 and 3000 N/m) are stiffer: G(L) turns back
+    let mut sc = scenario(
+        wire(150e-6, 0.1, 0.03),
+        Load::Spring {
+            stiffness: -2000.0,
+            preload: 1.2,
+        },
+        Drive::Off,
+        0.1,
+    );
+    sc.material.martensite_modulus = 20.5e9;
+    let err = simulate(&sc).unwrap_err();
+    assert_eq!(err.exit_code(), 1);
+    let msg = err.to_string();
+    assert!(
+        msg.contains("equilibria") && msg.contains("snap through"),
+        "{msg}"
+    );
+    // the same mechanism with a positive stiffness has one equilibrium and runs
+    sc.load = Load::Spring {
+        stiffness: 2000.0,
+        preload: 1.2,
+    };
+    assert!(simulate(&sc).is_ok());
+}
+
+#[test]
+fn an_overload_is_a_lost_equilibrium_not_a_hidden_one() {
+    let sc = scenario(
+        wire(100e-6, 0.1, 0.02),
+        Load::Force { force: 100.0 },
+        Drive::Off,
+        0.1,
+    );
+    let err = simulate(&sc).unwrap_err();
+    assert_eq!(err.exit_code(), 1);
+    assert!(err.to_string().contains("20 %"), "{err}");
+}
+
+#[test]
+fn cell_preload_springs_balance_the_fibres_and_the_hot_actuator_contracts() {
+    use smasim::model::load::CellSprings;
+    let mut spec = prototype();
+    // springs that push 3 N per cell at the rest gap, 200 N/m: ≈ 120 MPa in the fibres, on the
+    // martensite plateau (below σ_y = 50 MPa the test material's E_M = E_A and nothing would move)
+    spec.springs = Some(CellSprings {
+        stiffness: 200.0,
+        preload: 3.0,
+    });
+    let mut sc = scenario(
+        spec.clone(),
+        Load::None,
+        Drive::Pulse {
+            current: 7.0,
+            width: 0.05,
+            start: 0.0,
+        },
+        0.2,
+    );
+    sc.simulation.rtol = 1e-9;
+    let out = simulate(&sc).unwrap();
+    let law = Constitutive::new(&sc.material);
+    let Geometry::Woven(w) = &spec.geometry else {
+        unreachable!()
+    };
+    for s in [out.samples[0], *out.samples.last().unwrap()] {
+        // at every instant the fibres' pull g σ equals the springs' push P + k (d_rest − d), no net force on the output
+        let gap = w.gap(s.length);
+        let push = 3.0 + 200.0 * (w.rest_gap - gap);
+        let m = spec.mechanics(&law, s.length, s.martensite_fraction);
+        let fibres = m.force + push;
+        assert!(
+            (fibres - push).abs() < 1e-6 * push && m.force.abs() < 1e-6,
+            "fibres {fibres} vs springs {push}"
+        );
+        assert_eq!(s.force, 0.0);
+    }
+    // cold the springs stretch the fibres past the rest gap or hold them near it; hot they contract
+    assert!(
+        out.summary.max_stroke_m > 0.5e-3,
+        "stroke {}",
+        out.summary.max_stroke_m
+    );
+}
+
+#[test]
+fn tanaka_kinetics_follow_their_exponential_branches() {
+    let d = 100e-6;
+    let force = 0.5;
+    let mut sc = scenario(
+        wire(d, 0.1, 0.03),
+        Load::Force { force },
+        Drive::Table {
+            points: vec![
+                (0.0, 0.2),
+                (1.2, 0.2),
+                (1.2 + 1e-9, 0.0),
+                (1.75, 0.0),
+                (1.75 + 1e-9, 0.2),
+                (3.0, 0.2),
+            ],
+        },
+        3.0,
+    );
+    sc.simulation.kinetics = KineticsKind::Tanaka;
+    sc.simulation.rtol = 1e-10;
+    sc.simulation.atol_temperature = 1e-8;
+    let out = simulate(&sc).unwrap();
+    let sigma = force / (PI * d * d / 4.0);
+    let kin = Kinetics::new(KineticsKind::Tanaka, &sc.material);
+    let u = |t: f64| t - sigma / sc.material.stress_slope_austenite;
+    let at = |time: f64| {
+        *out.samples
+            .iter()
+            .min_by(|a, b| (a.time - time).abs().total_cmp(&(b.time - time).abs()))
+            .unwrap()
+    };
+    let (s0, r1, r2) = (out.samples[0], at(1.2), at(1.75));
+    assert!(
+        r1.martensite_fraction < 0.95,
+        "heating transformed: {}",
+        r1.martensite_fraction
+    );
+    let mut worst: f64 = 0.0;
+    for s in &out.samples {
+        let expect = if s.time <= 1.2 {
+            kin.heating_from(u(s0.temperature), s0.martensite_fraction, u(s.temperature))
+        } else if s.time <= 1.75 {
+            kin.cooling_from(u(r1.temperature), r1.martensite_fraction, u(s.temperature))
+        } else {
+            kin.heating_from(u(r2.temperature), r2.martensite_fraction, u(s.temperature))
+        };
+        worst = worst.max((s.martensite_fraction - expect).abs());
+    }
+    // Tanaka's branches have a kink at the start temperatures, so the tolerance is looser than Ikuta's
+    assert!(worst < 1e-4, "rate form vs exponential branches: {worst:e}");
+    // ξ = exp[a_A (A_s − u)] on the major heating branch: 1 % left at A_f (by construction of a_A)
+    assert!((kin.heating_branch(sc.material.austenite_finish) - 0.01).abs() < 1e-12);
+    assert!((kin.cooling_branch(sc.material.martensite_finish) - 0.99).abs() < 1e-12);
+}

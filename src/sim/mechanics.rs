@@ -130,7 +130,7 @@ impl System {
         }
         if (x - lo0).abs() <= xtol && g > 0.0 {
             return Err(Error::Run(format!(
-                "equilibrium lost at t = {:.6} s: the actuator pulls its disks into contact",
+                "equilibrium lost at t = {:.6} s: even at its shortest length the actuator pulls harder than the load holds it (the load pushes, or disks touch)",
                 self.now
             )));
         }
@@ -172,6 +172,17 @@ impl System {
                 }
             }
             prev = Some((x, g));
+        }
+        if roots.is_empty() {
+            let g_lo = self.residual(lo, xi1, xi2).0;
+            return Err(Error::Run(if g_lo > 0.0 {
+                "no equilibrium at t = 0: even at its shortest length the actuator pulls harder than the load holds it (the load pushes, or disks touch)".to_string()
+            } else {
+                format!(
+                    "no equilibrium at t = 0: the load stretches the fibres beyond {:.0} % strain",
+                    STRAIN_LIMIT * 100.0
+                )
+            }));
         }
         if roots.len() > 1 {
             let list: Vec<String> = roots.iter().map(|r| format!("{:.4} mm", r * 1e3)).collect();

@@ -184,6 +184,8 @@ impl System {
     /// Initial state: ambient temperature, ξ on the major cooling branch at the rest stress.
     pub fn initial_state(&mut self) -> Result<[f64; N]> {
         let amb = self.scenario.environment.ambient;
+        // the balance must have exactly one solution before anything is solved (snap-through)
+        self.check_unique_equilibrium(1.0, 1.0)?;
         let mut xi = [1.0, 1.0];
         for _ in 0..4 {
             let eq = self.equilibrium(xi[0], xi[1])?;
