@@ -10,33 +10,11 @@ use smasim::model::material::Material;
 use std::hint::black_box;
 use std::time::Duration;
 
-/// LGH97-calibrated NiTi: E_A = E_M = 17 GPa, σ_y 50 MPa, E_T 0.83 GPa, ε_L 4 %, E_D 16.8 GPa [PHYSICS §7].
+/// The LGH97-calibrated preset (E_A = E_M = 17 GPa, σ_y 50 MPa, E_T 0.83 GPa, ε_L 4 %) [PHYSICS §7].
 fn lgh97() -> Material {
-    let c = 273.15;
-    Material {
-        name: "lgh97".into(),
-        density: 6450.0,
-        specific_heat: 837.0,
-        latent_heat: 24.2e3,
-        resistivity_martensite: 80e-8,
-        resistivity_austenite: 100e-8,
-        resistivity_temperature_coefficient: 0.0,
-        resistivity_reference_temperature: 293.15,
-        austenite_start: 68.0 + c,
-        austenite_finish: 78.0 + c,
-        martensite_start: 52.0 + c,
-        martensite_finish: 42.0 + c,
-        stress_slope_austenite: 10.3e6,
-        stress_slope_martensite: 10.3e6,
-        austenite_modulus: 17e9,
-        martensite_modulus: 17e9,
-        detwinning_stress: 50e6,
-        plateau_modulus: 0.83e9,
-        transformation_strain: 0.04,
-        detwinned_modulus: 16.8e9,
-        emissivity: 0.4,
-        thermal_conductivity: 18.0,
-    }
+    smasim::config::preset("lgh97")
+        .expect("the lgh97 preset")
+        .material
 }
 
 /// The muscle envelope (Ø15 × 147 mm, 25 mm stroke, t = 1.03 mm) at 30 N over the exhaustive grid.

@@ -548,7 +548,7 @@ fn paper_comparisons(
     figures: &mut Vec<Figure>,
     progress: &(dyn Fn(&str) + Sync),
 ) -> Result<(Vec<SpeedRow>, Vec<ComparisonTable>)> {
-    use crate::compare::{row as table_row, SmaActuator};
+    use crate::compare::{force_travel_chart, row as table_row, SmaActuator};
     use crate::design::{transient, Speed};
     use crate::model::comparison::{Comparable, McKibben, Solenoid};
     use crate::model::thermal::{Cooling, Fluid};
@@ -623,22 +623,10 @@ fn paper_comparisons(
     let b = sma("microgripper-b", "SMA configuration B", 6e-3)?;
     let sol = Solenoid::microgripper();
     let list: Vec<&dyn Comparable> = vec![&a, &b, &sol];
-    let mut chart = Chart::new(
-        "LGH97 §4.3: microgripper actuators in Ø6 × 13 mm",
-        "travel from the start of the stroke (mm)",
-        "force (N)",
-    );
-    for x in &list {
-        chart = chart.series(
-            x.name(),
-            x.curve(121).into_iter().map(|(t, f)| (t * 1e3, f)),
-            Style::Line,
-        );
-    }
     figures.push(Figure {
         stem: "compare-microgripper".into(),
         label: "§4.3".into(),
-        chart,
+        chart: force_travel_chart("LGH97 §4.3: microgripper actuators in Ø6 × 13 mm", &list),
     });
     let sol_row = table_row(&sol, 0.3e-3);
     rows.push(Row::new(
@@ -660,22 +648,10 @@ fn paper_comparisons(
     let m200 = sma("muscle-200um", "SMA muscle, 200 µm", 15e-3)?;
     let bridgestone = McKibben::bridgestone();
     let list: Vec<&dyn Comparable> = vec![&m100, &m200, &bridgestone];
-    let mut chart = Chart::new(
-        "LGH97 §4.4: muscle-size actuators in Ø15 × 147 mm",
-        "travel from the start of the stroke (mm)",
-        "force (N)",
-    );
-    for x in &list {
-        chart = chart.series(
-            x.name(),
-            x.curve(121).into_iter().map(|(t, f)| (t * 1e3, f)),
-            Style::Line,
-        );
-    }
     figures.push(Figure {
         stem: "compare-muscle".into(),
         label: "§4.4".into(),
-        chart,
+        chart: force_travel_chart("LGH97 §4.4: muscle-size actuators in Ø15 × 147 mm", &list),
     });
     let b_row = table_row(&bridgestone, 25e-3);
     rows.push(Row::new(

@@ -221,9 +221,17 @@ fn adaptive_error_falls_as_tolerance_tightens() {
     assert!(last < 1e-9, "stroke error at rtol 1e-10: {last:e} m");
 }
 
-#[test]
-fn minor_loops_follow_the_reversal_anchored_branches() {
-    // a wire under a dead weight has constant stress, so u = T − σ/C is a shifted temperature
+/// A wire under a dead weight (constant stress, so u = T − σ/C is a shifted temperature) heated
+/// partly, cooled partly and heated again; returns the run, the samples at the two reversals and the
+/// largest distance of ξ from the reversal-anchored algebraic branches of PHYSICS §2.
+fn reversal_loop(
+    kind: KineticsKind,
+) -> (
+    smasim::sim::Outcome,
+    smasim::sim::Sample,
+    smasim::sim::Sample,
+    f64,
+) {
     let d = 100e-6;
     let force = 0.5;
     let mut sc = scenario(
@@ -241,6 +249,7 @@ fn minor_loops_follow_the_reversal_anchored_branches() {
         },
         3.0,
     );
+    sc.simulation.kinetics = kind;
     sc.simulation.rtol = 1e-10;
     sc.simulation.atol_temperature = 1e-8;
     let out = simulate(&sc).unwrap();
@@ -249,33 +258,16 @@ fn minor_loops_follow_the_reversal_anchored_branches() {
         .samples
         .iter()
         .all(|s| (s.stress - sigma).abs() < 1e-6 * sigma));
-    let kin = Kinetics::new(KineticsKind::Ikuta { kappa: IKUTA_KAPPA }, &sc.material);
-    let ca = sc.material.stress_slope_austenite;
-    let u = |t: f64| t - sigma / ca;
+    let kin = Kinetics::new(kind, &sc.material);
+    let u = |t: f64| t - sigma / sc.material.stress_slope_austenite;
     let at = |time: f64| {
-        out.samples
+        *out.samples
             .iter()
             .min_by(|a, b| (a.time - time).abs().total_cmp(&(b.time - time).abs()))
             .unwrap()
     };
-    let s0 = out.samples[0];
-    let r1 = at(1.2); // heating → cooling reversal
-    let r2 = at(1.75); // cooling → heating reversal
-    assert!(
-        r1.martensite_fraction < 0.9 && r1.martensite_fraction > 0.1,
-        "partial heating: ξ = {}",
-        r1.martensite_fraction
-    );
-    assert!(
-        r2.martensite_fraction < 0.95 && r2.martensite_fraction > r1.martensite_fraction + 0.05,
-        "partial cooling: ξ = {}",
-        r2.martensite_fraction
-    );
+    let (s0, r1, r2) = (out.samples[0], at(1.2), at(1.75));
     let mut worst: f64 = 0.0;
-    let mut max_jump: f64 = 0.0;
-    for w in out.samples.windows(2) {
-        max_jump = max_jump.max((w[1].martensite_fraction - w[0].martensite_fraction).abs());
-    }
     for s in &out.samples {
         let expect = if s.time <= 1.2 {
             kin.heating_from(u(s0.temperature), s0.martensite_fraction, u(s.temperature))
@@ -286,14 +278,36 @@ fn minor_loops_follow_the_reversal_anchored_branches() {
         };
         worst = worst.max((s.martensite_fraction - expect).abs());
     }
+    (out, r1, r2, worst)
+}
+
+#[test]
+fn minor_loops_follow_the_reversal_anchored_branches() {
+    let (out, r1, r2, worst) = reversal_loop(KineticsKind::Ikuta { kappa: IKUTA_KAPPA });
+    assert!(
+        r1.martensite_fraction < 0.9 && r1.martensite_fraction > 0.1,
+        "partial heating: ξ = {}",
+        r1.martensite_fraction
+    );
+    assert!(
+        r2.martensite_fraction < 0.95 && r2.martensite_fraction > r1.martensite_fraction + 0.05,
+        "partial cooling: ξ = {}",
+        r2.martensite_fraction
+    );
     assert!(worst < 1e-5, "rate form vs algebraic branches: {worst:e}");
     // continuity at a reversal: the largest jump between 1 ms samples is a small fraction of the loop
+    let max_jump = out
+        .samples
+        .windows(2)
+        .map(|w| (w[1].martensite_fraction - w[0].martensite_fraction).abs())
+        .fold(0.0, f64::max);
     assert!(
         max_jump < 0.05,
         "largest step of ξ between samples {max_jump}"
     );
-    // ξ stays put just after the heating→cooling reversal (cooling branch is flat above M_s)
-    assert!((at(1.25).martensite_fraction - r1.martensite_fraction).abs() < 1e-4);
+    // ξ stays put just after the heating→cooling reversal (the cooling branch is flat above M_s)
+    let after = out.samples.iter().find(|s| s.time >= 1.25).unwrap();
+    assert!((after.martensite_fraction - r1.martensite_fraction).abs() < 1e-4);
 }
 
 #[test]
@@ -544,56 +558,17 @@ fn cell_preload_springs_balance_the_fibres_and_the_hot_actuator_contracts() {
 
 #[test]
 fn tanaka_kinetics_follow_their_exponential_branches() {
-    let d = 100e-6;
-    let force = 0.5;
-    let mut sc = scenario(
-        wire(d, 0.1, 0.03),
-        Load::Force { force },
-        Drive::Table {
-            points: vec![
-                (0.0, 0.2),
-                (1.2, 0.2),
-                (1.2 + 1e-9, 0.0),
-                (1.75, 0.0),
-                (1.75 + 1e-9, 0.2),
-                (3.0, 0.2),
-            ],
-        },
-        3.0,
-    );
-    sc.simulation.kinetics = KineticsKind::Tanaka;
-    sc.simulation.rtol = 1e-10;
-    sc.simulation.atol_temperature = 1e-8;
-    let out = simulate(&sc).unwrap();
-    let sigma = force / (PI * d * d / 4.0);
-    let kin = Kinetics::new(KineticsKind::Tanaka, &sc.material);
-    let u = |t: f64| t - sigma / sc.material.stress_slope_austenite;
-    let at = |time: f64| {
-        *out.samples
-            .iter()
-            .min_by(|a, b| (a.time - time).abs().total_cmp(&(b.time - time).abs()))
-            .unwrap()
-    };
-    let (s0, r1, r2) = (out.samples[0], at(1.2), at(1.75));
+    let (_, r1, _, worst) = reversal_loop(KineticsKind::Tanaka);
     assert!(
         r1.martensite_fraction < 0.95,
         "heating transformed: {}",
         r1.martensite_fraction
     );
-    let mut worst: f64 = 0.0;
-    for s in &out.samples {
-        let expect = if s.time <= 1.2 {
-            kin.heating_from(u(s0.temperature), s0.martensite_fraction, u(s.temperature))
-        } else if s.time <= 1.75 {
-            kin.cooling_from(u(r1.temperature), r1.martensite_fraction, u(s.temperature))
-        } else {
-            kin.heating_from(u(r2.temperature), r2.martensite_fraction, u(s.temperature))
-        };
-        worst = worst.max((s.martensite_fraction - expect).abs());
-    }
     // Tanaka's branches have a kink at the start temperatures, so the tolerance is looser than Ikuta's
     assert!(worst < 1e-4, "rate form vs exponential branches: {worst:e}");
     // ξ = exp[a_A (A_s − u)] on the major heating branch: 1 % left at A_f (by construction of a_A)
-    assert!((kin.heating_branch(sc.material.austenite_finish) - 0.01).abs() < 1e-12);
-    assert!((kin.cooling_branch(sc.material.martensite_finish) - 0.99).abs() < 1e-12);
+    let m = material();
+    let kin = Kinetics::new(KineticsKind::Tanaka, &m);
+    assert!((kin.heating_branch(m.austenite_finish) - 0.01).abs() < 1e-12);
+    assert!((kin.cooling_branch(m.martensite_finish) - 0.99).abs() < 1e-12);
 }

@@ -130,3 +130,41 @@ pub fn eng(value: f64, unit: &str) -> String {
     };
     format!("{scaled:.digits$} {p}{unit}")
 }
+
+/// A command-line quantity with a unit, in SI; the error names the flag.
+pub fn quantity(
+    flag: &str,
+    text: &str,
+    dim: smasim::units::Dimension,
+) -> Result<f64, smasim::Error> {
+    smasim::units::parse(text, dim)
+        .map(|p| p.value)
+        .map_err(|e| smasim::Error::Input(format!("--{flag} `{text}`: {e}")))
+}
+
+/// The material preset of that name (`--material`).
+pub fn material(name: &str) -> Result<smasim::model::material::Material, smasim::Error> {
+    smasim::config::preset(name)
+        .map(|p| p.material)
+        .ok_or_else(|| {
+            smasim::Error::Input(format!(
+                "--material `{name}`: no such preset ({})",
+                smasim::config::PRESET_NAMES.join(", ")
+            ))
+        })
+}
+
+/// Natural convection in the named still fluid (`--medium`).
+pub fn medium(name: &str) -> Result<smasim::model::thermal::Cooling, smasim::Error> {
+    use smasim::model::thermal::{Cooling, Fluid};
+    Ok(Cooling::Natural(match name {
+        "air" => Fluid::Air,
+        "water" => Fluid::Water,
+        "oil" => Fluid::Oil,
+        other => {
+            return Err(smasim::Error::Input(format!(
+                "--medium `{other}`: expected air, water or oil"
+            )))
+        }
+    }))
+}

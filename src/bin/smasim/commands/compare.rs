@@ -1,14 +1,12 @@
 //! `smasim compare --diameter D --length L --stroke S`: the best SMA designs against a solenoid and a
 //! McKibben muscle of the same envelope (LGH97 §4.3–4.4): one force–travel plot and a table.
 
-use super::common::{finite_json, out_dir, print_json, report_written};
+use super::common::{finite_json, material, medium, out_dir, print_json, quantity, report_written};
 use clap::Args;
 use smasim::compare::{compare, Request};
-use smasim::model::thermal::{Cooling, Fluid};
 use smasim::output::{write_csv_records, write_json};
-use smasim::plot::{write_chart, Chart, Style};
-use smasim::units::{parse, Dimension};
-use smasim::Error;
+use smasim::plot::write_chart;
+use smasim::units::Dimension;
 use std::path::PathBuf;
 
 #[derive(Debug, Args)]
@@ -51,44 +49,27 @@ pub struct CompareArgs {
     pub json: bool,
 }
 
-fn q(flag: &str, text: &str, dim: Dimension) -> Result<f64, Error> {
-    parse(text, dim)
-        .map(|p| p.value)
-        .map_err(|e| Error::Input(format!("--{flag} `{text}`: {e}")))
-}
-
 pub fn exec(args: CompareArgs) -> anyhow::Result<u8> {
-    let material = smasim::config::preset(&args.material)
-        .ok_or_else(|| Error::Input(format!("--material `{}`: no such preset", args.material)))?
-        .material;
-    let cooling = match args.medium.as_str() {
-        "air" => Cooling::Natural(Fluid::Air),
-        "water" => Cooling::Natural(Fluid::Water),
-        "oil" => Cooling::Natural(Fluid::Oil),
-        other => {
-            return Err(
-                Error::Input(format!("--medium `{other}`: expected air, water or oil")).into(),
-            )
-        }
-    };
+    let material = material(&args.material)?;
+    let cooling = medium(&args.medium)?;
     let req = Request {
-        diameter: q("diameter", &args.diameter, Dimension::Length)?,
-        length: q("length", &args.length, Dimension::Length)?,
-        stroke: q("stroke", &args.stroke, Dimension::Length)?,
-        pressure: q("pressure", &args.pressure, Dimension::Pressure)?,
+        diameter: quantity("diameter", &args.diameter, Dimension::Length)?,
+        length: quantity("length", &args.length, Dimension::Length)?,
+        stroke: quantity("stroke", &args.stroke, Dimension::Length)?,
+        pressure: quantity("pressure", &args.pressure, Dimension::Pressure)?,
         fibers: args
             .fiber
             .iter()
-            .map(|f| q("fiber", f, Dimension::Length))
+            .map(|f| quantity("fiber", f, Dimension::Length))
             .collect::<Result<_, _>>()?,
         current_per_fiber: args
             .current
             .as_deref()
-            .map(|c| q("current", c, Dimension::Current))
+            .map(|c| quantity("current", c, Dimension::Current))
             .transpose()?,
         max_stress: match args.max_stress.as_str() {
             "none" => None,
-            s => Some(q("max-stress", s, Dimension::Pressure)?),
+            s => Some(quantity("max-stress", s, Dimension::Pressure)?),
         },
         top: args.top,
         speed_ambient: 293.15,
@@ -97,22 +78,16 @@ pub fn exec(args: CompareArgs) -> anyhow::Result<u8> {
     let cmp = compare(&material, &req)?;
     let dir = out_dir(&args.out, "compare");
     let mut written = Vec::new();
-    let mut chart = Chart::new(
+    let list: Vec<&dyn smasim::model::comparison::Comparable> =
+        cmp.actuators.iter().map(|a| a.as_ref()).collect();
+    let chart = smasim::compare::force_travel_chart(
         format!(
             "force against travel in Ø{:.1} × {:.1} mm",
             req.diameter * 1e3,
             req.length * 1e3
         ),
-        "travel from the start of the stroke (mm)",
-        "force (N)",
+        &list,
     );
-    for a in &cmp.actuators {
-        chart = chart.series(
-            a.name(),
-            a.curve(121).into_iter().map(|(x, f)| (x * 1e3, f)),
-            Style::Line,
-        );
-    }
     written.extend(write_chart(&chart, &dir.join("compare"))?);
     let json = finite_json(serde_json::json!({ "actuators": cmp.rows }));
     let jp = dir.join("compare.json");

@@ -1,14 +1,13 @@
 //! `smasim design --force F --stroke S --diameter D --length L`: woven geometries that meet force,
 //! stroke, envelope and speed requirements, ranked (LGH97 §4.1); speeds from transient simulations.
 
-use super::common::{finite_json, out_dir, print_json, report_written};
+use super::common::{finite_json, material, medium, out_dir, print_json, quantity, report_written};
 use clap::Args;
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 use smasim::design::{search, transient, Angles, Objective, Requirement, SearchSpace, Speed};
-use smasim::model::thermal::{Cooling, Fluid};
 use smasim::output::{write_csv_records, write_json};
 use smasim::plot::{write_chart, Chart, Style};
-use smasim::units::{parse, Dimension};
+use smasim::units::Dimension;
 use smasim::Error;
 use std::path::PathBuf;
 
@@ -82,12 +81,6 @@ pub struct DesignArgs {
     pub json: bool,
 }
 
-fn q(flag: &str, text: &str, dim: Dimension) -> Result<f64, Error> {
-    parse(text, dim)
-        .map(|p| p.value)
-        .map_err(|e| Error::Input(format!("--{flag} `{text}`: {e}")))
-}
-
 fn int_range(flag: &str, text: &str) -> Result<(u32, u32), Error> {
     let bad = || {
         Error::Input(format!(
@@ -148,46 +141,30 @@ fn angles(text: &str) -> Result<Angles, Error> {
 
 pub fn exec(args: DesignArgs) -> anyhow::Result<u8> {
     let mut req = Requirement::new(
-        q("force", &args.force, Dimension::Force)?,
-        q("stroke", &args.stroke, Dimension::Length)?,
-        q("diameter", &args.diameter, Dimension::Length)?,
-        q("length", &args.length, Dimension::Length)?,
+        quantity("force", &args.force, Dimension::Force)?,
+        quantity("stroke", &args.stroke, Dimension::Length)?,
+        quantity("diameter", &args.diameter, Dimension::Length)?,
+        quantity("length", &args.length, Dimension::Length)?,
     );
     if let Some(c) = &args.clearance {
-        req.clearance = q("clearance", c, Dimension::Length)?;
+        req.clearance = quantity("clearance", c, Dimension::Length)?;
     }
     if let Some(s) = &args.max_strain {
-        req.max_strain = q("max-strain", s, Dimension::Dimensionless)?;
+        req.max_strain = quantity("max-strain", s, Dimension::Dimensionless)?;
     }
     if let Some(s) = &args.max_stress {
-        req.max_stress = Some(q("max-stress", s, Dimension::Pressure)?);
+        req.max_stress = Some(quantity("max-stress", s, Dimension::Pressure)?);
     }
     if let Some(p) = &args.min_notch_pitch {
-        req.min_notch_pitch = Some(q("min-notch-pitch", p, Dimension::Length)?);
+        req.min_notch_pitch = Some(quantity("min-notch-pitch", p, Dimension::Length)?);
     }
     if let Some(t) = &args.max_rise_time {
-        req.max_rise_time = Some(q("max-rise-time", t, Dimension::Time)?);
+        req.max_rise_time = Some(quantity("max-rise-time", t, Dimension::Time)?);
     }
-    let material = smasim::config::preset(&args.material)
-        .ok_or_else(|| {
-            Error::Input(format!(
-                "--material `{}`: no such preset (flexinol-lt, flexinol-ht, lgh97)",
-                args.material
-            ))
-        })?
-        .material;
-    let cooling = match args.medium.as_str() {
-        "air" => Cooling::Natural(Fluid::Air),
-        "water" => Cooling::Natural(Fluid::Water),
-        "oil" => Cooling::Natural(Fluid::Oil),
-        other => {
-            return Err(
-                Error::Input(format!("--medium `{other}`: expected air, water or oil")).into(),
-            )
-        }
-    };
+    let material = material(&args.material)?;
+    let cooling = medium(&args.medium)?;
     let ambient = match &args.ambient {
-        Some(a) => q("ambient", a, Dimension::Temperature)?,
+        Some(a) => quantity("ambient", a, Dimension::Temperature)?,
         None => 293.15,
     };
     let mut space = SearchSpace {
@@ -198,11 +175,11 @@ pub fn exec(args: DesignArgs) -> anyhow::Result<u8> {
         space.fiber_diameters = args
             .fiber
             .iter()
-            .map(|f| q("fiber", f, Dimension::Length))
+            .map(|f| quantity("fiber", f, Dimension::Length))
             .collect::<Result<_, _>>()?;
     }
     if let Some(t) = &args.disk_thickness {
-        space.disk_thickness = q("disk-thickness", t, Dimension::Length)?;
+        space.disk_thickness = quantity("disk-thickness", t, Dimension::Length)?;
     }
     if let Some(n) = &args.notches {
         space.notches = Some(int_range("notches", n)?);
@@ -216,19 +193,12 @@ pub fn exec(args: DesignArgs) -> anyhow::Result<u8> {
     let objective: Objective = args.objective.parse().map_err(Error::from)?;
     // the per-fibre current: given, or the one whose steady rise C i²/a is 200 K for the thinnest fibre
     let current = match &args.current {
-        Some(c) => Some(q("current", c, Dimension::Current)?),
+        Some(c) => Some(quantity("current", c, Dimension::Current)?),
         None => None,
     };
     let speed_for = |d_f: f64| -> Speed {
-        let probe = Speed {
-            current_per_fiber: 1.0,
-            ambient,
-            cooling: cooling.clone(),
-        };
-        let i = current.unwrap_or_else(|| {
-            let (c, a) = smasim::design::speed::heating_constants(&material, d_f, &probe);
-            (200.0 * a / c).sqrt()
-        });
+        let i = current
+            .unwrap_or_else(|| smasim::compare::default_current(&material, d_f, ambient, &cooling));
         Speed {
             current_per_fiber: i,
             ambient,
