@@ -301,6 +301,16 @@ fn bad_usage_exits_2() {
             "3 mm..1 mm:5",
         ],
         vec!["frobnicate"],
+        // 1e10 output rows: refused before anything is allocated
+        vec![
+            "simulate",
+            "--example",
+            "prototype",
+            "--set",
+            "simulation.duration=1e4",
+            "--set",
+            "simulation.output_interval=1e-6",
+        ],
     ] {
         let out = smasim(&args);
         assert_eq!(

@@ -284,11 +284,6 @@ impl Geometry {
         }
     }
 
-    /// Length-to-fibre-length ratio at which strain changes: dL per dε at zero strain (for scaling), m.
-    pub fn displacement_gain(&self, length: f64) -> f64 {
-        1.0 / self.kinematics(length).sin_alpha
-    }
-
     /// Strain, force factor and their derivatives at actuator length L [PHYSICS §4, exact].
     ///
     /// Woven: d = (L − (N_s+1)t)/N_s, l = √(d² + c²), sin α = d/l, ε = l/l_A − 1, g = 2 N_n s sin α.

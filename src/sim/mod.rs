@@ -21,10 +21,13 @@ use crate::model::phase::Kinetics;
 use crate::scenario::Scenario;
 use dopri::{integrate, OdeSystem, Stats, Tolerances};
 pub use mechanics::Equilibrium;
-pub use summary::Summary;
+pub use summary::{run_warnings, Summary};
 
 /// Dimension of the integrated state.
 pub const N: usize = 6;
+
+/// Most output rows one run may write (≈ 1.5 GB of samples).
+pub const MAX_SAMPLES: usize = 10_000_000;
 
 /// One output instant of the trace, SI (temperatures in K).
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -319,7 +322,13 @@ pub fn simulate_with(sc: &Scenario, fixed_step: Option<f64>) -> Result<Outcome> 
         .sum();
     let mut tol = tolerances(sc, energy_scale);
     tol.fixed_step = fixed_step;
-    let n_out = (duration / dt_out * (1.0 + 1e-12)).floor() as usize;
+    let rows = (duration / dt_out * (1.0 + 1e-12)).floor();
+    if !(rows.is_finite() && rows <= MAX_SAMPLES as f64) {
+        return Err(Error::Input(format!(
+            "the trace would have {rows:.3e} rows (simulation.duration / simulation.output_interval); at most {MAX_SAMPLES:.0e}: raise simulation.output_interval"
+        )));
+    }
+    let n_out = rows as usize;
     let out_time = |k: usize| (k as f64 * dt_out).min(duration);
     let mut samples = Vec::with_capacity(n_out + 2);
     let l0 = sys.equilibrium(y0[1], y0[3])?.length;

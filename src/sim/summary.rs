@@ -141,3 +141,28 @@ pub(crate) fn summarize(
         wall_time_s: wall,
     }
 }
+
+/// What a finished run shows that is physically doubtful: fibres above 200 °C (NiTi melts at ≈ 1310 °C),
+/// or above the 172 MPa long-life stress.
+pub fn run_warnings(samples: &[Sample]) -> Vec<String> {
+    let mut w = Vec::new();
+    let peak_t = samples
+        .iter()
+        .map(|s| s.temperature)
+        .fold(f64::MIN, f64::max)
+        - ZERO_CELSIUS;
+    if peak_t > 200.0 {
+        w.push(format!(
+            "the fibres reach {peak_t:.0} °C, above 200 °C (NiTi melts at ≈ 1310 °C; the model knows no such limit)"
+        ));
+    }
+    let peak_s = samples.iter().map(|s| s.stress).fold(0.0, f64::max);
+    if peak_s > crate::check::LONG_LIFE_STRESS {
+        w.push(format!(
+            "the fibres carry up to {:.0} MPa, above the {:.0} MPa long-life figure",
+            peak_s / 1e6,
+            crate::check::LONG_LIFE_STRESS / 1e6
+        ));
+    }
+    w
+}

@@ -38,11 +38,19 @@ pub fn exec(args: SimulateArgs) -> anyhow::Result<u8> {
     let trace = dir.join("trace.csv");
     write_csv(&trace, &header, &rows)?;
     written.push(trace);
+    let run_warnings = smasim::sim::run_warnings(&out.samples);
+    warn_all(&run_warnings);
     let mut summary = serde_json::to_value(&out.summary)?;
     if let serde_json::Value::Object(m) = &mut summary {
         m.insert("name".into(), sc.name.clone().into());
         m.insert("samples".into(), out.samples.len().into());
-        m.insert("warnings".into(), loaded.warnings.clone().into());
+        let all: Vec<String> = loaded
+            .warnings
+            .iter()
+            .chain(&run_warnings)
+            .cloned()
+            .collect();
+        m.insert("warnings".into(), all.into());
     }
     let summary = finite_json(summary);
     let sp = dir.join("summary.json");
