@@ -137,7 +137,7 @@ pub fn exec(args: ReproduceArgs) -> anyhow::Result<u8> {
             }
         }
         println!(
-            "{} simulations in {:.2} s",
+            "{} figure simulations, {:.2} s in all",
             rep.simulations,
             started.elapsed().as_secs_f64()
         );
