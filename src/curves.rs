@@ -58,7 +58,7 @@ pub fn extension_range(a: f64, b: f64, n: usize, include: Option<f64>) -> Vec<f6
 }
 
 /// Fraction on the major heating branch at temperature T and strain ε, solving ξ = F_A(T − SS(ε, ξ)/C_A)
-/// by bisection (the residual is monotone in ξ, PHYSICS §3).
+/// by Brent's method (roots crate) on [0, 1]; the residual is monotone in ξ (PHYSICS §3).
 pub fn fraction_at_temperature(
     law: &Constitutive,
     kin: &Kinetics,
@@ -67,22 +67,18 @@ pub fn fraction_at_temperature(
     strain: f64,
 ) -> f64 {
     let r = |xi: f64| xi - kin.heating_branch(temp - law.stress(strain, xi).stress / ca);
-    let (mut lo, mut hi) = (0.0, 1.0);
-    if r(lo) >= 0.0 {
+    if r(0.0) >= 0.0 {
         return 0.0;
     }
-    if r(hi) <= 0.0 {
+    if r(1.0) <= 0.0 {
         return 1.0;
     }
-    for _ in 0..60 {
-        let mid = 0.5 * (lo + hi);
-        if r(mid) > 0.0 {
-            hi = mid;
-        } else {
-            lo = mid;
-        }
-    }
-    0.5 * (lo + hi)
+    let mut conv = roots::SimpleConvergency {
+        eps: 1e-14,
+        max_iter: 200,
+    };
+    // bracketed by the two checks above, so Brent cannot fail to bracket; fall back to the midpoint
+    roots::find_root_brent(0.0, 1.0, r, &mut conv).unwrap_or(0.5)
 }
 
 /// Force–displacement curves of the scenario's actuator for each family member at the given extensions (m).

@@ -343,3 +343,34 @@ fn a_lost_equilibrium_exits_1() {
         "no half-written output"
     );
 }
+
+#[test]
+fn temperature_curves_sit_on_the_heating_branch_at_their_own_stress() {
+    let tmp = tempfile::tempdir().unwrap();
+    let v = json(&smasim(&[
+        "curves",
+        "--example",
+        "prototype",
+        "--temperatures",
+        "80 degC",
+        "--json",
+        "--out",
+        tmp.path().to_str().unwrap(),
+    ]));
+    let c = &v["curves"][0];
+    assert_eq!(c["temperature_C"], 80.0);
+    let mut checked = 0;
+    for p in c["points"].as_array().unwrap() {
+        let xi = p["martensite_fraction"].as_f64().unwrap();
+        let sigma = p["stress_Pa"].as_f64().unwrap();
+        // Ikuta's logistic with the lgh97 (LT) temperatures A_s 68, A_f 78 °C, κ = 6.2, C_A = 10.3 MPa/K
+        let u = 80.0 - sigma / 10.3e6;
+        let expect = 1.0 / (1.0 + (6.2 / 10.0 * (u - 73.0)).exp());
+        assert!(
+            (xi - expect).abs() < 1e-9,
+            "ξ {xi} vs {expect} at σ = {sigma}"
+        );
+        checked += 1;
+    }
+    assert!(checked > 10);
+}
