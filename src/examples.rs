@@ -23,6 +23,12 @@ pub const EXAMPLES: &[Example] = &[
         text: include_str!("../examples/prototype.toml"),
     },
     Example {
+        name: "prototype-ripples",
+        description:
+            "the prototype with a 20 g mass and a damper on the output: the ripples of Fig. 8",
+        text: include_str!("../examples/prototype-ripples.toml"),
+    },
+    Example {
         name: "microgripper-a",
         description: "LGH97 §4.3 configuration A (5 disks, 4 notches, 90°) in Ø6 × 13 mm",
         text: include_str!("../examples/microgripper-a.toml"),

@@ -3,7 +3,7 @@
 
 use crate::model::actuator::ActuatorSpec;
 use crate::model::drive::Drive;
-use crate::model::load::Load;
+use crate::model::load::{Inertia, Load};
 use crate::model::material::Material;
 use crate::model::phase::KineticsKind;
 use crate::model::thermal::Cooling;
@@ -77,6 +77,8 @@ pub struct Scenario {
     pub actuator: ActuatorSpec,
     pub environment: Environment,
     pub load: Load,
+    /// A mass and damper on the output (None: quasi-static, the paper's model).
+    pub inertia: Option<Inertia>,
     /// Present exactly when `load` is `Load::Antagonist`.
     pub antagonist: Option<Antagonist>,
     pub drive: Drive,

@@ -127,10 +127,14 @@ pub enum Dimension {
     ThermalC,
     /// 1/s.
     Rate,
+    /// kg (a moving mass on the output).
+    Mass,
+    /// N·s/m (a viscous damper on the output).
+    Damping,
 }
 
 /// Every dimension, for looking up the name of what a user wrote.
-const ALL: [Dimension; 21] = [
+const ALL: [Dimension; 23] = [
     Dimension::Dimensionless,
     Dimension::Length,
     Dimension::Angle,
@@ -152,6 +156,8 @@ const ALL: [Dimension; 21] = [
     Dimension::HeatTransferQuadratic,
     Dimension::ThermalC,
     Dimension::Rate,
+    Dimension::Mass,
+    Dimension::Damping,
 ];
 
 impl Dimension {
@@ -179,6 +185,8 @@ impl Dimension {
             HeatTransferQuadratic => Dims::new(0, 1, -3, 0, -3, 0),
             ThermalC => Dims::new(0, 0, -1, -2, 1, 0),
             Rate => Dims::new(0, 0, -1, 0, 0, 0),
+            Mass => Dims::new(0, 1, 0, 0, 0, 0),
+            Damping => Dims::new(0, 1, -1, 0, 0, 0),
         }
     }
 
@@ -207,6 +215,8 @@ impl Dimension {
             HeatTransferQuadratic => "a heat-transfer coefficient per K²",
             ThermalC => "a heating constant",
             Rate => "a rate",
+            Mass => "a mass",
+            Damping => "a damping coefficient",
         }
     }
 
@@ -234,6 +244,8 @@ impl Dimension {
             HeatTransferQuadratic => "W/m^2/K^3",
             ThermalC => "K/A^2/s",
             Rate => "1/s",
+            Mass => "kg",
+            Damping => "N*s/m",
         }
     }
 
@@ -262,6 +274,8 @@ impl Dimension {
             HeatTransferQuadratic => "0.01 W/m^2/K^3",
             ThermalC => "3000 K/A^2/s",
             Rate => "1.1 1/s",
+            Mass => "20 g",
+            Damping => "0.5 N*s/m",
         }
     }
 }
@@ -953,6 +967,9 @@ pub fn format_quantity(value: f64, dim: Dimension) -> String {
         HeatTransferQuadratic => (value, "W/m^2/K^3"),
         ThermalC => (value, "K/A^2/s"),
         Rate => (value, "1/s"),
+        Mass if value.abs() < 1.0 => (value * 1e3, "g"),
+        Mass => (value, "kg"),
+        Damping => (value, "N*s/m"),
     };
     if unit.is_empty() {
         fmt_num(v)
@@ -1086,6 +1103,9 @@ mod tests {
         assert!(close(si("3000 K/A^2/s", ThermalC), 3000.0));
         assert!(close(si("1.1 1/s", Rate), 1.1));
         assert!(close(si("1.1 Hz", Rate), 1.1));
+        assert!(close(si("20 g", Mass), 0.02));
+        assert!(close(si("0.5 N*s/m", Damping), 0.5));
+        assert!(close(si("500 N*ms/m", Damping), 0.5));
         assert!(close(si("4 bar", Pressure), 4e5));
         assert!(close(si("35.9 GPa", Pressure), 3.59e10));
         assert!(close(si("4 N", Force), 4.0));

@@ -572,3 +572,93 @@ fn tanaka_kinetics_follow_their_exponential_branches() {
     assert!((kin.heating_branch(m.austenite_finish) - 0.01).abs() < 1e-12);
     assert!((kin.cooling_branch(m.martensite_finish) - 0.99).abs() < 1e-12);
 }
+
+/// A 150 µm wire on a bias spring with a mass: heated through the transformation by a pulse, then
+/// ringing in its hot (austenite, linear) state.
+fn ringing_wire(mass: f64, damping: f64) -> (Scenario, f64) {
+    use smasim::model::load::Inertia;
+    let mut sc = scenario(
+        wire(150e-6, 0.1, 0.03),
+        Load::Spring {
+            stiffness: 200.0,
+            preload: 4.0,
+        },
+        Drive::Pulse {
+            current: 2.0,
+            width: 0.06,
+            start: 0.0,
+        },
+        0.2,
+    );
+    sc.inertia = Some(Inertia { mass, damping });
+    sc.simulation.output_interval = 2e-5;
+    sc.simulation.rtol = 1e-9;
+    // hot stiffness by hand: n s E_A / l_A + k, l_A = 0.1 m / 1.03 (PHYSICS §4, wire)
+    let s = PI * 150e-6 * 150e-6 / 4.0;
+    let k = s * 17e9 / (0.1 / 1.03) + 200.0;
+    (sc, k)
+}
+
+#[test]
+fn a_mass_on_the_output_rings_at_the_hot_natural_frequency() {
+    let m = 0.002;
+    let (sc, k) = ringing_wire(m, 0.0);
+    let out = simulate(&sc).unwrap();
+    // stroke maxima after the transformation (hot, linear): their spacing is the period 2π √(M/k)
+    let win: Vec<_> = out
+        .samples
+        .iter()
+        .filter(|s| s.time > 0.1 && s.time < 0.2)
+        .collect();
+
+    assert!(
+        win.iter()
+            .all(|s| s.martensite_fraction < 1e-3 && s.strain > 0.0),
+        "hot and taut while ringing"
+    );
+    let peaks: Vec<f64> = win
+        .windows(3)
+        .filter(|w| w[1].stroke > w[0].stroke && w[1].stroke >= w[2].stroke)
+        .map(|w| w[1].time)
+        .collect();
+    assert!(peaks.len() >= 5, "{} peaks", peaks.len());
+    let period = (peaks[peaks.len() - 1] - peaks[0]) / (peaks.len() - 1) as f64;
+    let expect = 2.0 * PI * (m / k).sqrt();
+    assert!(
+        (period / expect - 1.0).abs() < 0.01,
+        "period {period} s vs 2π√(M/k) = {expect} s"
+    );
+}
+
+#[test]
+fn a_light_damped_mass_converges_to_the_quasi_static_answer() {
+    // critically damped, c = 2 √(k M): as M → 0 the output follows the balance and the run tends to
+    // the quasi-static one (the heating history differs a little while the strain lags)
+    let run = |m: f64| {
+        let (mut sc, k) = ringing_wire(m, 0.0);
+        sc.inertia.as_mut().unwrap().damping = 2.0 * (k * m).sqrt();
+        let out = simulate(&sc).unwrap();
+        assert!(out.summary.energy_balance_error < 1e-3);
+        *out.samples.last().unwrap()
+    };
+    let (mut sc, _) = ringing_wire(1e-3, 0.0);
+    sc.inertia = None;
+    let q = *simulate(&sc).unwrap().samples.last().unwrap();
+    let (d3, d4) = (run(1e-3), run(1e-4));
+    for d in [d3, d4] {
+        assert!(
+            (d.stroke - q.stroke).abs() < 1e-3 * q.stroke.abs(),
+            "stroke {} vs quasi-static {}",
+            d.stroke,
+            q.stroke
+        );
+    }
+    let (e3, e4) = (
+        (d3.temperature - q.temperature).abs(),
+        (d4.temperature - q.temperature).abs(),
+    );
+    assert!(
+        e3 < 0.5 && e4 < e3 / 3.0,
+        "temperature gaps {e3} K (1 g), {e4} K (0.1 g)"
+    );
+}

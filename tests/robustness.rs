@@ -6,9 +6,35 @@ use proptest::prelude::*;
 use smasim::config::Config;
 
 const VALUES: &[&str] = &[
-    "0", "-1", "1e308", "-1e-308", "nan", "inf", "\"\"", "\"5 A\"", "\"100 um\"", "\"-3 mm\"", "\"20 degC\"",
-    "\"1e9 K\"", "\"abc\"", "true", "[1, 2]", "[[0, 1], [0, 2]]", "{ a = 1 }", "\"0 %\"", "\"200 %\"", "2.5", "7",
-    "\"90 deg\"", "\"1 /s\"", "\"air\"", "\"woven\"", "\"wire\"", "\"pulse\"", "\"antagonist\"", "1970-01-01",
+    "0",
+    "-1",
+    "1e308",
+    "-1e-308",
+    "nan",
+    "inf",
+    "\"\"",
+    "\"5 A\"",
+    "\"100 um\"",
+    "\"-3 mm\"",
+    "\"20 degC\"",
+    "\"1e9 K\"",
+    "\"abc\"",
+    "true",
+    "[1, 2]",
+    "[[0, 1], [0, 2]]",
+    "{ a = 1 }",
+    "\"0 %\"",
+    "\"200 %\"",
+    "2.5",
+    "7",
+    "\"90 deg\"",
+    "\"1 /s\"",
+    "\"air\"",
+    "\"woven\"",
+    "\"wire\"",
+    "\"pulse\"",
+    "\"antagonist\"",
+    "1970-01-01",
 ];
 
 fn mutate(text: &str, ops: &[(usize, usize, u8)]) -> String {
@@ -34,10 +60,19 @@ fn mutate(text: &str, ops: &[(usize, usize, u8)]) -> String {
             }
             3 => {
                 let cut = pick % (lines[i].len() + 1);
-                let cut = (0..=cut).rev().find(|&c| lines[i].is_char_boundary(c)).unwrap_or(0);
+                let cut = (0..=cut)
+                    .rev()
+                    .find(|&c| lines[i].is_char_boundary(c))
+                    .unwrap_or(0);
                 lines[i].truncate(cut);
             }
-            _ => lines.insert(i, format!("[{}]", ["load", "drive", "antagonist", "x", "actuator.y"][pick % 5])),
+            _ => lines.insert(
+                i,
+                format!(
+                    "[{}]",
+                    ["load", "drive", "antagonist", "x", "actuator.y"][pick % 5]
+                ),
+            ),
         }
     }
     lines.join("\n")

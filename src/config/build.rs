@@ -6,7 +6,7 @@ use super::{key_doc, suggest, Config, ConfigError, Raw};
 use crate::model::actuator::ActuatorSpec;
 use crate::model::drive::Drive;
 use crate::model::geometry::{Geometry, GeometryError, Memory, Wire, Woven};
-use crate::model::load::{CellSprings, Load};
+use crate::model::load::{CellSprings, Inertia, Load};
 use crate::model::material::Material;
 use crate::model::phase::{KineticsKind, IKUTA_KAPPA};
 use crate::model::thermal::{Cooling, Fluid, ZERO_CELSIUS};
@@ -59,10 +59,10 @@ const ACTUATOR_APPLIES: Applies = &[
 ];
 
 const LOAD_APPLIES: Applies = &[
-    ("none", &[]),
-    ("force", &["force"]),
-    ("spring", &["stiffness", "preload"]),
-    ("antagonist", &[]),
+    ("none", &["mass", "damping"]),
+    ("force", &["force", "mass", "damping"]),
+    ("spring", &["stiffness", "preload", "mass", "damping"]),
+    ("antagonist", &["mass", "damping"]),
     ("blocked", &[]),
 ];
 
@@ -342,6 +342,7 @@ pub(crate) fn build(cfg: &Config) -> Result<Built, ConfigError> {
     let actuator = b.actuator(Side::Main, &material)?;
     let environment = b.environment()?;
     let load = b.load(load_kind)?;
+    let inertia = b.inertia()?;
     let drive = b.drive("drive")?;
     let antagonist = if load_kind == "antagonist" {
         Some(Antagonist {
@@ -365,6 +366,7 @@ pub(crate) fn build(cfg: &Config) -> Result<Built, ConfigError> {
             actuator,
             environment,
             load,
+            inertia,
             antagonist,
             drive,
             simulation,
@@ -1069,6 +1071,23 @@ impl B<'_> {
             "blocked" => Load::Blocked,
             _ => Load::None,
         })
+    }
+
+    fn inertia(&mut self) -> Result<Option<Inertia>, ConfigError> {
+        if !self.cfg.is_set("load.mass") {
+            if self.cfg.is_set("load.damping") {
+                return Err(self.err(
+                    "load.damping",
+                    "a damper needs a moving mass: set load.mass too",
+                ));
+            }
+            return Ok(None);
+        }
+        let m = self.q_req("load.mass", "")?;
+        let mass = self.positive("load.mass", m)?;
+        let c = self.q_or("load.damping", 0.0)?;
+        let damping = self.non_negative("load.damping", c)?;
+        Ok(Some(Inertia { mass, damping }))
     }
 
     fn drive(&mut self, table: &str) -> Result<Drive, ConfigError> {

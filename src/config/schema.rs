@@ -377,6 +377,18 @@ const BASE: &[KeyDoc] = &[
         "0",
         "For spring: tension P of the bias spring at the rest length.",
     ),
+    k(
+        "load.mass",
+        Quantity(D::Mass),
+        "",
+        "A moving mass M on the output (not for blocked): M dV/dt = F_load − F_actuator − c V replaces the quasi-static balance (second-order dynamics, the ripples LGH97 §4.2 could not model).",
+    ),
+    k(
+        "load.damping",
+        Quantity(D::Damping),
+        "0",
+        "With load.mass: viscous damping c of the output motion.",
+    ),
     // drive
     k(
         "drive.kind",

@@ -71,6 +71,7 @@ pub fn scenario(
             lumped: None,
         },
         load,
+        inertia: None,
         antagonist: None,
         drive,
         simulation: SimulationSettings {

@@ -40,3 +40,13 @@ pub struct CellSprings {
     /// Push of the springs of one cell at the rest gap, N.
     pub preload: f64,
 }
+
+/// A moving mass and a viscous damper on the output: M dV/dt = F_load − F_actuator − c V with V = dL/dt
+/// (positive lengthens the actuator) [PHYSICS §5, beyond LGH97: the second-order dynamics it left out].
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Inertia {
+    /// Moving mass M, kg (> 0).
+    pub mass: f64,
+    /// Damping coefficient c, N·s/m (≥ 0).
+    pub damping: f64,
+}

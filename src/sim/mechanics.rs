@@ -19,6 +19,8 @@ pub struct Equilibrium {
     /// How the length responds to the fractions: dL/dt = −(∂G/∂ξ₁ ξ̇₁ + ∂G/∂ξ₂ ξ̇₂)/G_L.
     pub(crate) dg_dxi: [f64; 2],
     pub(crate) units: [Option<Mechanics>; 2],
+    /// The residual G = F₁ − F_load at this length, N (0 when solved; the net pull on a moving mass).
+    pub residual: f64,
 }
 
 impl Equilibrium {
@@ -77,6 +79,7 @@ impl System {
                 stiffness: 0.0,
                 dg_dxi: [m1.dforce_dxi, 0.0],
                 units: [Some(m1), None],
+                residual: 0.0,
             });
         }
         let (lo0, hi0) = self.bracket_limits();
@@ -151,6 +154,31 @@ impl System {
             stiffness: dg,
             dg_dxi,
             units: mech,
+            residual: g,
+        })
+    }
+
+    /// The mechanics at a given length (a mass on the output: no balance is solved); the
+    /// admissible interval is still enforced [PHYSICS §5].
+    pub(crate) fn mechanics_at(&self, length: f64, xi1: f64, xi2: f64) -> Result<Equilibrium> {
+        let (lo, hi) = self.bracket_limits();
+        if !(length > lo && length < hi) {
+            return Err(Error::Run(format!(
+                "the moving output left the admissible lengths at t = {:.6} s (L = {:.4} mm, range {:.4}–{:.4} mm)",
+                self.now,
+                length * 1e3,
+                lo * 1e3,
+                hi * 1e3
+            )));
+        }
+        let (g, _, mech) = self.residual(length, xi1, xi2);
+        Ok(Equilibrium {
+            length,
+            // no constraint: dL/dt is the state's velocity, not implied by the fractions
+            stiffness: 0.0,
+            dg_dxi: [0.0, 0.0],
+            units: mech,
+            residual: g,
         })
     }
 

@@ -2,9 +2,11 @@
 //! balance, integrated by an adaptive Dormand–Prince scheme that restarts at every drive
 //! discontinuity and writes the trace at the requested interval from its continuous extension.
 //!
-//! State y = [T₁, ξ₁, T₂, ξ₂, E_in, Q_lost] (K, –, K, –, J, J); index 2–3 is the antagonist (frozen
-//! when there is none). The length is algebraic: at every evaluation the force balance is solved
-//! for it at the current fractions, and the coupling dσ/dt ↔ dξ/dt is solved exactly (PHYSICS §3).
+//! State y = [T₁, ξ₁, T₂, ξ₂, E_in, Q_lost, L, V] (K, –, K, –, J, J, m, m/s); index 2–3 is the
+//! antagonist (frozen when there is none). Quasi-static (the default, LGH97's model): the length is
+//! algebraic, the force balance is solved for it at every evaluation at the current fractions, the
+//! coupling dσ/dt ↔ dξ/dt is solved exactly (PHYSICS §3) and L, V stay frozen. With a mass on the
+//! output, L and V are states: M dV/dt = F_load − F_actuator − c V.
 
 pub mod dopri;
 mod mechanics;
@@ -15,7 +17,7 @@ use crate::error::{Error, Result};
 use crate::model::actuator::{ActuatorSpec, Mechanics};
 use crate::model::constitutive::Constitutive;
 use crate::model::drive::Drive;
-use crate::model::load::Load;
+use crate::model::load::{Inertia, Load};
 use crate::model::material::Material;
 use crate::model::phase::Kinetics;
 use crate::scenario::Scenario;
@@ -24,7 +26,7 @@ pub use mechanics::Equilibrium;
 pub use summary::{run_warnings, Summary};
 
 /// Dimension of the integrated state.
-pub const N: usize = 6;
+pub const N: usize = 8;
 
 /// Most output rows one run may write (≈ 1.5 GB of samples).
 pub const MAX_SAMPLES: usize = 10_000_000;
@@ -107,6 +109,8 @@ pub struct System {
     pub(crate) now: f64,
     /// Segment [start, end) the integrator is in: the drive is read as its left limit at `end`.
     segment_end: f64,
+    /// A mass and damper on the output (the length becomes a state).
+    pub(crate) inertia: Option<Inertia>,
 }
 
 impl System {
@@ -134,6 +138,11 @@ impl System {
             guess,
             now: 0.0,
             segment_end: f64::INFINITY,
+            inertia: if matches!(sc.load, Load::Blocked) {
+                None
+            } else {
+                sc.inertia
+            },
         })
     }
 
@@ -200,14 +209,27 @@ impl System {
             }
         }
         self.check_unique_equilibrium(xi[0], xi[1])?;
-        Ok([amb, xi[0], amb, xi[1], 0.0, 0.0])
+        // the run starts at rest in the static balance, with or without a mass on the output
+        let length = self.equilibrium(xi[0], xi[1])?.length;
+        Ok([amb, xi[0], amb, xi[1], 0.0, 0.0, length, 0.0])
+    }
+
+    /// The balance (quasi-static) or the mechanics at the state's length (with a mass on the output).
+    fn state_mechanics(&mut self, y: &[f64; N]) -> Result<Equilibrium> {
+        let (xi1, xi2) = (y[1].clamp(0.0, 1.0), y[3].clamp(0.0, 1.0));
+        if self.inertia.is_some() {
+            self.mechanics_at(y[6], xi1, xi2)
+        } else {
+            self.equilibrium(xi1, xi2)
+        }
     }
 
     /// Right-hand side at (t, y): force balance, heat and the exact rate coupling.
     pub(crate) fn evaluate(&mut self, t: f64, y: &[f64; N]) -> Result<[f64; N]> {
         self.now = t;
         let xi = [y[1].clamp(0.0, 1.0), y[3].clamp(0.0, 1.0)];
-        let eq = self.equilibrium(xi[0], xi[1])?;
+        let eq = self.state_mechanics(y)?;
+        let velocity = if self.inertia.is_some() { y[7] } else { 0.0 };
         let n = self.units.len();
         let mut heat = [Heat::default(); 2];
         let mut a0 = [0.0; 2];
@@ -219,7 +241,7 @@ impl System {
             a0[k] = (heat[k].joule - heat[k].loss) / mcp;
             mech[k] = Some(m);
         }
-        let dxi = self.fraction_rates(&eq, &mech, a0, xi, [y[0], y[2]]);
+        let dxi = self.fraction_rates(&eq, &mech, a0, xi, [y[0], y[2]], velocity);
         let b0 = self.material.latent_heat / self.material.specific_heat;
         let mut dy = [0.0; N];
         for k in 0..n {
@@ -228,13 +250,18 @@ impl System {
             dy[4] += self.units[k].fibers * heat[k].joule;
             dy[5] += self.units[k].fibers * heat[k].loss;
         }
+        if let Some(inertia) = self.inertia {
+            // M dV/dt = F_load − F_actuator − c V, where the residual G = F₁ − F_load [PHYSICS §5]
+            dy[6] = y[7];
+            dy[7] = (-eq.residual - inertia.damping * y[7]) / inertia.mass;
+        }
         Ok(dy)
     }
 
     /// Output sample at (t, y): the force balance and the electrical state (no rates, no losses).
     pub(crate) fn sample(&mut self, t: f64, y: &[f64; N], l0: f64) -> Result<Sample> {
         self.now = t;
-        let eq = self.equilibrium(y[1].clamp(0.0, 1.0), y[3].clamp(0.0, 1.0))?;
+        let eq = self.state_mechanics(y)?;
         let u = &self.units[0];
         let m = eq.unit(0).expect("unit 0");
         let current = self.terminal_current(0, t);
@@ -294,9 +321,19 @@ fn tolerances(sc: &Scenario, energy_scale: f64) -> Tolerances<N> {
     let s = &sc.simulation;
     let at = s.atol_temperature;
     let ax = at / 100.0;
+    // length to 1e-12 m and velocity to 1e-9 m/s at least (the relative part dominates)
     Tolerances {
         rtol: s.rtol,
-        atol: [at, ax, at, ax, energy_scale * ax, energy_scale * ax],
+        atol: [
+            at,
+            ax,
+            at,
+            ax,
+            energy_scale * ax,
+            energy_scale * ax,
+            1e-12,
+            1e-9,
+        ],
         max_step: s.max_step,
         fixed_step: None,
     }

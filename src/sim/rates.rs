@@ -9,7 +9,8 @@ use super::{Equilibrium, System};
 use crate::model::actuator::Mechanics;
 
 impl System {
-    /// dξ/dt of each unit at the current state; `a0` is each unit's dT/dt without latent heat (K/s).
+    /// dξ/dt of each unit at the current state; `a0` is each unit's dT/dt without latent heat (K/s);
+    /// `velocity` is dL/dt when the length is a state (a mass on the output), 0 otherwise.
     pub(crate) fn fraction_rates(
         &self,
         eq: &Equilibrium,
@@ -17,6 +18,7 @@ impl System {
         a0: [f64; 2],
         xi: [f64; 2],
         temp: [f64; 2],
+        velocity: f64,
     ) -> [f64; 2] {
         let n = self.units.len();
         let mat = &self.material;
@@ -32,6 +34,8 @@ impl System {
         let mut q = [0.0; 2];
         let mut ka = [[0.0; 2]; 2];
         let mut km = [[0.0; 2]; 2];
+        let mut a0a = a0;
+        let mut a0m = a0;
         for j in 0..n {
             let m = mech[j].as_ref().expect("unit mechanics");
             let sigma = m.stress;
@@ -43,6 +47,9 @@ impl System {
             // dσ_j/dL for unit j's own length; the antagonist's length moves opposite.
             let sign = if j == 0 { 1.0 } else { -1.0 };
             let s_len = m.dstress_dstrain * m.kin.dstrain_dlength * sign;
+            // a prescribed motion dL/dt = V adds dσ/dt = s_len V to both effective temperatures
+            a0a[j] -= s_len * velocity / ca;
+            a0m[j] -= s_len * velocity / cm;
             for k in 0..n {
                 let mut mjk = s_len * w[k];
                 if j == k {
@@ -53,14 +60,15 @@ impl System {
                 km[j][k] = diag - mjk / cm;
             }
         }
-        solve_active_set(n, a0, p, q, ka, km)
+        solve_active_set(n, a0a, a0m, p, q, ka, km)
     }
 }
 
-/// Solves ξ̇_j = −p_j [a0_j + (K^A ξ̇)_j]₊ − q_j [a0_j + (K^M ξ̇)_j]₋ for n ≤ 2 units by enumerating active sets.
+/// Solves ξ̇_j = −p_j [a^A_j + (K^A ξ̇)_j]₊ − q_j [a^M_j + (K^M ξ̇)_j]₋ for n ≤ 2 units by enumerating active sets.
 pub(crate) fn solve_active_set(
     n: usize,
-    a0: [f64; 2],
+    a0a: [f64; 2],
+    a0m: [f64; 2],
     p: [f64; 2],
     q: [f64; 2],
     ka: [[f64; 2]; 2],
@@ -99,7 +107,7 @@ pub(crate) fn solve_active_set(
                 for k in 0..n {
                     a[j][k] = pa * ka[j][k] + qm * km[j][k] + if j == k { 1.0 } else { 0.0 };
                 }
-                r[j] = -(pa + qm) * a0[j];
+                r[j] = -(pa * a0a[j] + qm * a0m[j]);
             }
             let x = if n == 1 {
                 if a[0][0] == 0.0 {
@@ -119,8 +127,8 @@ pub(crate) fn solve_active_set(
             // consistency of the guessed signs of u̇_A, u̇_M
             let mut violation: f64 = 0.0;
             for j in 0..n {
-                let ua = a0[j] + (0..n).map(|k| ka[j][k] * x[k]).sum::<f64>();
-                let um = a0[j] + (0..n).map(|k| km[j][k] * x[k]).sum::<f64>();
+                let ua = a0a[j] + (0..n).map(|k| ka[j][k] * x[k]).sum::<f64>();
+                let um = a0m[j] + (0..n).map(|k| km[j][k] * x[k]).sum::<f64>();
                 let (ha, hm) = set[j];
                 if p[j] > 0.0 {
                     violation += if ha { (-ua).max(0.0) } else { ua.max(0.0) };
@@ -129,7 +137,11 @@ pub(crate) fn solve_active_set(
                     violation += if hm { um.max(0.0) } else { (-um).max(0.0) };
                 }
             }
-            let scale = a0[..n].iter().map(|v| v.abs()).fold(0.0, f64::max);
+            let scale = a0a[..n]
+                .iter()
+                .chain(&a0m[..n])
+                .map(|v| v.abs())
+                .fold(0.0, f64::max);
             if violation <= 1e-12 * scale {
                 return x;
             }
@@ -151,6 +163,7 @@ mod tests {
         let x = solve_active_set(
             1,
             [10.0, 0.0],
+            [10.0, 0.0],
             [0.5, 0.0],
             [0.2, 0.0],
             [[3.0, 0.0], [0.0, 0.0]],
@@ -163,6 +176,7 @@ mod tests {
     fn single_unit_cooling_closed_form() {
         let x = solve_active_set(
             1,
+            [-10.0, 0.0],
             [-10.0, 0.0],
             [0.5, 0.0],
             [0.2, 0.0],
@@ -177,11 +191,28 @@ mod tests {
         let x = solve_active_set(
             1,
             [0.0, 0.0],
+            [0.0, 0.0],
             [0.5, 0.0],
             [0.2, 0.0],
             [[3.0, 0.0], [0.0, 0.0]],
             [[2.0, 0.0], [0.0, 0.0]],
         );
         assert_eq!(x[0], 0.0);
+    }
+
+    #[test]
+    fn a_prescribed_motion_drives_the_transformation_on_its_own() {
+        // no heating (a0 = 0) but stretching raises σ, so u_M falls by 5 K/s: cooling branch active,
+        // ξ̇ = −q (a^M + k ξ̇) → ξ̇ = −q a^M / (1 + q k) with a^M = −5, and u_A falls too (no heating)
+        let x = solve_active_set(
+            1,
+            [-5.0, 0.0],
+            [-5.0, 0.0],
+            [0.5, 0.0],
+            [0.2, 0.0],
+            [[3.0, 0.0], [0.0, 0.0]],
+            [[2.0, 0.0], [0.0, 0.0]],
+        );
+        assert!((x[0] - (0.2 * 5.0 / (1.0 + 0.2 * 2.0))).abs() < 1e-15);
     }
 }

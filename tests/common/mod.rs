@@ -86,6 +86,7 @@ pub fn scenario(actuator: ActuatorSpec, load: Load, drive: Drive, duration: f64)
         actuator,
         environment: env_air(),
         load,
+        inertia: None,
         antagonist,
         drive,
         simulation: SimulationSettings {
