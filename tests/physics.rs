@@ -662,3 +662,49 @@ fn a_light_damped_mass_converges_to_the_quasi_static_answer() {
         "temperature gaps {e3} K (1 g), {e4} K (0.1 g)"
     );
 }
+
+#[test]
+fn two_identical_hot_antagonists_pull_back_to_the_middle() {
+    // LGH97 §4.2's pair with the antagonist driven too: once both are austenite the pair is symmetric
+    // again, so the stroke is back at zero and both pull the hot force at the rest length
+    let mut sc = scenario(
+        prototype(),
+        Load::Antagonist,
+        Drive::Pulse {
+            current: 8.0,
+            width: 0.05,
+            start: 0.0,
+        },
+        0.16,
+    );
+    sc.antagonist.as_mut().unwrap().drive = Drive::Pulse {
+        current: 8.0,
+        width: 0.05,
+        start: 0.1,
+    };
+    let out = simulate(&sc).unwrap();
+    let at = |t: f64| {
+        *out.samples
+            .iter()
+            .min_by(|a, b| (a.time - t).abs().total_cmp(&(b.time - t).abs()))
+            .unwrap()
+    };
+    let (one_hot, both_hot) = (at(0.09), at(0.16));
+    assert!(
+        one_hot.stroke > 1e-3,
+        "the driven actuator contracts first: {}",
+        one_hot.stroke
+    );
+    assert!(both_hot.martensite_fraction < 1e-3 && both_hot.antagonist.unwrap().1 < 1e-3);
+    assert!(
+        both_hot.stroke.abs() < 2e-6,
+        "stroke {} with both hot",
+        both_hot.stroke
+    );
+    // hand value: the prototype's hot pull at its rest length, 4.5308 N (PHYSICS §8)
+    assert!(
+        (both_hot.force - 4.5308).abs() < 5e-3,
+        "force {}",
+        both_hot.force
+    );
+}
