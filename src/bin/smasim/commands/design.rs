@@ -110,11 +110,10 @@ fn angles(text: &str) -> Result<Angles, Error> {
         if n < 1 || b < a {
             return Err(bad("empty range"));
         }
-        let step = if n == 1 {
-            1.0
-        } else {
-            (b - a) / (n - 1) as f64
-        };
+        if n == 1 {
+            return Ok(Angles::degrees(&[a]));
+        }
+        let step = (b - a) / (n - 1) as f64;
         return Angles::range(a.to_radians(), b.to_radians(), step.to_radians())
             .map_err(Error::from);
     }
