@@ -1,29 +1,9 @@
 //! End-to-end tests of the `smasim` binary: every example, the JSON contracts, exit statuses.
 
+mod common;
+use common::{json, smasim};
+
 use std::path::{Path, PathBuf};
-use std::process::{Command, Output};
-
-fn smasim(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_smasim"))
-        .args(args)
-        .output()
-        .expect("runs the binary")
-}
-
-fn json(out: &Output) -> serde_json::Value {
-    assert!(
-        out.status.success(),
-        "status {:?}\nstderr: {}",
-        out.status,
-        String::from_utf8_lossy(&out.stderr)
-    );
-    serde_json::from_slice(&out.stdout).unwrap_or_else(|e| {
-        panic!(
-            "stdout is one JSON document ({e}):\n{}",
-            String::from_utf8_lossy(&out.stdout)
-        )
-    })
-}
 
 fn examples_dir() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).join("examples")

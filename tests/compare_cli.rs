@@ -1,24 +1,8 @@
 //! `smasim compare` and the complete `reproduce`: JSON contracts, the paper's comparisons, the
 //! HTML report written whole and referring only to files that exist.
 
-use std::process::{Command, Output};
-
-fn smasim(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_smasim"))
-        .args(args)
-        .output()
-        .expect("runs")
-}
-
-fn json(out: &Output) -> serde_json::Value {
-    assert!(
-        out.status.success(),
-        "status {:?}: {}",
-        out.status,
-        String::from_utf8_lossy(&out.stderr)
-    );
-    serde_json::from_slice(&out.stdout).expect("one JSON document")
-}
+mod common;
+use common::{json, smasim};
 
 #[test]
 fn compare_json_has_every_field_and_the_sma_beats_the_solenoid() {

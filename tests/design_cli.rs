@@ -1,24 +1,8 @@
 //! `smasim design` and `smasim sweep` end to end: reported designs re-evaluated independently
 //! through `curves` (the path of `check`), the paper's cases, infeasible requirements, bad syntax.
 
-use std::process::{Command, Output};
-
-fn smasim(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_smasim"))
-        .args(args)
-        .output()
-        .expect("runs")
-}
-
-fn json(out: &Output) -> serde_json::Value {
-    assert!(
-        out.status.success(),
-        "status {:?}: {}",
-        out.status,
-        String::from_utf8_lossy(&out.stderr)
-    );
-    serde_json::from_slice(&out.stdout).expect("one JSON document")
-}
+mod common;
+use common::{json, smasim};
 
 /// A configuration file of one reported design (free stroke = the stroke, at its rest gap).
 fn design_config(d: &serde_json::Value) -> String {

@@ -29,40 +29,25 @@ pub struct Summary {
     pub wall_time_s: f64,
 }
 
-/// Time at which `values` first reaches `level` going up, interpolated between samples.
-fn first_crossing_up(
+/// First time at or after `after` at which `value` reaches `level` (`rising`: from below, else from
+/// above), linearly interpolated between the samples around the crossing.
+fn first_crossing(
     samples: &[Sample],
     value: impl Fn(&Sample) -> f64,
     level: f64,
     after: f64,
+    rising: bool,
 ) -> Option<f64> {
+    let sign = if rising { 1.0 } else { -1.0 };
     let mut prev: Option<(f64, f64)> = None;
     for s in samples.iter().filter(|s| s.time >= after) {
         let v = value(s);
-        if v >= level {
+        let reached = if rising { v >= level } else { v < level };
+        if reached {
             return Some(match prev {
-                Some((tp, vp)) if v > vp => tp + (level - vp) / (v - vp) * (s.time - tp),
-                _ => s.time,
-            });
-        }
-        prev = Some((s.time, v));
-    }
-    None
-}
-
-/// Time at which `values` first falls under `level` after `after`, interpolated.
-fn first_crossing_down(
-    samples: &[Sample],
-    value: impl Fn(&Sample) -> f64,
-    level: f64,
-    after: f64,
-) -> Option<f64> {
-    let mut prev: Option<(f64, f64)> = None;
-    for s in samples.iter().filter(|s| s.time >= after) {
-        let v = value(s);
-        if v < level {
-            return Some(match prev {
-                Some((tp, vp)) if vp > v => tp + (vp - level) / (vp - v) * (s.time - tp),
+                Some((tp, vp)) if sign * (v - vp) > 0.0 => {
+                    tp + (level - vp) / (v - vp) * (s.time - tp)
+                }
                 _ => s.time,
             });
         }
@@ -100,12 +85,12 @@ pub(crate) fn summarize(
     let peak_force = samples.iter().map(|s| s.force).fold(f64::MIN, f64::max);
     let rise = drive.first_rise(duration).and_then(|t0| {
         (max_metric > 0.0)
-            .then(|| first_crossing_up(samples, metric, 0.9 * max_metric, t0).map(|t| t - t0))
+            .then(|| first_crossing(samples, metric, 0.9 * max_metric, t0, true).map(|t| t - t0))
             .flatten()
     });
     let fall = drive.last_fall(duration).and_then(|t0| {
         (max_metric > 0.0)
-            .then(|| first_crossing_down(samples, metric, 0.1 * max_metric, t0).map(|t| t - t0))
+            .then(|| first_crossing(samples, metric, 0.1 * max_metric, t0, false).map(|t| t - t0))
             .flatten()
     });
     // energy balance: E_in = Σ m c_p ΔT − Σ m ΔH Δξ + Q_lost

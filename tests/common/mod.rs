@@ -95,3 +95,27 @@ pub fn scenario(actuator: ActuatorSpec, load: Load, drive: Drive, duration: f64)
         },
     }
 }
+
+/// Runs the `smasim` binary with these arguments.
+pub fn smasim(args: &[&str]) -> std::process::Output {
+    std::process::Command::new(env!("CARGO_BIN_EXE_smasim"))
+        .args(args)
+        .output()
+        .expect("runs the binary")
+}
+
+/// The one JSON document a successful run printed on stdout.
+pub fn json(out: &std::process::Output) -> serde_json::Value {
+    assert!(
+        out.status.success(),
+        "status {:?}\nstderr: {}",
+        out.status,
+        String::from_utf8_lossy(&out.stderr)
+    );
+    serde_json::from_slice(&out.stdout).unwrap_or_else(|e| {
+        panic!(
+            "stdout is one JSON document ({e}):\n{}",
+            String::from_utf8_lossy(&out.stdout)
+        )
+    })
+}
