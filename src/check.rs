@@ -102,7 +102,7 @@ pub fn check(sc: &Scenario) -> Result<CheckReport> {
     let spec = &sc.actuator;
     let g = &spec.geometry;
     let m = &sc.material;
-    let law = Constitutive::new(m);
+    let law = Constitutive::with_sublayers(m, sc.simulation.sublayers);
     let rest = g.rest_length();
     let kin = g.kinematics(rest);
     let cold = spec.mechanics(&law, rest, 1.0);

@@ -83,7 +83,7 @@ pub fn fraction_at_temperature(
 
 /// Force–displacement curves of the scenario's actuator for each family member at the given extensions (m).
 pub fn curves(sc: &Scenario, families: &[Family], extensions: &[f64]) -> Vec<Curve> {
-    let law = Constitutive::new(&sc.material);
+    let law = Constitutive::with_sublayers(&sc.material, sc.simulation.sublayers);
     let kin = Kinetics::new(sc.simulation.kinetics, &sc.material);
     let spec = &sc.actuator;
     let la = spec.geometry.memorized_length();

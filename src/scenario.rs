@@ -51,6 +51,8 @@ pub struct SimulationSettings {
     pub max_step: f64,
     /// Kinetic law.
     pub kinetics: KineticsKind,
+    /// How the phases share the load (PHYSICS §3).
+    pub sublayers: crate::model::constitutive::Sublayers,
 }
 
 impl Default for SimulationSettings {
@@ -64,6 +66,7 @@ impl Default for SimulationSettings {
             kinetics: KineticsKind::Ikuta {
                 kappa: crate::model::phase::IKUTA_KAPPA,
             },
+            sublayers: crate::model::constitutive::Sublayers::Parallel,
         }
     }
 }

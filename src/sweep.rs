@@ -203,7 +203,7 @@ pub struct Point {
 
 /// Hot pull with the actuator extended by `stroke` from its zero-strain length, N (PHYSICS §8 "max force").
 pub fn force_at_stroke(sc: &crate::scenario::Scenario, stroke: f64) -> f64 {
-    let law = Constitutive::new(&sc.material);
+    let law = Constitutive::with_sublayers(&sc.material, sc.simulation.sublayers);
     let g = &sc.actuator.geometry;
     sc.actuator
         .mechanics(&law, g.memorized_length() + stroke, 0.0)

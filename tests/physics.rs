@@ -708,3 +708,68 @@ fn two_identical_hot_antagonists_pull_back_to_the_middle() {
         both_hot.force
     );
 }
+
+#[test]
+fn series_sublayers_follow_the_reuss_closed_form_and_stay_below_parallel() {
+    use smasim::model::constitutive::Sublayers;
+    let mut m = material();
+    m.austenite_modulus = 35.9e9;
+    m.martensite_modulus = 20.5e9;
+    let series = Constitutive::with_sublayers(&m, Sublayers::Series);
+    let parallel = Constitutive::with_sublayers(&m, Sublayers::Parallel);
+    // both phases elastic (σ < σ_y): σ = ε / ((1 − ξ)/E_A + ξ/E_M), by hand 26.10 MPa at ε = 0.1 %, ξ = ½
+    let s = series.stress(0.001, 0.5);
+    assert!(
+        (s.stress - 0.001 / (0.5 / 35.9e9 + 0.5 / 20.5e9)).abs() < 1e-6,
+        "{}",
+        s.stress
+    );
+    assert!((s.stress - 26.097e6).abs() < 0.01e6);
+    for &xi in &[0.0, 0.2, 0.5, 0.8, 1.0] {
+        for k in 1..200 {
+            let eps = k as f64 * 3e-4;
+            let (a, b) = (series.stress(eps, xi), parallel.stress(eps, xi));
+            // the pure phases agree; mixtures are softer in series (Reuss ≤ Voigt)
+            assert!(
+                a.stress <= b.stress * (1.0 + 1e-12),
+                "ε {eps} ξ {xi}: {} > {}",
+                a.stress,
+                b.stress
+            );
+            if xi == 0.0 || xi == 1.0 {
+                assert!((a.stress - b.stress).abs() <= 1e-6 * b.stress.max(1.0));
+            }
+            // ε(σ) of the series law: (1 − ξ) σ/E_A + ξ ε_M(σ) returns the strain
+            let back =
+                (1.0 - xi) * a.stress / 35.9e9 + xi * parallel.martensite_strain_of(a.stress);
+            assert!((back - eps).abs() < 1e-12, "ε {eps} ξ {xi}: back {back}");
+            // derivatives against central differences, away from the kinks
+            let h = 1e-9;
+            let fd =
+                (series.stress(eps + h, xi).stress - series.stress(eps - h, xi).stress) / (2.0 * h);
+            let same_piece = (series.stress(eps + h, xi).dstress_dstrain
+                - series.stress(eps - h, xi).dstress_dstrain)
+                .abs()
+                < 1.0;
+            if same_piece {
+                assert!(
+                    (fd - a.dstress_dstrain).abs() < 1e-5 * a.dstress_dstrain,
+                    "dσ/dε {fd} vs {}",
+                    a.dstress_dstrain
+                );
+            }
+            if xi > 0.0 && xi < 1.0 {
+                let d = 1e-7;
+                let (up, down) = (series.stress(eps, xi + d), series.stress(eps, xi - d));
+                if (up.dstress_dstrain - down.dstress_dstrain).abs() < 1.0 {
+                    let fx = (up.stress - down.stress) / (2.0 * d);
+                    assert!(
+                        (fx - a.dstress_dxi).abs() < 1e-5 * a.dstress_dxi.abs().max(1.0),
+                        "dσ/dξ {fx} vs {}",
+                        a.dstress_dxi
+                    );
+                }
+            }
+        }
+    }
+}

@@ -89,6 +89,7 @@ proptest! {
         load_kind in 0usize..5,
         load_frac in 0.05..0.6f64,
         medium in 0usize..3,
+        series in proptest::bool::ANY,
         drive in drive_strategy(1.0),
     ) {
         let drive = match drive {
@@ -110,6 +111,9 @@ proptest! {
         let mut sc = scenario(spec, load, drive, 0.4);
         sc.environment.cooling = [Cooling::Natural(Fluid::Air), Cooling::Natural(Fluid::Water), Cooling::Constant(300.0)][medium].clone();
         sc.simulation.output_interval = 2e-3;
+        if series {
+            sc.simulation.sublayers = smasim::model::constitutive::Sublayers::Series;
+        }
         let out = simulate(&sc).expect("a valid scenario simulates");
         for s in &out.samples {
             prop_assert!((0.0..=1.0).contains(&s.martensite_fraction));

@@ -4,6 +4,7 @@ use super::presets::{preset, set_field};
 use super::schema::{KeyDoc, KeyKind, MATERIAL_FIELDS};
 use super::{key_doc, suggest, Config, ConfigError, Raw};
 use crate::model::actuator::ActuatorSpec;
+use crate::model::constitutive::Sublayers;
 use crate::model::drive::Drive;
 use crate::model::geometry::{Geometry, GeometryError, Memory, Wire, Woven};
 use crate::model::load::{CellSprings, Inertia, Load};
@@ -1250,6 +1251,10 @@ impl B<'_> {
                 }
             }
         };
+        let sublayers = match self.text("simulation.sublayers")? {
+            "series" => Sublayers::Series,
+            _ => Sublayers::Parallel,
+        };
         Ok(SimulationSettings {
             duration,
             output_interval,
@@ -1257,6 +1262,7 @@ impl B<'_> {
             atol_temperature,
             max_step,
             kinetics,
+            sublayers,
         })
     }
 

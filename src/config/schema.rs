@@ -59,6 +59,7 @@ pub(crate) const MEDIA: &[&str] = &["air", "water", "oil"];
 pub(crate) const LOAD_KINDS: &[&str] = &["none", "force", "spring", "antagonist", "blocked"];
 pub(crate) const DRIVE_KINDS: &[&str] = &["off", "constant", "pulse", "pwm", "table", "csv"];
 pub(crate) const KINETICS: &[&str] = &["ikuta", "tanaka"];
+pub(crate) const SUBLAYERS: &[&str] = &["parallel", "series"];
 
 /// The material fields that `[material]` overrides and preset files set, with their dimensions
 /// (in the order of [`crate::model::material::Material`]; for listing presets).
@@ -486,6 +487,12 @@ const BASE: &[KeyDoc] = &[
         Quantity(D::Dimensionless),
         "6.2",
         "Ikuta only: steepness κ of the logistic law (> 0); 6.2 puts 4.3 %/95.7 % on the start/finish temperatures.",
+    ),
+    k(
+        "simulation.sublayers",
+        Text(SUBLAYERS),
+        "parallel",
+        "How the phases share the load: parallel (iso-strain, Ikuta's; stresses add by fraction) or series (iso-stress; strains add by fraction).",
     ),
 ];
 

@@ -128,7 +128,7 @@ impl System {
         let total_length = units.iter().map(|u| u.rest_length).sum();
         let guess = units[0].rest_length;
         Ok(System {
-            law: Constitutive::new(&material),
+            law: Constitutive::with_sublayers(&material, sc.simulation.sublayers),
             kinetics: Kinetics::new(sc.simulation.kinetics, &material),
             material,
             units,
