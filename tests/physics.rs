@@ -773,3 +773,15 @@ fn series_sublayers_follow_the_reuss_closed_form_and_stay_below_parallel() {
         }
     }
 }
+
+/// Regression (found by tests/robustness.rs): an antagonist pair that cannot be assembled, whose
+/// admissible interval of lengths is empty, made the force balance panic in `f64::clamp`.
+#[test]
+fn an_antagonist_pair_with_no_admissible_length_is_an_error_not_a_panic() {
+    let mut sc = scenario(prototype(), Load::Antagonist, Drive::Off, 0.1);
+    // a 1 m wire prestrained 45 %: at any length of the prototype it is either beyond 20 % or slack-short
+    sc.antagonist.as_mut().unwrap().actuator = wire(100e-6, 1.0, 0.45);
+    let err = simulate(&sc).unwrap_err();
+    assert_eq!(err.exit_code(), 1);
+    assert!(err.to_string().contains("no admissible length"), "{err}");
+}

@@ -79,7 +79,11 @@ fn mutate(text: &str, ops: &[(usize, usize, u8)]) -> String {
 }
 
 proptest! {
-    #![proptest_config(ProptestConfig { cases: 2000, .. ProptestConfig::default() })]
+    // SMASIM_FUZZ_CASES=100000 for a longer hunt (the default keeps `cargo test` quick)
+    #![proptest_config(ProptestConfig {
+        cases: std::env::var("SMASIM_FUZZ_CASES").ok().and_then(|v| v.parse().ok()).unwrap_or(2000),
+        .. ProptestConfig::default()
+    })]
     #[test]
     fn mutated_examples_never_panic(example in 0usize..7, ops in proptest::collection::vec((0usize..60, 0usize..100, 0u8..5), 1..5)) {
         let ex = &smasim::examples::EXAMPLES[example % smasim::examples::EXAMPLES.len()];

@@ -574,7 +574,8 @@ impl Class {
         }
         let e = crossing(g, e_lo, e_hi);
         let c = chord2_at_strain(d, e, delta).max(0.0).sqrt();
-        let c = c.clamp(c_hat, self.c_hi);
+        // into [ĉ, c_hi] without assuming ĉ ≤ c_hi (clamp would panic on an empty interval)
+        let c = c.min(self.c_hi).max(c_hat.min(self.c_hi));
         (c, point(d, c, delta).strain)
     }
 

@@ -87,7 +87,8 @@ fn horizon(m: &Material, fiber_diameter: f64, speed: &Speed) -> (f64, f64) {
     let (c, a) = heating_constants(m, fiber_diameter, speed);
     let i = speed.current_per_fiber;
     let dt_needed = (m.austenite_finish + 30.0 - speed.ambient).max(1.0);
-    ((4.0 * dt_needed / (c * i * i)).clamp(1e-3, 10.0 / a), a)
+    let longest = (10.0 / a).max(1e-3);
+    ((4.0 * dt_needed / (c * i * i)).min(longest).max(1e-3), a)
 }
 
 /// Simulated rise time of an actuator held at its rest length, s (None if the pull never rises).

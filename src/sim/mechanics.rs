@@ -69,6 +69,17 @@ impl System {
         }
     }
 
+    /// The error when no length keeps both actuators within their limits (an antagonist pair that
+    /// cannot be assembled: one would be stretched beyond 20 % or the other closed up).
+    fn no_admissible_length(&self, lo: f64, hi: f64) -> Error {
+        Error::Run(format!(
+            "no admissible length at t = {:.6} s: the pair's lengths cannot both stay within their limits (the driven actuator would need {:.4} mm to {:.4} mm)",
+            self.now,
+            lo * 1e3,
+            hi * 1e3
+        ))
+    }
+
     /// Solves the balance at fractions (ξ₁, ξ₂), warm-started from the last solution.
     pub fn equilibrium(&mut self, xi1: f64, xi2: f64) -> Result<Equilibrium> {
         if matches!(self.load, Load::Blocked) {
@@ -83,6 +94,9 @@ impl System {
             });
         }
         let (lo0, hi0) = self.bracket_limits();
+        if !(lo0 < hi0) {
+            return Err(self.no_admissible_length(lo0, hi0));
+        }
         let (mut lo, mut hi) = (lo0, hi0);
         let scale = hi0 - lo0;
         let xtol = 1e-14 * hi0.abs().max(scale);
@@ -188,6 +202,9 @@ impl System {
             return Ok(());
         }
         let (lo, hi) = self.bracket_limits();
+        if !(lo < hi) {
+            return Err(self.no_admissible_length(lo, hi));
+        }
         let n = 400;
         let mut roots = Vec::new();
         let mut prev: Option<(f64, f64)> = None;
