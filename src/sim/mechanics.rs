@@ -94,7 +94,8 @@ impl System {
             });
         }
         let (lo0, hi0) = self.bracket_limits();
-        if !(lo0 < hi0) {
+        // NaN bounds fail this too
+        if lo0.partial_cmp(&hi0) != Some(std::cmp::Ordering::Less) {
             return Err(self.no_admissible_length(lo0, hi0));
         }
         let (mut lo, mut hi) = (lo0, hi0);
@@ -202,7 +203,7 @@ impl System {
             return Ok(());
         }
         let (lo, hi) = self.bracket_limits();
-        if !(lo < hi) {
+        if lo.partial_cmp(&hi) != Some(std::cmp::Ordering::Less) {
             return Err(self.no_admissible_length(lo, hi));
         }
         let n = 400;
