@@ -85,10 +85,19 @@ proptest! {
         .. ProptestConfig::default()
     })]
     #[test]
-    fn mutated_examples_never_panic(example in 0usize..7, ops in proptest::collection::vec((0usize..60, 0usize..100, 0u8..5), 1..5)) {
+    fn mutated_examples_never_panic(
+        example in 0usize..8,
+        ops in proptest::collection::vec((0usize..60, 0usize..100, 0u8..5), 0..5),
+        sets in proptest::collection::vec((0usize..1000, 0usize..100), 0..4),
+    ) {
         let ex = &smasim::examples::EXAMPLES[example % smasim::examples::EXAMPLES.len()];
         let text = mutate(ex.text, &ops);
-        let Ok(cfg) = Config::from_str("mutated.toml", &text, None) else { return Ok(()) };
+        let Ok(mut cfg) = Config::from_str("mutated.toml", &text, None) else { return Ok(()) };
+        // and any key of the schema set to any value, through the `--set` path
+        let keys = smasim::config::schema();
+        for (k, v) in &sets {
+            let _ = cfg.set(&format!("{}={}", keys[k % keys.len()].key, VALUES[v % VALUES.len()]));
+        }
         let Ok(built) = cfg.build() else { return Ok(()) };
         let mut sc = built.scenario;
         sc.simulation.duration = sc.simulation.duration.min(0.2);
