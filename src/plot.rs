@@ -356,21 +356,32 @@ fn width(v: f64, s: f64) -> u32 {
     ((v * s).round() as u32).max(1)
 }
 
-/// Draws `title` centred at the top of `area` and returns the area below it.
-fn titled<DB: DrawingBackend>(
+/// Draws `title` centred at the top of `area` in a band `band` × its font size, returns the area below it.
+fn titled_at<DB: DrawingBackend>(
     area: &DrawingArea<DB, Shift>,
     title: &str,
+    size: f64,
+    band: f64,
     s: f64,
 ) -> DrawResult<DrawingArea<DB, Shift>> {
     if title.is_empty() {
         return Ok(area.clone());
     }
     let (w, _) = area.dim_in_pixel();
-    let style = font(TITLE_SIZE, s).pos(Pos::new(HPos::Center, VPos::Center));
-    let band = px(TITLE_SIZE * 1.9, s);
+    let style = font(size, s).pos(Pos::new(HPos::Center, VPos::Center));
+    let band = px(size * band, s);
     area.draw_text(title, &style, (w as i32 / 2, band / 2 + px(2.0, s)))
         .map_err(de)?;
     Ok(area.split_vertically(band).1)
+}
+
+/// A figure's title, centred at the top of `area`; returns the area below it.
+fn titled<DB: DrawingBackend>(
+    area: &DrawingArea<DB, Shift>,
+    title: &str,
+    s: f64,
+) -> DrawResult<DrawingArea<DB, Shift>> {
+    titled_at(area, title, TITLE_SIZE, 1.9, s)
 }
 
 /// A rectangle's outline as a closed path (the SVG backend writes rectangles without a stroke
@@ -544,15 +555,7 @@ fn titled_small<DB: DrawingBackend>(
     title: &str,
     s: f64,
 ) -> DrawResult<DrawingArea<DB, Shift>> {
-    if title.is_empty() {
-        return Ok(area.clone());
-    }
-    let (w, _) = area.dim_in_pixel();
-    let style = font(LABEL_SIZE, s).pos(Pos::new(HPos::Center, VPos::Center));
-    let band = px(LABEL_SIZE * 1.8, s);
-    area.draw_text(title, &style, (w as i32 / 2, band / 2 + px(2.0, s)))
-        .map_err(de)?;
-    Ok(area.split_vertically(band).1)
+    titled_at(area, title, LABEL_SIZE, 1.8, s)
 }
 
 /// Pixel geometry of a legend.
