@@ -27,6 +27,40 @@ fn prototype_pulse(c: &mut Criterion) {
     c.bench_function("one 100 um fibre, 1.1 A 50 ms pulse, 0.5 s", |b| {
         b.iter(|| smasim::sim::simulate(black_box(&sc2)).expect("simulates"))
     });
+    // the PWM case of issue 7: 60 s of 1 kHz, 50 % PWM on a 250 µm Flexinol LT wire under a dead weight
+    let pwm = smasim::config::Config::from_str(
+        "pwm-250um.toml",
+        r#"
+[material]
+preset = "flexinol-lt"
+[actuator]
+kind = "wire"
+diameter = "250 um"
+length = "100 mm"
+count = 1
+prestrain = "3 %"
+[load]
+kind = "force"
+force = "8.4 N"
+[drive]
+kind = "pwm"
+current = "0.7 A"
+period = "1 ms"
+duty = "50 %"
+[simulation]
+duration = "60 s"
+output_interval = "10 ms"
+"#,
+        None,
+    )
+    .expect("parses");
+    let sc3 = pwm.build().expect("builds").scenario;
+    let mut group = c.benchmark_group("pwm");
+    group.sample_size(10);
+    group.bench_function("250 um wire, 60 s of 1 kHz 50 % PWM, 10 ms output", |b| {
+        b.iter(|| smasim::sim::simulate(black_box(&sc3)).expect("simulates"))
+    });
+    group.finish();
 }
 
 criterion_group!(benches, prototype_pulse);
