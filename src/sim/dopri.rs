@@ -12,6 +12,10 @@ use crate::error::{Error, Result};
 pub trait OdeSystem<const N: usize> {
     /// Evaluates f(t, y); may fail (the error aborts the integration).
     fn rhs(&mut self, t: f64, y: &[f64; N]) -> Result<[f64; N]>;
+
+    /// Called after every accepted step with its end (t, y) and y'(t), before the step is reported:
+    /// the place to update history variables (a hysteresis memory). Default: nothing.
+    fn accepted(&mut self, _t: f64, _y: &[f64; N], _dy: &[f64; N]) {}
 }
 
 /// Tolerances and limits of the integrator.
@@ -198,6 +202,7 @@ pub fn integrate<const N: usize, S: OdeSystem<N>>(
             stats.steps += 1;
             t = t_new;
             y = y_new;
+            sys.accepted(t, &y, &k7);
             k1 = k7;
             on_step(&step)?;
             last_h = h;
