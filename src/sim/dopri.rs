@@ -14,8 +14,11 @@ pub trait OdeSystem<const N: usize> {
     fn rhs(&mut self, t: f64, y: &[f64; N]) -> Result<[f64; N]>;
 
     /// Called after every accepted step with its end (t, y) and y'(t), before the step is reported:
-    /// the place to update history variables (a hysteresis memory). Default: nothing.
-    fn accepted(&mut self, _t: f64, _y: &[f64; N], _dy: &[f64; N]) {}
+    /// the place to update history variables (a hysteresis memory). Returns true if that changed the
+    /// right-hand side, so that y'(t) is evaluated afresh for the next step. Default: nothing.
+    fn accepted(&mut self, _t: f64, _y: &[f64; N], _dy: &[f64; N]) -> bool {
+        false
+    }
 }
 
 /// Tolerances and limits of the integrator.
@@ -202,8 +205,12 @@ pub fn integrate<const N: usize, S: OdeSystem<N>>(
             stats.steps += 1;
             t = t_new;
             y = y_new;
-            sys.accepted(t, &y, &k7);
-            k1 = k7;
+            k1 = if sys.accepted(t, &y, &k7) && !last {
+                stats.evaluations += 1;
+                sys.rhs(t, &y)?
+            } else {
+                k7
+            };
             on_step(&step)?;
             last_h = h;
             if last {
