@@ -36,6 +36,14 @@ pub struct Antagonist {
     pub drive: Drive,
 }
 
+/// Default `simulation.max_temperature`: 500 °C, NiTi's shape-setting (annealing) temperature; above
+/// it the trained shape and the transformation temperatures change within minutes (and oxide and
+/// insulation fail), so a run that gets there describes a destroyed actuator. K.
+pub const DEFAULT_MAX_TEMPERATURE: f64 = 773.15;
+
+/// Default `simulation.max_steps`: ten million steps, about a minute of work.
+pub const DEFAULT_MAX_STEPS: u64 = 10_000_000;
+
 /// Integrator settings.
 #[derive(Debug, Clone, PartialEq)]
 pub struct SimulationSettings {
@@ -49,6 +57,10 @@ pub struct SimulationSettings {
     pub atol_temperature: f64,
     /// Largest internal step, s.
     pub max_step: f64,
+    /// Fibre temperature at which a run stops as a failure, K.
+    pub max_temperature: f64,
+    /// Work budget: most integrator steps (accepted and rejected) in one run.
+    pub max_steps: u64,
     /// Kinetic law.
     pub kinetics: KineticsKind,
     /// How the phases share the load (PHYSICS §3).
@@ -63,6 +75,8 @@ impl Default for SimulationSettings {
             rtol: 1e-6,
             atol_temperature: 1e-4,
             max_step: f64::INFINITY,
+            max_temperature: DEFAULT_MAX_TEMPERATURE,
+            max_steps: DEFAULT_MAX_STEPS,
             kinetics: KineticsKind::Ikuta {
                 kappa: crate::model::phase::IKUTA_KAPPA,
             },

@@ -84,6 +84,7 @@ fn integer_bounds(key: &str) -> (i64, i64) {
         "notches" => (2, 10_000),
         "paths" => (1, 1_000_000),
         "count" if key.contains("drive") => (1, u32::MAX as i64),
+        "max_steps" => (1, 1_000_000_000),
         "count" => (1, 1_000_000),
         _ => (i64::MIN, i64::MAX),
     }
@@ -354,6 +355,16 @@ pub(crate) fn build(cfg: &Config) -> Result<Built, ConfigError> {
         None
     };
     let simulation = b.simulation()?;
+    if simulation.max_temperature <= environment.ambient {
+        return Err(b.err(
+            "simulation.max_temperature",
+            format!(
+                "expected a temperature above the ambient ({}), found {}",
+                format_quantity(environment.ambient, Dimension::Temperature),
+                format_quantity(simulation.max_temperature, Dimension::Temperature)
+            ),
+        ));
+    }
     b.lumped_check(&environment, &actuator, &drive);
     let name = Path::new(cfg.name())
         .file_stem()
@@ -1233,6 +1244,12 @@ impl B<'_> {
             Some(v) => self.positive(mk, v)?,
             None => d.max_step,
         };
+        let xk = "simulation.max_temperature";
+        let max_temperature = self.q_or(xk, crate::scenario::DEFAULT_MAX_TEMPERATURE)?;
+        let max_steps = match self.int("simulation.max_steps")? {
+            Some(n) => n as u64,
+            None => crate::scenario::DEFAULT_MAX_STEPS,
+        };
         let kinetics = match self.text("simulation.kinetics")? {
             "tanaka" => {
                 if self.is_set("simulation.kappa") {
@@ -1261,6 +1278,8 @@ impl B<'_> {
             rtol,
             atol_temperature,
             max_step,
+            max_temperature,
+            max_steps,
             kinetics,
             sublayers,
         })

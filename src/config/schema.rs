@@ -477,6 +477,18 @@ const BASE: &[KeyDoc] = &[
         "Largest internal step (> 0); unbounded by default.",
     ),
     k(
+        "simulation.max_temperature",
+        Quantity(D::Temperature),
+        "500 degC",
+        "A fibre above this temperature stops the run as a failure (exit 1) naming the time, the current per fibre and the wiring; above the ambient. By default NiTi's shape-setting temperature, where the trained shape is lost.",
+    ),
+    k(
+        "simulation.max_steps",
+        Integer,
+        "10000000",
+        "Work budget: most integrator steps (accepted and rejected) in one run (1 to 1e9); a run that needs more stops (exit 1) with the time it reached.",
+    ),
+    k(
         "simulation.kinetics",
         Text(KINETICS),
         "ikuta",

@@ -76,6 +76,22 @@ impl Drive {
         }
     }
 
+    /// Terminal current at t ∈ [a, b] inside the segment (a, b) between consecutive breakpoints, A.
+    /// The piece (on or off, the table interval) is chosen at the segment's midpoint, which lies a half
+    /// segment from either edge, so rounding in t or in the breakpoints can never pick the neighbouring
+    /// piece; a table's straight line is then evaluated at t itself.
+    pub fn current_in(&self, t: f64, a: f64, b: f64) -> f64 {
+        let mid = if b.is_finite() {
+            0.5 * (a + b)
+        } else {
+            a + 1.0
+        };
+        match self {
+            Drive::Table { points } => interpolate_on_piece(points, t, mid),
+            _ => self.current(mid),
+        }
+    }
+
     /// Instants in (0, t_end) where i(t) or its slope jumps, sorted, without duplicates.
     pub fn breakpoints(&self, t_end: f64) -> Vec<f64> {
         let mut v = Vec::new();
@@ -163,6 +179,20 @@ impl Drive {
             }
         }
     }
+}
+
+/// The straight piece of the table that holds `mid`, evaluated at t (held flat outside the knots).
+fn interpolate_on_piece(points: &[(f64, f64)], t: f64, mid: f64) -> f64 {
+    if points.len() < 2 || mid <= points[0].0 || mid >= points[points.len() - 1].0 {
+        return interpolate(points, mid);
+    }
+    let k = points.partition_point(|p| p.0 <= mid);
+    let (t0, i0) = points[k - 1];
+    let (t1, i1) = points[k];
+    if t1 <= t0 {
+        return i1;
+    }
+    i0 + (i1 - i0) * (t - t0) / (t1 - t0)
 }
 
 /// Piecewise-linear interpolation through sorted (x, y) points, held flat outside them.

@@ -10,8 +10,34 @@ use crate::error::{Error, Result};
 
 /// A first-order system y' = f(t, y) of fixed dimension N.
 pub trait OdeSystem<const N: usize> {
-    /// Evaluates f(t, y); may fail (the error aborts the integration).
+    /// Evaluates f(t, y); may fail (at an accepted point the error aborts the integration; at a trial
+    /// stage it rejects the step).
     fn rhs(&mut self, t: f64, y: &[f64; N]) -> Result<[f64; N]>;
+
+    /// Whether a trial stage lies in the model's domain (default: every component finite). A stage
+    /// outside it rejects the step, which is retried with a smaller one.
+    fn admissible(&self, y: &[f64; N]) -> bool {
+        y.iter().all(|v| v.is_finite())
+    }
+
+    /// The state in words, for error messages.
+    fn describe(&self, y: &[f64; N]) -> String {
+        format!("{y:?}")
+    }
+
+    /// At a state of rest (a stable steady state under an unchanging input, held to tolerance), the
+    /// rates with which the state moves on: zero for the states, the constant rates of the integrals.
+    /// Then the integrator steps straight to the end of the segment, where an explicit method would
+    /// otherwise crawl at its stability limit. Default: never at rest.
+    fn rest_rates(
+        &mut self,
+        _t: f64,
+        _y: &[f64; N],
+        _dy: &[f64; N],
+        _tol: &Tolerances<N>,
+    ) -> Option<[f64; N]> {
+        None
+    }
 
     /// Called after every accepted step with its end (t, y) and y'(t), before the step is reported:
     /// the place to update history variables (a hysteresis memory). Returns true if that changed the
@@ -29,6 +55,10 @@ pub struct Tolerances<const N: usize> {
     pub max_step: f64,
     /// If set, take fixed steps of this size (no error control): for convergence-order tests.
     pub fixed_step: Option<f64>,
+    /// Work budget: most steps (accepted and rejected) over the whole run.
+    pub max_steps: u64,
+    /// Components that are running integrals (energy in, heat lost): they keep growing at rest.
+    pub integral: [bool; N],
 }
 
 /// Counters of the work done.
@@ -115,8 +145,14 @@ fn axpy<const N: usize>(y: &[f64; N], h: f64, terms: &[(f64, &[f64; N])]) -> [f6
     out
 }
 
-/// Integrates from (t0, y0) to t1 without crossing t1, calling `on_step` after every accepted step.
-/// `h` is the proposed first step (0 = choose); returns the state at t1 and the last step size used.
+/// Integrates from (t0, y0) to t1 without crossing t1, calling `on_step` after every accepted step
+/// (with the system, which it may use between steps).
+/// `h` is the proposed first step (0 = choose afresh, as after a discontinuity); returns the state at
+/// t1 and the last full step size taken (not the one cut short to land on t1).
+///
+/// A trial stage outside the system's domain, a failed or non-finite stage evaluation and a non-finite
+/// error estimate all reject the step; the run fails only when the step falls below 1e-14 of the time
+/// scale, naming the time and the state, or when the work budget is spent.
 #[allow(clippy::too_many_arguments)]
 pub fn integrate<const N: usize, S: OdeSystem<N>>(
     sys: &mut S,
@@ -126,7 +162,7 @@ pub fn integrate<const N: usize, S: OdeSystem<N>>(
     h_guess: f64,
     tol: &Tolerances<N>,
     stats: &mut Stats,
-    mut on_step: impl FnMut(&DenseStep<N>) -> Result<()>,
+    mut on_step: impl FnMut(&mut S, &DenseStep<N>) -> Result<()>,
 ) -> Result<([f64; N], f64)> {
     let mut t = t0;
     let mut y = y0;
@@ -136,6 +172,12 @@ pub fn integrate<const N: usize, S: OdeSystem<N>>(
     }
     let mut k1 = sys.rhs(t, &y)?;
     stats.evaluations += 1;
+    if !k1.iter().all(|v| v.is_finite()) {
+        return Err(Error::Run(format!(
+            "the model's rates are not finite at t = {t:.6e} s ({})",
+            sys.describe(&y)
+        )));
+    }
     let mut h = match tol.fixed_step {
         Some(hf) => hf,
         None if h_guess > 0.0 => h_guess,
@@ -145,65 +187,74 @@ pub fn integrate<const N: usize, S: OdeSystem<N>>(
     .min(span);
     let min_step = 1e-14 * t1.abs().max(span);
     let mut last_h = h;
+    let mut quiet = 0u32;
     loop {
         let remaining = t1 - t;
         if remaining <= 1e-15 * t1.abs().max(1e-300) {
             break;
         }
+        // a long run of steps that change nothing: test for rest, and if so step to the end at once
+        if quiet >= 16 && tol.fixed_step.is_none() {
+            quiet = 0;
+            if let Some(rates) = sys.rest_rates(t, &y, &k1, tol) {
+                let mut r = [[0.0; N]; 5];
+                for i in 0..N {
+                    r[0][i] = y[i];
+                    r[1][i] = remaining * rates[i];
+                    y[i] += remaining * rates[i];
+                }
+                let step = DenseStep {
+                    t0: t,
+                    h: remaining,
+                    r,
+                };
+                stats.steps += 1;
+                on_step(sys, &step)?;
+                break;
+            }
+        }
+        if stats.steps + stats.rejected >= tol.max_steps {
+            return Err(Error::Run(format!(
+                "the work budget of {} integrator steps (simulation.max_steps) is spent at t = {t:.6e} s of {t1:.6e} s ({}); raise simulation.max_steps, or shorten simulation.duration",
+                tol.max_steps,
+                sys.describe(&y)
+            )));
+        }
         let last = h >= remaining * (1.0 - 1e-12);
         if last {
             h = remaining;
         }
-        let y2 = axpy(&y, h, &[(A21, &k1)]);
-        let k2 = sys.rhs(t + C2 * h, &y2)?;
-        let y3 = axpy(&y, h, &[(A31, &k1), (A32, &k2)]);
-        let k3 = sys.rhs(t + C3 * h, &y3)?;
-        let y4 = axpy(&y, h, &[(A41, &k1), (A42, &k2), (A43, &k3)]);
-        let k4 = sys.rhs(t + C4 * h, &y4)?;
-        let y5 = axpy(&y, h, &[(A51, &k1), (A52, &k2), (A53, &k3), (A54, &k4)]);
-        let k5 = sys.rhs(t + C5 * h, &y5)?;
-        let y6 = axpy(
+        let trial = attempt(
+            sys,
+            t,
             &y,
+            &k1,
             h,
-            &[(A61, &k1), (A62, &k2), (A63, &k3), (A64, &k4), (A65, &k5)],
+            if last { t1 } else { t + h },
+            tol,
+            stats,
         );
-        let t_new = if last { t1 } else { t + h };
-        let k6 = sys.rhs(t_new, &y6)?;
-        let y_new = axpy(
-            &y,
-            h,
-            &[(A71, &k1), (A73, &k3), (A74, &k4), (A75, &k5), (A76, &k6)],
-        );
-        let k7 = sys.rhs(t_new, &y_new)?;
-        stats.evaluations += 6;
-        let mut err = 0.0;
-        for i in 0..N {
-            let e =
-                h * (E1 * k1[i] + E3 * k3[i] + E4 * k4[i] + E5 * k5[i] + E6 * k6[i] + E7 * k7[i]);
-            let sc = tol.atol[i] + tol.rtol * y[i].abs().max(y_new[i].abs());
-            err += (e / sc) * (e / sc);
-        }
-        let err = (err / N as f64).sqrt();
-        if !err.is_finite() {
-            return Err(Error::Run(format!(
-                "integrator produced a non-finite state at t = {t:.6e} s"
-            )));
-        }
-        if tol.fixed_step.is_some() || err <= 1.0 {
-            let mut r = [[0.0; N]; 5];
-            for i in 0..N {
-                let ydiff = y_new[i] - y[i];
-                let bspl = h * k1[i] - ydiff;
-                r[0][i] = y[i];
-                r[1][i] = ydiff;
-                r[2][i] = bspl;
-                r[3][i] = ydiff - h * k7[i] - bspl;
-                r[4][i] = h
-                    * (D1 * k1[i] + D3 * k3[i] + D4 * k4[i] + D5 * k5[i] + D6 * k6[i] + D7 * k7[i]);
+        let (y_new, k7, err, dense) = match trial {
+            Ok(v) => v,
+            Err(reason) => {
+                // out of the domain or not finite: reject and retry well inside
+                stats.rejected += 1;
+                h *= 0.25;
+                if tol.fixed_step.is_some() || h < min_step {
+                    return Err(collapse(sys, t, &y, min_step, &reason));
+                }
+                continue;
             }
-            let step = DenseStep { t0: t, h, r };
+        };
+        if tol.fixed_step.is_some() || err <= 1.0 {
+            let step = DenseStep { t0: t, h, r: dense };
             stats.steps += 1;
-            t = t_new;
+            let still = (0..N).all(|i| {
+                (y_new[i] - y[i]).abs() <= 0.1 * (tol.atol[i] + tol.rtol * y[i].abs())
+                    || tol.integral[i]
+            });
+            quiet = if still { quiet + 1 } else { 0 };
+            t = if last { t1 } else { t + h };
             y = y_new;
             k1 = if sys.accepted(t, &y, &k7) && !last {
                 stats.evaluations += 1;
@@ -211,11 +262,11 @@ pub fn integrate<const N: usize, S: OdeSystem<N>>(
             } else {
                 k7
             };
-            on_step(&step)?;
-            last_h = h;
+            on_step(sys, &step)?;
             if last {
                 break;
             }
+            last_h = h;
             if tol.fixed_step.is_none() {
                 let fac = if err == 0.0 {
                     5.0
@@ -228,13 +279,103 @@ pub fn integrate<const N: usize, S: OdeSystem<N>>(
             stats.rejected += 1;
             h *= (0.9 * err.powf(-0.2)).clamp(0.1, 0.9);
             if h < min_step {
-                return Err(Error::Run(format!(
-                    "integrator step fell below {min_step:.3e} s at t = {t:.6e} s (the model is too stiff or discontinuous there)"
-                )));
+                let reason = format!("error estimate {err:.3e} times the tolerance");
+                return Err(collapse(sys, t, &y, min_step, &reason));
             }
         }
     }
     Ok((y, last_h))
+}
+
+/// The error when the step size has collapsed: time, state and the last reason for rejection.
+fn collapse<const N: usize, S: OdeSystem<N>>(
+    sys: &S,
+    t: f64,
+    y: &[f64; N],
+    min_step: f64,
+    reason: &str,
+) -> Error {
+    Error::Run(format!(
+        "integrator step fell below {min_step:.3e} s at t = {t:.6e} s ({}); last rejection: {reason} (the model is too stiff or discontinuous there)",
+        sys.describe(y)
+    ))
+}
+
+/// One trial step of size h from (t, y): the new state, its derivative (FSAL), the scaled error and
+/// the dense-output coefficients; or why the step must be rejected.
+#[allow(clippy::too_many_arguments, clippy::type_complexity)]
+fn attempt<const N: usize, S: OdeSystem<N>>(
+    sys: &mut S,
+    t: f64,
+    y: &[f64; N],
+    k1: &[f64; N],
+    h: f64,
+    t_new: f64,
+    tol: &Tolerances<N>,
+    stats: &mut Stats,
+) -> std::result::Result<([f64; N], [f64; N], f64, [[f64; N]; 5]), String> {
+    let mut stage = |sys: &mut S, ts: f64, ys: [f64; N]| -> std::result::Result<[f64; N], String> {
+        if !sys.admissible(&ys) {
+            return Err(format!(
+                "trial stage at t = {ts:.6e} s left the domain ({})",
+                sys.describe(&ys)
+            ));
+        }
+        stats.evaluations += 1;
+        let k = sys.rhs(ts, &ys).map_err(|e| e.to_string())?;
+        if k.iter().all(|v| v.is_finite()) {
+            Ok(k)
+        } else {
+            Err(format!(
+                "non-finite rates at a trial stage at t = {ts:.6e} s"
+            ))
+        }
+    };
+    let k2 = stage(sys, t + C2 * h, axpy(y, h, &[(A21, k1)]))?;
+    let k3 = stage(sys, t + C3 * h, axpy(y, h, &[(A31, k1), (A32, &k2)]))?;
+    let k4 = stage(
+        sys,
+        t + C4 * h,
+        axpy(y, h, &[(A41, k1), (A42, &k2), (A43, &k3)]),
+    )?;
+    let k5 = stage(
+        sys,
+        t + C5 * h,
+        axpy(y, h, &[(A51, k1), (A52, &k2), (A53, &k3), (A54, &k4)]),
+    )?;
+    let y6 = axpy(
+        y,
+        h,
+        &[(A61, k1), (A62, &k2), (A63, &k3), (A64, &k4), (A65, &k5)],
+    );
+    let k6 = stage(sys, t_new, y6)?;
+    let y_new = axpy(
+        y,
+        h,
+        &[(A71, k1), (A73, &k3), (A74, &k4), (A75, &k5), (A76, &k6)],
+    );
+    let k7 = stage(sys, t_new, y_new)?;
+    let mut err = 0.0;
+    for i in 0..N {
+        let e = h * (E1 * k1[i] + E3 * k3[i] + E4 * k4[i] + E5 * k5[i] + E6 * k6[i] + E7 * k7[i]);
+        let sc = tol.atol[i] + tol.rtol * y[i].abs().max(y_new[i].abs());
+        err += (e / sc) * (e / sc);
+    }
+    let err = (err / N as f64).sqrt();
+    if !err.is_finite() {
+        return Err("non-finite error estimate".into());
+    }
+    let mut r = [[0.0; N]; 5];
+    for i in 0..N {
+        let ydiff = y_new[i] - y[i];
+        let bspl = h * k1[i] - ydiff;
+        r[0][i] = y[i];
+        r[1][i] = ydiff;
+        r[2][i] = bspl;
+        r[3][i] = ydiff - h * k7[i] - bspl;
+        r[4][i] = h * (D1 * k1[i] + D3 * k3[i] + D4 * k4[i] + D5 * k5[i] + D6 * k6[i] + D7 * k7[i]);
+    }
+    Ok((y_new, k7, err, r))
 }
 
 /// Hairer's starting-step heuristic from the first derivative alone.

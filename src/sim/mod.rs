@@ -11,6 +11,7 @@
 pub mod dopri;
 mod mechanics;
 mod rates;
+mod run;
 mod summary;
 
 use crate::error::{Error, Result};
@@ -21,8 +22,9 @@ use crate::model::load::{Inertia, Load};
 use crate::model::material::Material;
 use crate::model::phase::Kinetics;
 use crate::scenario::Scenario;
-use dopri::{integrate, OdeSystem, Stats, Tolerances};
+use dopri::OdeSystem;
 pub use mechanics::Equilibrium;
+pub use run::{simulate, simulate_with, Outcome};
 pub use summary::{run_warnings, Summary};
 
 /// Dimension of the integrated state.
@@ -63,14 +65,6 @@ pub struct Sample {
     pub antagonist: Option<(f64, f64, f64)>,
 }
 
-/// Result of a simulation: the trace, its summary and the integrator's work.
-#[derive(Debug, Clone)]
-pub struct Outcome {
-    pub samples: Vec<Sample>,
-    pub summary: Summary,
-    pub stats: Stats,
-}
-
 /// One actuator in the system with its precomputed constants.
 #[derive(Debug, Clone)]
 pub(crate) struct Unit {
@@ -107,8 +101,9 @@ pub struct System {
     pub(crate) guess: f64,
     /// Time of the current evaluation (for error messages), s.
     pub(crate) now: f64,
-    /// Segment [start, end) the integrator is in: the drive is read as its left limit at `end`.
-    segment_end: f64,
+    /// Segment [start, end] between consecutive drive breakpoints that the integrator is in: the drive
+    /// is read strictly inside it (`Drive::current_in`).
+    pub(crate) segment: (f64, f64),
     /// A mass and damper on the output (the length becomes a state).
     pub(crate) inertia: Option<Inertia>,
 }
@@ -137,7 +132,7 @@ impl System {
             total_length,
             guess,
             now: 0.0,
-            segment_end: f64::INFINITY,
+            segment: (0.0, f64::INFINITY),
             inertia: if matches!(sc.load, Load::Blocked) {
                 None
             } else {
@@ -156,14 +151,10 @@ impl System {
         self.units.len() > 1
     }
 
-    /// Terminal current of unit k at t, read as the left limit at the end of the current segment.
-    fn terminal_current(&self, k: usize, t: f64) -> f64 {
-        let te = if t >= self.segment_end {
-            self.segment_end - 4.0 * f64::EPSILON * self.segment_end.abs().max(1e-300)
-        } else {
-            t
-        };
-        self.units[k].drive.current(te)
+    /// Terminal current of unit k at t, on the piece of the drive that holds the current segment.
+    pub(crate) fn terminal_current(&self, k: usize, t: f64) -> f64 {
+        let (a, b) = self.segment;
+        self.units[k].drive.current_in(t, a, b)
     }
 
     /// Joule heating and losses of one fibre segment of unit k [PHYSICS §1]:
@@ -258,6 +249,23 @@ impl System {
         Ok(dy)
     }
 
+    /// Terminal resistance of unit k at y, Ω.
+    pub(crate) fn terminal_resistance_at(&mut self, k: usize, y: &[f64; N]) -> Result<f64> {
+        let eq = self.state_mechanics(y)?;
+        let u = &self.units[k];
+        let strain = eq.unit(k).map(|m| m.kin.strain).unwrap_or(0.0);
+        let fiber_r = match self.scenario.environment.lumped {
+            Some(l) => l.c * u.segment_mass * self.material.specific_heat,
+            None => u.spec.fiber_resistance(
+                &self.material,
+                y[2 * k + 1].clamp(0.0, 1.0),
+                y[2 * k],
+                strain,
+            ),
+        };
+        Ok(u.spec.terminal_resistance(fiber_r))
+    }
+
     /// Output sample at (t, y): the force balance and the electrical state (no rates, no losses).
     pub(crate) fn sample(&mut self, t: f64, y: &[f64; N], l0: f64) -> Result<Sample> {
         self.now = t;
@@ -314,119 +322,74 @@ impl OdeSystem<N> for System {
     fn rhs(&mut self, t: f64, y: &[f64; N]) -> Result<[f64; N]> {
         self.evaluate(t, y)
     }
-}
 
-/// Tolerances for the state vector from the simulation settings.
-fn tolerances(sc: &Scenario, energy_scale: f64) -> Tolerances<N> {
-    let s = &sc.simulation;
-    let at = s.atol_temperature;
-    let ax = at / 100.0;
-    // length to 1e-12 m and velocity to 1e-9 m/s at least (the relative part dominates)
-    Tolerances {
-        rtol: s.rtol,
-        atol: [
-            at,
-            ax,
-            at,
-            ax,
-            energy_scale * ax,
-            energy_scale * ax,
-            1e-12,
-            1e-9,
-        ],
-        max_step: s.max_step,
-        fixed_step: None,
+    /// The physical domain of a trial stage: finite, T > 0 K and ξ within [−0.5, 1.5] for each unit
+    /// (ξ is clamped to [0, 1] when read; further out, a stage is an overshoot of a too-long step), a
+    /// positive length when the length is a state.
+    fn admissible(&self, y: &[f64; N]) -> bool {
+        y.iter().all(|v| v.is_finite())
+            && (0..self.units.len()).all(|k| y[2 * k] > 0.0 && (-0.5..=1.5).contains(&y[2 * k + 1]))
+            && (self.inertia.is_none() || y[6] > 0.0)
     }
-}
 
-/// Simulates a scenario with its own settings.
-pub fn simulate(sc: &Scenario) -> Result<Outcome> {
-    simulate_with(sc, None)
-}
-
-/// Simulates a scenario; `fixed_step` forces constant steps (no error control) for convergence studies.
-pub fn simulate_with(sc: &Scenario, fixed_step: Option<f64>) -> Result<Outcome> {
-    let started = std::time::Instant::now();
-    let mut sys = System::new(sc)?;
-    let y0 = sys.initial_state()?;
-    let duration = sc.simulation.duration;
-    let dt_out = sc.simulation.output_interval;
-    // energy scale: heat capacity of all fibres times one kelvin
-    let energy_scale: f64 = sys
-        .units
-        .iter()
-        .map(|u| u.fibers * u.segment_mass * sys.material.specific_heat)
-        .sum();
-    let mut tol = tolerances(sc, energy_scale);
-    tol.fixed_step = fixed_step;
-    let rows = (duration / dt_out * (1.0 + 1e-12)).floor();
-    if !(rows.is_finite() && rows <= MAX_SAMPLES as f64) {
-        return Err(Error::Input(format!(
-            "the trace would have {rows:.3e} rows (simulation.duration / simulation.output_interval); at most {MAX_SAMPLES:.0e}: raise simulation.output_interval"
-        )));
-    }
-    let n_out = rows as usize;
-    let out_time = |k: usize| (k as f64 * dt_out).min(duration);
-    let mut samples = Vec::with_capacity(n_out + 2);
-    let l0 = sys.equilibrium(y0[1], y0[3])?.length;
-    samples.push(sys.sample(0.0, &y0, l0)?);
-    let mut next = 1usize;
-    let mut bps: Vec<f64> = Vec::new();
-    for u in &sys.units {
-        bps.extend(u.drive.breakpoints(duration));
-    }
-    bps.push(duration);
-    bps.sort_by(f64::total_cmp);
-    bps.dedup();
-    let mut stats = Stats::default();
-    let mut t = 0.0;
-    let mut y = y0;
-    let mut h = 0.0;
-    for &b in &bps {
-        if b <= t {
-            continue;
+    /// Rest: no moving mass, a drive that does not change in this segment, fractions that do not
+    /// move, and for each unit a temperature within a tenth of its tolerance of the steady state,
+    /// |dT/dt| / a < atol_T / 10, with the decay rate a = −∂(dT/dt)/∂T > 0 by a finite difference
+    /// (a stable balance). The deviation then only decays: T and ξ stay, the energy in grows at its
+    /// present rate and all of it is lost.
+    fn rest_rates(
+        &mut self,
+        t: f64,
+        y: &[f64; N],
+        dy: &[f64; N],
+        tol: &dopri::Tolerances<N>,
+    ) -> Option<[f64; N]> {
+        let (a, b) = self.segment;
+        if self.inertia.is_some()
+            || !self
+                .units
+                .iter()
+                .all(|u| u.drive.current_in(a, a, b) == u.drive.current_in(b, a, b))
+        {
+            return None;
         }
-        sys.segment_end = b;
-        let mut pending: Vec<(usize, [f64; N])> = Vec::new();
-        let (y_end, h_last) = integrate(&mut sys, t, y, b, h, &tol, &mut stats, |step| {
-            while next <= n_out && out_time(next) <= step.t1() * (1.0 + 1e-14) {
-                let tk = out_time(next);
-                if tk < step.t0 {
-                    break;
-                }
-                pending.push((next, step.eval(tk)));
-                next += 1;
+        let n = self.units.len();
+        for k in 0..n {
+            if dy[2 * k + 1].abs() * (b - t) > tol.atol[2 * k + 1] {
+                return None;
             }
-            Ok(())
-        })?;
-        // samples are evaluated after the segment so the system's warm start follows the steps
-        for (k, yk) in pending {
-            samples.push(sys.sample(out_time(k), &yk, l0)?);
+            let delta = 1e-3;
+            let mut yp = *y;
+            yp[2 * k] += delta;
+            let dp = self.evaluate(t, &yp).ok()?;
+            let decay = -(dp[2 * k] - dy[2 * k]) / delta;
+            if decay.is_nan() || decay <= 0.0 || dy[2 * k].abs() / decay > 0.1 * tol.atol[2 * k] {
+                return None;
+            }
         }
-        t = b;
-        y = y_end;
-        h = h_last;
+        // at the steady state every joule that comes in is lost (the deviation's heat stays stored)
+        let mut rates = [0.0; N];
+        rates[4] = dy[4];
+        rates[5] = dy[4];
+        Some(rates)
     }
-    if samples
-        .last()
-        .is_some_and(|s| s.time < duration * (1.0 - 1e-12))
-    {
-        samples.push(sys.sample(duration, &y, l0)?);
+
+    fn describe(&self, y: &[f64; N]) -> String {
+        let mut s = format!(
+            "T = {:.6} °C, ξ = {:.6}",
+            y[0] - crate::model::thermal::ZERO_CELSIUS,
+            y[1]
+        );
+        if self.has_antagonist() {
+            s += &format!(
+                "; antagonist T = {:.6} °C, ξ = {:.6}",
+                y[2] - crate::model::thermal::ZERO_CELSIUS,
+                y[3]
+            );
+        }
+        if self.inertia.is_some() {
+            s += &format!("; L = {:.6e} m, V = {:.6e} m/s", y[6], y[7]);
+        }
+        s
     }
-    let drive = &sc.drive;
-    let summary = summary::summarize(
-        &samples,
-        drive,
-        duration,
-        stats,
-        started.elapsed().as_secs_f64(),
-        &sys,
-        &y0,
-        &y,
-    );
-    Ok(Outcome {
-        samples,
-        summary,
-        stats,
-    })
 }

@@ -1,9 +1,12 @@
-//! Scalar results of a run: peaks, rise and fall times, energy and the energy-balance residual.
+//! Scalar results of a run, taken from the solution itself (every accepted step and its continuous
+//! extension, not only the written rows): peaks, rise and fall times, energy and two energy checks.
 
-use super::{dopri::Stats, Sample, System, N};
-use crate::model::drive::Drive;
+use super::dopri::{DenseStep, Stats};
+use super::{Sample, System, N};
+use crate::error::Result;
 use crate::model::load::Load;
 use crate::model::thermal::ZERO_CELSIUS;
+use crate::scenario::Scenario;
 
 #[allow(non_snake_case)]
 /// What `summary.json` reports (SI; temperatures in °C where the name says so).
@@ -16,132 +19,296 @@ pub struct Summary {
     /// From the drive's last fall until the stroke (force) is back under 10 % of its maximum, s.
     pub fall_time_s: Option<f64>,
     pub peak_force_N: f64,
+    /// Largest fibre stress of the driven actuator, Pa.
+    pub peak_stress_Pa: f64,
     pub min_martensite_fraction: f64,
     /// Electrical energy in, J.
     pub energy_J: f64,
     /// Heat lost to the surroundings, J.
     pub heat_lost_J: f64,
-    /// |E_in − (sensible + latent + lost)| / E_in (0 when no energy went in).
+    /// |E_in − (sensible + latent + lost)| / E_in (0 when no energy went in): the heat balance of the
+    /// integrated state.
     pub energy_balance_error: f64,
+    /// ∫ Σ I·V dt recomputed by Simpson's rule on every step from the written current and voltage
+    /// (terminal current × terminal resistance), independently of the integrated E_in, J.
+    pub electrical_energy_J: f64,
+    /// |electrical_energy_J − energy_J| / energy_J: where the written drive and the integrated Joule
+    /// heating disagree (a drive read on the wrong side of an edge, a wiring factor), this is not small.
+    pub electrical_energy_error: f64,
     pub steps: u64,
     pub rejected_steps: u64,
     pub rhs_evaluations: u64,
     pub wall_time_s: f64,
 }
 
-/// First time at or after `after` at which `value` reaches `level` (`rising`: from below, else from
-/// above), linearly interpolated between the samples around the crossing.
-fn first_crossing(
-    samples: &[Sample],
-    value: impl Fn(&Sample) -> f64,
-    level: f64,
+/// Most continuous-extension steps one crossing keeps for its refinement.
+const MAX_KEPT_STEPS: usize = 4096;
+
+/// The first crossing, after a given instant, of a level that is a fraction of the final maximum:
+/// kept from the points that set a new record (a new maximum when rising, a new minimum when falling)
+/// and the point just before each, since the first point to reach any level is such a record. Each
+/// keeps its step's continuous extension, so the crossing is solved on the solution itself.
+#[derive(Debug, Clone)]
+struct Records {
     after: f64,
     rising: bool,
-) -> Option<f64> {
-    let sign = if rising { 1.0 } else { -1.0 };
-    let mut prev: Option<(f64, f64)> = None;
-    for s in samples.iter().filter(|s| s.time >= after) {
-        let v = value(s);
-        let reached = if rising { v >= level } else { v < level };
-        if reached {
-            return Some(match prev {
-                Some((tp, vp)) if sign * (v - vp) > 0.0 => {
-                    tp + (level - vp) / (v - vp) * (s.time - tp)
-                }
-                _ => s.time,
-            });
-        }
-        prev = Some((s.time, v));
-    }
-    None
+    fraction: f64,
+    best: f64,
+    prev: Option<(f64, f64, Option<DenseStep<N>>)>,
+    points: Vec<(f64, f64, Option<Box<DenseStep<N>>>)>,
+    /// Index of the first point that still keeps its step.
+    oldest_kept: usize,
+    done: bool,
 }
 
-/// Builds the summary of a finished run.
-#[allow(clippy::too_many_arguments)]
-pub(crate) fn summarize(
-    samples: &[Sample],
-    drive: &Drive,
-    duration: f64,
-    stats: Stats,
-    wall: f64,
-    sys: &System,
-    y0: &[f64; N],
-    y_end: &[f64; N],
-) -> Summary {
-    let peak_t = samples
-        .iter()
-        .map(|s| s.temperature)
-        .fold(f64::MIN, f64::max);
-    let blocked = matches!(sys.load, Load::Blocked);
-    let metric = |s: &Sample| {
-        if blocked {
-            s.force - samples[0].force
-        } else {
-            s.stroke
+impl Records {
+    fn new(after: Option<f64>, rising: bool, fraction: f64) -> Self {
+        Records {
+            after: after.unwrap_or(f64::INFINITY),
+            rising,
+            fraction,
+            best: if rising {
+                f64::NEG_INFINITY
+            } else {
+                f64::INFINITY
+            },
+            prev: None,
+            points: Vec::new(),
+            oldest_kept: 0,
+            done: false,
         }
-    };
-    let max_metric = samples.iter().map(metric).fold(0.0, f64::max);
-    let max_stroke = samples.iter().map(|s| s.stroke).fold(0.0, f64::max);
-    let peak_force = samples.iter().map(|s| s.force).fold(f64::MIN, f64::max);
-    let rise = drive.first_rise(duration).and_then(|t0| {
-        (max_metric > 0.0)
-            .then(|| first_crossing(samples, metric, 0.9 * max_metric, t0, true).map(|t| t - t0))
-            .flatten()
-    });
-    let fall = drive.last_fall(duration).and_then(|t0| {
-        (max_metric > 0.0)
-            .then(|| first_crossing(samples, metric, 0.1 * max_metric, t0, false).map(|t| t - t0))
-            .flatten()
-    });
-    // energy balance: E_in = Σ m c_p ΔT − Σ m ΔH Δξ + Q_lost
-    let m = &sys.material;
-    let mut stored = 0.0;
-    for (k, u) in sys.units.iter().enumerate() {
-        let mass = u.fibers * u.segment_mass;
-        stored += mass * m.specific_heat * (y_end[2 * k] - y0[2 * k])
-            - mass * m.latent_heat * (y_end[2 * k + 1] - y0[2 * k + 1]);
     }
-    let e_in = y_end[4];
-    let balance = if e_in > 0.0 {
-        (e_in - stored - y_end[5]).abs() / e_in
-    } else {
-        0.0
-    };
-    Summary {
-        peak_temperature_C: peak_t - ZERO_CELSIUS,
-        max_stroke_m: max_stroke,
-        rise_time_s: rise,
-        fall_time_s: fall,
-        peak_force_N: peak_force,
-        min_martensite_fraction: samples
-            .iter()
-            .map(|s| s.martensite_fraction)
-            .fold(1.0, f64::min),
-        energy_J: e_in,
-        heat_lost_J: y_end[5],
-        energy_balance_error: balance,
-        steps: stats.steps,
-        rejected_steps: stats.rejected,
-        rhs_evaluations: stats.evaluations,
-        wall_time_s: wall,
+
+    /// Takes the next point of the solution (in time order); `max` is the largest value so far.
+    fn push(&mut self, t: f64, v: f64, step: Option<&DenseStep<N>>, max: f64) {
+        if t < self.after || self.done {
+            return;
+        }
+        let record = if self.rising {
+            v > self.best
+        } else {
+            v < self.best
+        };
+        let here = (t, v, step.copied());
+        if record {
+            if let Some(p) = self.prev {
+                if self.points.last().is_none_or(|q| q.0 < p.0) {
+                    self.points.push((p.0, p.1, p.2.map(Box::new)));
+                }
+            }
+            self.points.push((t, v, step.map(|s| Box::new(*s))));
+            self.best = v;
+            if self.rising {
+                // the final level is at least fraction × max: points below it are no crossing
+                // (keep the one before the first that is not, its bracket); pruned in batches
+                if self.points.len() >= 2 * MAX_KEPT_STEPS {
+                    let j = self.points.iter().position(|p| p.1 >= self.fraction * max);
+                    if let Some(j) = j.filter(|&j| j > self.points.len() / 2) {
+                        self.points.drain(..j - 1);
+                        self.oldest_kept = self.oldest_kept.saturating_sub(j - 1);
+                    }
+                }
+            } else if v < self.fraction * max {
+                // below any final level: no later point can be the first crossing
+                self.done = true;
+            }
+            // bounded memory: the oldest points give up their steps (a linear crossing there)
+            while self.points.len() - self.oldest_kept > MAX_KEPT_STEPS {
+                self.points[self.oldest_kept].2 = None;
+                self.oldest_kept += 1;
+            }
+        }
+        self.prev = Some(here);
+    }
+
+    /// First time at which the value reaches `level` (from below when rising, else from above):
+    /// solved on the step's continuous extension with `value(t, y)` where the step was kept, else
+    /// interpolated linearly from the point before.
+    fn first(
+        &self,
+        level: f64,
+        mut value: impl FnMut(f64, &[f64; N]) -> Result<f64>,
+    ) -> Result<Option<f64>> {
+        let reached = |v: f64| if self.rising { v >= level } else { v < level };
+        let Some(j) = self.points.iter().position(|p| reached(p.1)) else {
+            return Ok(None);
+        };
+        let (t2, v2, step) = (
+            self.points[j].0,
+            self.points[j].1,
+            self.points[j].2.as_deref(),
+        );
+        if j == 0 {
+            return Ok(Some(t2));
+        }
+        let (t1, v1) = (self.points[j - 1].0, self.points[j - 1].1);
+        let linear = if v2 != v1 {
+            (t1 + (level - v1) / (v2 - v1) * (t2 - t1)).clamp(t1, t2)
+        } else {
+            t2
+        };
+        let Some(step) = step.filter(|s| s.t0 <= t1) else {
+            return Ok(Some(linear));
+        };
+        // bisection on [t1, t2], where the value goes from not reaching the level to reaching it
+        let (mut lo, mut hi) = (t1, t2);
+        for _ in 0..48 {
+            let mid = 0.5 * (lo + hi);
+            if mid <= lo || mid >= hi {
+                break;
+            }
+            if reached(value(mid, &step.eval(mid))?) {
+                hi = mid;
+            } else {
+                lo = mid;
+            }
+        }
+        Ok(Some(0.5 * (lo + hi)))
+    }
+}
+
+/// Extremes, crossings and the electrical-energy quadrature, accumulated over every accepted step
+/// (eight states inside it, the force balance at its start, midpoint and end) and every trace row.
+#[derive(Debug, Clone)]
+pub(crate) struct Probe {
+    blocked: bool,
+    drive_rise: Option<f64>,
+    drive_fall: Option<f64>,
+    force0: Option<f64>,
+    peak_temperature: f64,
+    min_fraction: f64,
+    max_stroke: f64,
+    peak_force: f64,
+    peak_stress: f64,
+    max_metric: f64,
+    rise: Records,
+    fall: Records,
+    /// ∫ Σ I V dt by Simpson's rule on each step, from the written path, J.
+    energy: f64,
+}
+
+impl Probe {
+    pub(crate) fn new(sc: &Scenario, sys: &System, duration: f64) -> Self {
+        let drive_rise = sc.drive.first_rise(duration);
+        let drive_fall = sc.drive.last_fall(duration);
+        Probe {
+            blocked: matches!(sys.load, Load::Blocked),
+            drive_rise,
+            drive_fall,
+            force0: None,
+            peak_temperature: f64::NEG_INFINITY,
+            min_fraction: 1.0,
+            max_stroke: 0.0,
+            peak_force: f64::NEG_INFINITY,
+            peak_stress: 0.0,
+            max_metric: 0.0,
+            rise: Records::new(drive_rise, true, 0.9),
+            fall: Records::new(drive_fall, false, 0.1),
+            energy: 0.0,
+        }
+    }
+
+    /// A state of the solution (no force balance): the peak temperature and the least fraction.
+    pub(crate) fn state(&mut self, y: &[f64; N]) {
+        self.peak_temperature = self.peak_temperature.max(y[0]);
+        self.min_fraction = self.min_fraction.min(y[1].clamp(0.0, 1.0));
+    }
+
+    /// A full sample of the solution at a step's start (no continuous extension to refine on).
+    pub(crate) fn point_without_step(&mut self, s: &Sample) {
+        self.take(s, None)
+    }
+
+    /// A full sample of the solution inside an accepted step, in time order.
+    pub(crate) fn point(&mut self, s: &Sample, step: &DenseStep<N>) {
+        self.take(s, Some(step))
+    }
+
+    fn take(&mut self, s: &Sample, step: Option<&DenseStep<N>>) {
+        let f0 = *self.force0.get_or_insert(s.force);
+        self.peak_temperature = self.peak_temperature.max(s.temperature);
+        self.min_fraction = self.min_fraction.min(s.martensite_fraction);
+        self.max_stroke = self.max_stroke.max(s.stroke);
+        self.peak_force = self.peak_force.max(s.force);
+        self.peak_stress = self.peak_stress.max(s.stress);
+        // the stroke, or the force for a blocked output
+        let metric = if self.blocked { s.force - f0 } else { s.stroke };
+        self.max_metric = self.max_metric.max(metric);
+        self.rise.push(s.time, metric, step, self.max_metric);
+        self.fall.push(s.time, metric, step, self.max_metric);
+    }
+
+    /// Simpson's rule for the electrical power over one step [t0, t1] from its start, midpoint and end.
+    pub(crate) fn energy(&mut self, t0: f64, t1: f64, p0: f64, pm: f64, p1: f64) {
+        self.energy += (t1 - t0) / 6.0 * (p0 + 4.0 * pm + p1);
+    }
+
+    /// The summary of the finished run.
+    pub(crate) fn summarize(
+        &self,
+        stats: Stats,
+        wall: f64,
+        sys: &mut System,
+        y0: &[f64; N],
+        y_end: &[f64; N],
+        l0: f64,
+    ) -> Result<Summary> {
+        let m = self.max_metric;
+        let (blocked, f0) = (self.blocked, self.force0.unwrap_or(0.0));
+        let mut metric = |t: f64, y: &[f64; N]| -> Result<f64> {
+            let s = sys.sample(t, y, l0)?;
+            Ok(if blocked { s.force - f0 } else { s.stroke })
+        };
+        let mut crossing = |r: &Records, at: Option<f64>, level: f64| -> Result<Option<f64>> {
+            match at.filter(|_| m > 0.0) {
+                Some(t0) => Ok(r.first(level, &mut metric)?.map(|t| t - t0)),
+                None => Ok(None),
+            }
+        };
+        let rise = crossing(&self.rise, self.drive_rise, 0.9 * m)?;
+        let fall = crossing(&self.fall, self.drive_fall, 0.1 * m)?;
+        // energy balance: E_in = Σ m c_p ΔT − Σ m ΔH Δξ + Q_lost
+        let mat = &sys.material;
+        let mut stored = 0.0;
+        for (k, u) in sys.units.iter().enumerate() {
+            let mass = u.fibers * u.segment_mass;
+            stored += mass * mat.specific_heat * (y_end[2 * k] - y0[2 * k])
+                - mass * mat.latent_heat * (y_end[2 * k + 1] - y0[2 * k + 1]);
+        }
+        let e_in = y_end[4];
+        let relative = |x: f64| if e_in > 0.0 { x.abs() / e_in } else { 0.0 };
+        Ok(Summary {
+            peak_temperature_C: self.peak_temperature - ZERO_CELSIUS,
+            max_stroke_m: self.max_stroke,
+            rise_time_s: rise,
+            fall_time_s: fall,
+            peak_force_N: self.peak_force,
+            peak_stress_Pa: self.peak_stress,
+            min_martensite_fraction: self.min_fraction,
+            energy_J: e_in,
+            heat_lost_J: y_end[5],
+            energy_balance_error: relative(e_in - stored - y_end[5]),
+            electrical_energy_J: self.energy,
+            electrical_energy_error: relative(self.energy - e_in),
+            steps: stats.steps,
+            rejected_steps: stats.rejected,
+            rhs_evaluations: stats.evaluations,
+            wall_time_s: wall,
+        })
     }
 }
 
 /// What a finished run shows that is physically doubtful: fibres above 200 °C (NiTi melts at ≈ 1310 °C),
 /// or above the 172 MPa long-life stress.
-pub fn run_warnings(samples: &[Sample]) -> Vec<String> {
+pub fn run_warnings(summary: &Summary) -> Vec<String> {
     let mut w = Vec::new();
-    let peak_t = samples
-        .iter()
-        .map(|s| s.temperature)
-        .fold(f64::MIN, f64::max)
-        - ZERO_CELSIUS;
+    let peak_t = summary.peak_temperature_C;
     if peak_t > 200.0 {
         w.push(format!(
             "the fibres reach {peak_t:.0} °C, above 200 °C (NiTi melts at ≈ 1310 °C; the model knows no such limit)"
         ));
     }
-    let peak_s = samples.iter().map(|s| s.stress).fold(0.0, f64::max);
+    let peak_s = summary.peak_stress_Pa;
     if peak_s > crate::check::LONG_LIFE_STRESS {
         w.push(format!(
             "the fibres carry up to {:.0} MPa, above the {:.0} MPa long-life figure",

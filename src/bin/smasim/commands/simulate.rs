@@ -38,7 +38,7 @@ pub fn exec(args: SimulateArgs) -> anyhow::Result<u8> {
     let trace = dir.join("trace.csv");
     write_csv(&trace, &header, &rows)?;
     written.push(trace);
-    let run_warnings = smasim::sim::run_warnings(&out.samples);
+    let run_warnings = smasim::sim::run_warnings(&out.summary);
     warn_all(&run_warnings);
     let mut summary = serde_json::to_value(&out.summary)?;
     if let serde_json::Value::Object(m) = &mut summary {

@@ -1,0 +1,395 @@
+//! Issue 7: the integrator under the drives people use. PWM edges against the closed-form energy,
+//! long holds switched off, runaway heating stopped by the temperature limit, summaries that do not
+//! depend on the output interval, and the work budget.
+mod common;
+
+use common::{json, smasim};
+use smasim::config::Config;
+use smasim::scenario::Scenario;
+use smasim::sim::simulate;
+use std::f64::consts::PI;
+
+fn scenario(text: &str, sets: &[String]) -> Scenario {
+    let mut cfg = Config::from_str("numerics.toml", text, None).expect("parses");
+    for s in sets {
+        cfg.set(s).expect("valid --set");
+    }
+    cfg.build().expect("builds").scenario
+}
+
+/// A 250 µm × 100 mm wire at 3 % prestrain, blocked, with one resistivity for both phases and no
+/// temperature coefficient: its resistance is constant whatever the phase or the temperature.
+const CONSTANT_R: &str = r#"
+[material]
+preset = "flexinol-lt"
+resistivity_martensite = "100 uohm cm"
+resistivity_austenite = "100 uohm cm"
+[actuator]
+kind = "wire"
+diameter = "250 um"
+length = "100 mm"
+count = 1
+prestrain = "3 %"
+[load]
+kind = "blocked"
+[drive]
+kind = "pwm"
+current = "0.2 A"
+period = "1 ms"
+duty = "50 %"
+[simulation]
+duration = "10 s"
+output_interval = "10 ms"
+"#;
+
+/// R = ρ l_A (1 + ε)² / s with l_A = L/(1 + ε) (PHYSICS §1, §4), by hand: 2.0983 Ω.
+fn constant_r_ohm() -> f64 {
+    let (rho, length, strain, d) = (100e-8, 0.1, 0.03, 250e-6);
+    rho * length / (1.0 + strain) * (1.0 + strain) * (1.0 + strain) / (PI * d * d / 4.0)
+}
+
+#[test]
+fn pwm_energy_is_duty_i2_r_t_at_every_frequency() {
+    let r = constant_r_ohm();
+    // E = duty · I² R t = 0.5 · 0.04 A² · R · 10 s
+    let expected = 0.5 * 0.2 * 0.2 * r * 10.0;
+    for period in ["100 ms", "10 ms", "1 ms", "0.1 ms"] {
+        let sc = scenario(CONSTANT_R, &[format!("drive.period={period}")]);
+        let out = simulate(&sc).expect("runs");
+        for s in &out.samples {
+            assert!(
+                (s.resistance - r).abs() < 1e-9 * r,
+                "R = {} Ω at t = {}, hand {r}",
+                s.resistance,
+                s.time
+            );
+        }
+        let e = out.summary.energy_J;
+        assert!(
+            (e - expected).abs() < 1e-9 * expected,
+            "{period}: E = {e} J, closed form {expected} J ({:+.3e})",
+            e / expected - 1.0
+        );
+        // the check recomputed from the written current and voltage agrees with the closed form too
+        let q = out.summary.electrical_energy_J;
+        assert!(
+            (q - expected).abs() < 1e-9 * expected,
+            "{period}: Simpson E = {q} J, closed form {expected} J"
+        );
+        assert!(out.summary.electrical_energy_error < 1e-9);
+    }
+}
+
+#[test]
+fn fast_pwm_heats_like_its_mean_power() {
+    // at 10 kHz the ripple of a 250 µm wire (τ ≈ 1 s) is ≈ P_peak · duty · period / (m c_p) ≈ 2 mK,
+    // so the temperature is that of a constant current with the same mean power, I √duty
+    let pwm = simulate(&scenario(CONSTANT_R, &["drive.period=0.1 ms".into()])).expect("runs");
+    let constant_text = CONSTANT_R.replace(
+        "kind = \"pwm\"\ncurrent = \"0.2 A\"\nperiod = \"1 ms\"\nduty = \"50 %\"",
+        &format!(
+            "kind = \"constant\"\ncurrent = \"{} A\"",
+            0.2 * 0.5f64.sqrt()
+        ),
+    );
+    let constant = simulate(&scenario(&constant_text, &[])).expect("runs");
+    let (tp, tc) = (
+        pwm.samples.last().unwrap().temperature,
+        constant.samples.last().unwrap().temperature,
+    );
+    assert!(tc - 293.15 > 5.0, "the wire heats ({tc} K)");
+    assert!(
+        (tp - tc).abs() < 0.01,
+        "10 kHz PWM ends at {tp} K, the constant-RMS current at {tc} K"
+    );
+}
+
+#[test]
+fn table_drive_with_knots_on_the_output_grid() {
+    // a ramp 0 → 0.3 A over 1 s, held 1 s, down to 0 over 0.5 s; the knots fall on the 0.5 s grid
+    let text = CONSTANT_R.replace(
+        "kind = \"pwm\"\ncurrent = \"0.2 A\"\nperiod = \"1 ms\"\nduty = \"50 %\"",
+        "kind = \"table\"\npoints = [[0, 0], [1, 0.3], [2, 0.3], [2.5, 0], [3, 0]]",
+    );
+    let text = text.replace("output_interval = \"10 ms\"", "output_interval = \"0.5 s\"");
+    let out = simulate(&scenario(&text, &[])).expect("runs");
+    let r = constant_r_ohm();
+    // ∫ i² dt over a linear piece = Δt (i0² + i0 i1 + i1²)/3
+    let piece = |dt: f64, i0: f64, i1: f64| dt * (i0 * i0 + i0 * i1 + i1 * i1) / 3.0;
+    let expected = r * (piece(1.0, 0.0, 0.3) + piece(1.0, 0.3, 0.3) + piece(0.5, 0.3, 0.0));
+    let e = out.summary.energy_J;
+    assert!(
+        (e - expected).abs() < 1e-9 * expected,
+        "E = {e} J, closed form {expected} J"
+    );
+    for (t, i) in [(0.5, 0.15), (1.0, 0.3), (1.5, 0.3), (2.0, 0.3), (2.5, 0.0)] {
+        let s = out
+            .samples
+            .iter()
+            .find(|s| (s.time - t).abs() < 1e-12)
+            .expect("row on the grid");
+        assert!(
+            (s.current - i).abs() < 1e-12,
+            "current {} A at {t} s, table {i} A",
+            s.current
+        );
+        assert!((s.voltage - i * r).abs() < 1e-9, "voltage at {t} s");
+    }
+}
+
+/// Flexinol LT wire under its 172 MPa dead weight, a current held for `hold` seconds, then off.
+fn hold_then_off(diameter_um: f64, current: f64, hold: f64, extra: &[&str]) -> Scenario {
+    let d = diameter_um * 1e-6;
+    let weight = 172e6 * PI * d * d / 4.0;
+    let load = if extra.contains(&"spring") {
+        format!("kind = \"spring\"\nstiffness = \"200 N/m\"\npreload = \"{weight} N\"")
+    } else {
+        format!("kind = \"force\"\nforce = \"{weight} N\"")
+    };
+    // "pwm": on for `hold`, off for `hold`, three times
+    let drive = if extra.contains(&"pwm") {
+        format!("kind = \"pwm\"\ncurrent = \"{current} A\"\nperiod = \"{} s\"\nduty = \"50 %\"\ncount = 3", 2.0 * hold)
+    } else {
+        format!("kind = \"pulse\"\ncurrent = \"{current} A\"\nwidth = \"{hold} s\"")
+    };
+    let duration = if extra.contains(&"pwm") {
+        6.0 * hold + 20.0
+    } else {
+        hold + 20.0
+    };
+    let text = format!(
+        r#"
+[material]
+preset = "flexinol-lt"
+[actuator]
+kind = "wire"
+diameter = "{diameter_um} um"
+length = "100 mm"
+count = 1
+prestrain = "0 %"
+[load]
+{load}
+[drive]
+{drive}
+[simulation]
+duration = "{duration} s"
+output_interval = "100 ms"
+"#
+    );
+    let sets: Vec<String> = extra
+        .iter()
+        .filter(|s| **s != "spring" && **s != "pwm")
+        .map(|s| s.to_string())
+        .collect();
+    scenario(&text, &sets)
+}
+
+#[test]
+fn long_holds_switch_off_cleanly_for_every_hold_duration() {
+    // before: about a third of these stopped at switch-off with "non-finite state"
+    for (d, i) in [(250.0, 0.508), (100.0, 0.3), (100.0, 0.5)] {
+        for k in 0..=80 {
+            let hold = 90.0 + 0.5 * k as f64;
+            let sc = hold_then_off(d, i, hold, &[]);
+            let out = simulate(&sc).unwrap_or_else(|e| panic!("{d} µm, {i} A, {hold} s: {e}"));
+            let last = out.samples.last().unwrap();
+            assert!(
+                last.martensite_fraction > 0.5 && last.temperature < 330.0,
+                "{d} µm, {hold} s: cooled back ({} K, ξ = {})",
+                last.temperature,
+                last.martensite_fraction
+            );
+        }
+    }
+}
+
+#[test]
+fn long_holds_switch_off_with_other_laws_and_drives() {
+    let variants: &[&[&str]] = &[
+        &["simulation.sublayers=series"],
+        &["simulation.kinetics=tanaka"],
+        &["spring"],
+        &["pwm"],
+    ];
+    for extra in variants {
+        for k in 0..=8 {
+            let hold = 90.0 + 5.0 * k as f64;
+            let sc = hold_then_off(250.0, 0.508, hold, extra);
+            simulate(&sc).unwrap_or_else(|e| panic!("{extra:?}, {hold} s: {e}"));
+        }
+    }
+}
+
+#[test]
+fn summary_does_not_depend_on_the_output_interval() {
+    // a 150 µm wire, one 0.4 A pulse of 1.5 s: before, 80.7 °C at a 1 ms interval and 34.3 °C at 4 s
+    let text = r#"
+[material]
+preset = "flexinol-lt"
+[actuator]
+kind = "wire"
+diameter = "150 um"
+length = "100 mm"
+count = 1
+prestrain = "3 %"
+[load]
+kind = "force"
+force = "2 N"
+[drive]
+kind = "pulse"
+current = "0.4 A"
+width = "1.5 s"
+start = "0.3 s"
+[simulation]
+duration = "8 s"
+output_interval = "1 ms"
+"#;
+    let fine = simulate(&scenario(text, &[])).expect("runs").summary;
+    let coarse = simulate(&scenario(text, &["simulation.output_interval=4 s".into()]))
+        .expect("runs")
+        .summary;
+    let close = |a: f64, b: f64, tol: f64, what: &str| {
+        assert!((a - b).abs() <= tol, "{what}: {a} at 1 ms, {b} at 4 s");
+    };
+    assert!(fine.peak_temperature_C > 60.0);
+    close(
+        fine.peak_temperature_C,
+        coarse.peak_temperature_C,
+        1e-6,
+        "peak T (°C)",
+    );
+    close(
+        fine.max_stroke_m,
+        coarse.max_stroke_m,
+        1e-9,
+        "max stroke (m)",
+    );
+    close(
+        fine.peak_force_N,
+        coarse.peak_force_N,
+        1e-9,
+        "peak force (N)",
+    );
+    close(
+        fine.min_martensite_fraction,
+        coarse.min_martensite_fraction,
+        1e-6,
+        "least ξ",
+    );
+    let (rf, rc) = (fine.rise_time_s.unwrap(), coarse.rise_time_s.unwrap());
+    close(rf, rc, 1e-5 * rf, "rise time (s)");
+    let (ff, fc) = (fine.fall_time_s.unwrap(), coarse.fall_time_s.unwrap());
+    close(ff, fc, 1e-5 * ff, "fall time (s)");
+}
+
+#[test]
+fn runaway_heating_stops_at_the_temperature_limit() {
+    // the prototype wired as one path of 84 fibres in series: its 50 ms pulse in every fibre
+    for current in ["6 A", "1000 A"] {
+        let out = smasim(&[
+            "simulate",
+            "--example",
+            "prototype",
+            "--set",
+            "electrical.paths=1",
+            "--set",
+            &format!("drive.current={current}"),
+            "--out",
+            &std::env::temp_dir()
+                .join(format!("smasim-runaway-{}", std::process::id()))
+                .to_string_lossy(),
+        ]);
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert_eq!(out.status.code(), Some(1), "{current}: {err}");
+        for part in [
+            "simulation.max_temperature",
+            "500 °C",
+            "per fibre",
+            "1 parallel path of 84 fibres",
+            "t = ",
+        ] {
+            assert!(err.contains(part), "{current}: `{part}` in {err}");
+        }
+    }
+    // a lower limit is honoured, and a limit below the ambient is refused
+    let out = smasim(&[
+        "simulate",
+        "--example",
+        "fig2-fibre",
+        "--set",
+        "simulation.max_temperature=60 degC",
+        "--json",
+        "--out",
+        &std::env::temp_dir()
+            .join(format!("smasim-limit-{}", std::process::id()))
+            .to_string_lossy(),
+    ]);
+    assert_eq!(out.status.code(), Some(1));
+    let out = smasim(&[
+        "check",
+        "--example",
+        "fig2-fibre",
+        "--set",
+        "simulation.max_temperature=10 degC",
+    ]);
+    assert_eq!(out.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&out.stderr).contains("simulation.max_temperature"));
+}
+
+#[test]
+fn work_budget_stops_a_run_with_its_reason() {
+    let out = smasim(&[
+        "simulate",
+        "--example",
+        "flexinol-weight",
+        "--set",
+        "simulation.max_steps=50",
+        "--json",
+        "--out",
+        &std::env::temp_dir()
+            .join(format!("smasim-budget-{}", std::process::id()))
+            .to_string_lossy(),
+    ]);
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(1), "{err}");
+    assert!(
+        err.contains("simulation.max_steps") && err.contains("50"),
+        "{err}"
+    );
+    // the default budget does not get in the way of the examples
+    let ok = smasim(&[
+        "simulate",
+        "--example",
+        "flexinol-weight",
+        "--json",
+        "--out",
+        &std::env::temp_dir()
+            .join(format!("smasim-budget-ok-{}", std::process::id()))
+            .to_string_lossy(),
+    ]);
+    assert_eq!(ok.status.code(), Some(0));
+    let s = json(&ok);
+    assert!(s["steps"].as_u64().unwrap() + s["rejected_steps"].as_u64().unwrap() > 50);
+}
+
+#[test]
+fn a_resting_wire_takes_long_steps() {
+    // 1e6 s with nothing happening after the first pulse: the step grows once nothing changes
+    let text = CONSTANT_R.replace(
+        "kind = \"pwm\"\ncurrent = \"0.2 A\"\nperiod = \"1 ms\"\nduty = \"50 %\"",
+        "kind = \"pulse\"\ncurrent = \"0.2 A\"\nwidth = \"1 s\"",
+    );
+    let sc = scenario(
+        &text,
+        &[
+            "simulation.duration=1e6 s".into(),
+            "simulation.output_interval=100 s".into(),
+        ],
+    );
+    let out = simulate(&sc).expect("runs");
+    assert!(
+        out.stats.steps < 2_000,
+        "{} steps for a wire at rest",
+        out.stats.steps
+    );
+}
