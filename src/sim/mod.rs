@@ -1,6 +1,7 @@
 //! The time-domain engine: electro-thermal balance, rate-form kinetics and the quasi-static force
-//! balance, integrated by an adaptive Dormand–Prince scheme that restarts at every drive
-//! discontinuity and writes the trace at the requested interval from its continuous extension.
+//! balance, integrated by an adaptive Dormand–Prince scheme that chooses its step afresh at every
+//! drive discontinuity and writes the trace at the requested interval from its continuous extension
+//! (`run`); PHYSICS §5.5.
 //!
 //! State y = [T₁, ξ₁, T₂, ξ₂, E_in, Q_lost, L, V] (K, –, K, –, J, J, m, m/s); index 2–3 is the
 //! antagonist (frozen when there is none). Quasi-static (the default, LGH97's model): the length is

@@ -150,8 +150,8 @@ pub fn exec(args: SimulateArgs) -> anyhow::Result<u8> {
                 .map_or("—".into(), |t| format!("{:.2} ms", t * 1e3))
         );
         println!(
-            "  electrical energy  {:.4} J (balance error {:.1e})",
-            s.energy_J, s.energy_balance_error
+            "  electrical energy  {:.4} J (heat balance {:.1e}, written V·I {:.1e})",
+            s.energy_J, s.energy_balance_error, s.electrical_energy_error
         );
     }
     report_written(&written);
