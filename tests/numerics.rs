@@ -393,3 +393,131 @@ fn a_resting_wire_takes_long_steps() {
         out.stats.steps
     );
 }
+
+/// The prototype's example, with its own drive or with the drive replaced.
+/// (tight tolerances, so that two runs with different steps agree to 1e-6)
+fn prototype_scenario() -> Scenario {
+    let mut sc = smasim::reproduce::example_config("prototype")
+        .expect("embedded")
+        .build()
+        .expect("builds")
+        .scenario;
+    sc.simulation.rtol = 1e-10;
+    sc.simulation.atol_temperature = 1e-8;
+    sc
+}
+
+fn assert_traces_agree(a: &smasim::sim::Outcome, b: &smasim::sim::Outcome, tol: f64) {
+    assert_eq!(a.samples.len(), b.samples.len());
+    let stroke_scale = a.summary.max_stroke_m.max(1e-6);
+    for (x, y) in a.samples.iter().zip(&b.samples) {
+        assert!((x.time - y.time).abs() < 1e-12);
+        assert!(
+            (x.temperature - y.temperature).abs() < tol * 100.0,
+            "T at {}: {} vs {}",
+            x.time,
+            x.temperature,
+            y.temperature
+        );
+        assert!(
+            (x.stroke - y.stroke).abs() < tol * stroke_scale,
+            "stroke at {}: {} vs {}",
+            x.time,
+            x.stroke,
+            y.stroke
+        );
+        assert!(
+            (x.current - y.current).abs() < 1e-12,
+            "current at {}",
+            x.time
+        );
+    }
+    let (sa, sb) = (&a.summary, &b.summary);
+    assert!((sa.energy_J - sb.energy_J).abs() < tol * sa.energy_J);
+    assert!((sa.peak_temperature_C - sb.peak_temperature_C).abs() < tol * 100.0);
+}
+
+#[test]
+fn stepping_in_chunks_is_the_same_run() {
+    let sc = prototype_scenario();
+    let whole = simulate(&sc).expect("runs");
+    let mut run = smasim::sim::Simulation::new(&sc).expect("starts");
+    let mut t = 0.0;
+    while t < sc.simulation.duration {
+        t = run.advance_to(t + 0.0137).expect("advances");
+    }
+    assert_eq!(run.time(), sc.simulation.duration);
+    let stepped = run.finish().expect("finishes");
+    assert_traces_agree(&whole, &stepped, 1e-6);
+}
+
+#[test]
+fn input_changed_at_ticks_is_the_prescribed_pulse() {
+    // the prototype's 6 A, 50 ms pulse from 0, as a controller would apply it: off, then on at 0,
+    // off at its 50 ms tick
+    let sc = prototype_scenario();
+    let smasim::model::drive::Drive::Pulse {
+        current,
+        width,
+        start,
+    } = sc.drive
+    else {
+        panic!("the prototype has a pulse drive")
+    };
+    assert_eq!(start, 0.0);
+    let whole = simulate(&sc).expect("runs");
+    let mut off = sc.clone();
+    off.drive = smasim::model::drive::Drive::Off;
+    let mut run = smasim::sim::Simulation::new(&off).expect("starts");
+    run.set_current(0, current).expect("unit 0");
+    let mut tick = 0.0;
+    while tick < width - 1e-12 {
+        tick = run.advance_to(tick + 1e-3).expect("advances");
+        assert!(run.sample().expect("sample").temperature > 293.0);
+    }
+    assert!((tick - width).abs() < 1e-12, "ticks land on 50 ms");
+    run.set_current(0, 0.0).expect("unit 0");
+    run.advance_to(f64::INFINITY).expect("to the end");
+    let stepped = run.finish().expect("finishes");
+    assert_traces_agree(&whole, &stepped, 1e-6);
+    // a unit that is not there, and a current that is not a number, are refused
+    let mut run = smasim::sim::Simulation::new(&off).expect("starts");
+    assert!(run.set_current(2, 1.0).is_err());
+    assert!(run.set_current(0, f64::NAN).is_err());
+}
+
+#[test]
+fn a_temperature_controller_closes_the_loop_on_the_stepping_api() {
+    // on/off control of a 250 µm wire's temperature at a 1 kHz tick, between 60 and 62 °C: the
+    // temperature stays within the band widened by the rise over one tick (≈ C i² Δt, < 0.5 K here)
+    let text = CONSTANT_R.replace(
+        "kind = \"pwm\"\ncurrent = \"0.2 A\"\nperiod = \"1 ms\"\nduty = \"50 %\"",
+        "kind = \"off\"",
+    );
+    let sc = scenario(&text, &["simulation.duration=20 s".into()]);
+    let mut run = smasim::sim::Simulation::new(&sc).expect("starts");
+    let (lo, hi) = (273.15 + 60.0, 273.15 + 62.0);
+    let mut on = false;
+    let mut tick = 0.0;
+    let mut reached = false;
+    while tick < sc.simulation.duration {
+        let temp = run.sample().expect("sample").temperature;
+        if temp > hi {
+            on = false;
+        } else if temp < lo {
+            on = true;
+        }
+        run.set_current(0, if on { 1.0 } else { 0.0 }).expect("set");
+        tick = run.advance_to(tick + 1e-3).expect("advances");
+        let now = run.sample().expect("sample").temperature;
+        reached |= now > lo;
+        if reached {
+            assert!(
+                now > lo - 0.5 && now < hi + 0.5,
+                "T = {} °C at {tick} s",
+                now - 273.15
+            );
+        }
+    }
+    assert!(reached, "the wire reaches the band");
+}

@@ -25,7 +25,7 @@ use crate::model::phase::Kinetics;
 use crate::scenario::Scenario;
 use dopri::OdeSystem;
 pub use mechanics::Equilibrium;
-pub use run::{simulate, simulate_with, Outcome};
+pub use run::{simulate, simulate_with, Outcome, Simulation};
 pub use summary::{run_warnings, Summary};
 
 /// Dimension of the integrated state.

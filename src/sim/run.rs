@@ -49,151 +49,299 @@ pub fn simulate(sc: &Scenario) -> Result<Outcome> {
     simulate_with(sc, None)
 }
 
-/// What the temperature limit needs to name a runaway: each unit's drive and wiring.
-struct Wiring {
-    drive: Drive,
-    paths: u32,
-    per_path: f64,
-}
-
-/// The run-stopping error of a fibre above `simulation.max_temperature`.
-fn overheated(t: f64, temp: f64, unit: usize, w: &Wiring, seg: (f64, f64), limit: f64) -> Error {
-    let i = w.drive.current_in(t, seg.0, seg.1);
+/// The run-stopping error of a fibre of unit k above `simulation.max_temperature`.
+fn overheated(sys: &System, t: f64, temp: f64, k: usize, limit: f64) -> Error {
+    let u = &sys.units[k];
+    let i = sys.terminal_current(k, t);
+    let (paths, per_path) = (u.spec.paths, u.spec.fibers_per_path());
     Error::Run(format!(
         "the {} fibres reach {:.0} °C at t = {t:.6} s, above simulation.max_temperature = {:.0} °C: {:.4} A per fibre ({:.4} A at the terminals, wired as {} parallel path{} of {} fibre{} in series); lower the current or raise the limit",
-        if unit == 0 { "actuator's" } else { "antagonist's" },
+        if k == 0 { "actuator's" } else { "antagonist's" },
         temp - ZERO_CELSIUS,
         limit - ZERO_CELSIUS,
-        i / w.paths as f64,
+        i / paths as f64,
         i,
-        w.paths,
-        if w.paths == 1 { "" } else { "s" },
-        w.per_path,
-        if w.per_path == 1.0 { "" } else { "s" },
+        paths,
+        if paths == 1 { "" } else { "s" },
+        per_path,
+        if per_path == 1.0 { "" } else { "s" },
     ))
 }
 
 /// Simulates a scenario; `fixed_step` forces constant steps (no error control) for convergence studies.
 pub fn simulate_with(sc: &Scenario, fixed_step: Option<f64>) -> Result<Outcome> {
-    let started = Clock::now();
-    let mut sys = System::new(sc)?;
-    let y0 = sys.initial_state()?;
-    let duration = sc.simulation.duration;
-    let dt_out = sc.simulation.output_interval;
-    let max_temperature = sc.simulation.max_temperature;
-    // energy scale: heat capacity of all fibres times one kelvin
-    let energy_scale: f64 = sys
-        .units
-        .iter()
-        .map(|u| u.fibers * u.segment_mass * sys.material.specific_heat)
-        .sum();
-    let mut tol = tolerances(sc, energy_scale);
-    tol.fixed_step = fixed_step;
-    let rows = (duration / dt_out * (1.0 + 1e-12)).floor();
-    if !(rows.is_finite() && rows <= MAX_SAMPLES as f64) {
-        return Err(Error::Input(format!(
-            "the trace would have {rows:.3e} rows (simulation.duration / simulation.output_interval); at most {MAX_SAMPLES:.0e}: raise simulation.output_interval"
-        )));
-    }
-    let n_out = rows as usize;
-    let out_time = |k: usize| (k as f64 * dt_out).min(duration);
-    let wiring: Vec<Wiring> = sys
-        .units
-        .iter()
-        .map(|u| Wiring {
-            drive: u.drive.clone(),
-            paths: u.spec.paths,
-            per_path: u.spec.fibers_per_path(),
-        })
-        .collect();
-    let mut samples = Vec::with_capacity(n_out + 2);
-    let l0 = sys.equilibrium(y0[1], y0[3])?.length;
-    let mut bps: Vec<f64> = Vec::new();
-    for u in &sys.units {
-        bps.extend(u.drive.breakpoints(duration));
-    }
-    bps.push(duration);
-    bps.sort_by(f64::total_cmp);
-    bps.dedup();
-    let mut probe = Probe::new(sc, &sys, duration);
-    let mut stats = Stats::default();
-    let mut t = 0.0;
-    let mut y = y0;
-    let mut next = 1usize;
-    let mut resistances = [0.0; 2];
-    for &b in &bps {
-        if b <= t {
-            continue;
+    let mut run = Simulation::new(sc)?;
+    run.tol.fixed_step = fixed_step;
+    run.advance_to(sc.simulation.duration)?;
+    run.finish()
+}
+
+/// A simulation advanced step by step: create it from a scenario, advance it to a time, read the
+/// present sample, change the input (a controller's tick), continue; `finish` gives the same
+/// outcome as `simulate` would for the inputs it was given. Every instant it is advanced to is a
+/// breakpoint: the step size is chosen afresh there, so an input changed at a tick takes effect
+/// exactly at the tick.
+#[derive(Debug, Clone)]
+pub struct Simulation {
+    sys: System,
+    tol: Tolerances<N>,
+    duration: f64,
+    output_interval: f64,
+    rows: usize,
+    next_row: usize,
+    t: f64,
+    y: [f64; N],
+    y0: [f64; N],
+    l0: f64,
+    /// Drive breakpoints after `t`, sorted, ending with the duration.
+    breakpoints: Vec<f64>,
+    samples: Vec<Sample>,
+    probe: Probe,
+    stats: Stats,
+    /// Terminal resistances at `t` (for the power at a segment's start), Ω.
+    resistances: [f64; 2],
+    started: Clock,
+}
+
+impl Simulation {
+    /// Builds the system and solves the initial state (the first trace row is written when the run
+    /// first moves, with the input set by then).
+    pub fn new(sc: &Scenario) -> Result<Self> {
+        let started = Clock::now();
+        let mut sys = System::new(sc)?;
+        let y0 = sys.initial_state()?;
+        let duration = sc.simulation.duration;
+        let dt_out = sc.simulation.output_interval;
+        // energy scale: heat capacity of all fibres times one kelvin
+        let energy_scale: f64 = sys
+            .units
+            .iter()
+            .map(|u| u.fibers * u.segment_mass * sys.material.specific_heat)
+            .sum();
+        let tol = tolerances(sc, energy_scale);
+        let rows = (duration / dt_out * (1.0 + 1e-12)).floor();
+        if !(rows.is_finite() && rows <= MAX_SAMPLES as f64) {
+            return Err(Error::Input(format!(
+                "the trace would have {rows:.3e} rows (simulation.duration / simulation.output_interval); at most {MAX_SAMPLES:.0e}: raise simulation.output_interval"
+            )));
         }
-        sys.segment = (t, b);
-        // the start of a segment, on its own side of the discontinuity: the state is the previous
-        // segment's end, so only the current differs
-        if t == 0.0 {
-            let (first, r) = sys.probe_point(t, &y, l0)?;
-            probe.point_without_step(&first);
-            samples.push(first);
-            resistances = r;
+        let l0 = sys.equilibrium(y0[1], y0[3])?.length;
+        let probe = Probe::new(sc, &sys, duration);
+        let mut run = Simulation {
+            tol,
+            duration,
+            output_interval: dt_out,
+            rows: rows as usize,
+            next_row: 1,
+            t: 0.0,
+            y: y0,
+            y0,
+            l0,
+            breakpoints: Vec::new(),
+            samples: Vec::with_capacity(rows as usize + 2),
+            probe,
+            stats: Stats::default(),
+            resistances: [0.0; 2],
+            started,
+            sys,
+        };
+        run.update_breakpoints();
+        Ok(run)
+    }
+
+    /// The first trace row, written when the run first moves, with the input then in force.
+    fn start(&mut self) -> Result<()> {
+        self.sys.segment = (0.0, self.breakpoints[0]);
+        let (y0, l0) = (self.y0, self.l0);
+        let (first, r) = self.sys.probe_point(0.0, &y0, l0)?;
+        self.probe.point_without_step(&first);
+        self.samples.push(first);
+        self.resistances = r;
+        Ok(())
+    }
+
+    /// The simulated time reached, s.
+    pub fn time(&self) -> f64 {
+        self.t
+    }
+
+    /// The end of the run (`simulation.duration`), s.
+    pub fn duration(&self) -> f64 {
+        self.duration
+    }
+
+    /// The trace rows written so far.
+    pub fn samples(&self) -> &[Sample] {
+        &self.samples
+    }
+
+    /// The sample at the present instant, with the input that applies from now on.
+    pub fn sample(&mut self) -> Result<Sample> {
+        self.sys.segment = (self.t, self.breakpoints[0]);
+        let (t, y, l0) = (self.t, self.y, self.l0);
+        self.sys.sample(t, &y, l0)
+    }
+
+    /// Replaces the drive of unit `k` (0 the actuator, 1 the antagonist) from now on; the drive is
+    /// in absolute time, and only its part after the present instant matters.
+    pub fn set_drive(&mut self, k: usize, drive: Drive) -> Result<()> {
+        if k >= self.sys.units.len() {
+            return Err(Error::Input(format!(
+                "no unit {k}: the system has {} (0 the actuator, 1 an antagonist)",
+                self.sys.units.len()
+            )));
         }
-        let mut p_prev = sys.power_at(t, resistances);
-        let seg = (t, b);
-        // after a discontinuity the step size is chosen afresh (h = 0), never inherited across it
-        let (y_end, _) = integrate(&mut sys, t, y, b, 0.0, &tol, &mut stats, |sys, step| {
-            // states at eight points inside the step: peaks of T and ξ, and the temperature limit
-            for j in 1..=8 {
-                let tj = step.t0 + step.h * j as f64 / 8.0;
-                let yj = step.eval(tj);
-                probe.state(&yj);
-                for (k, w) in wiring.iter().enumerate() {
-                    if yj[2 * k] > max_temperature {
-                        return Err(overheated(tj, yj[2 * k], k, w, seg, max_temperature));
-                    }
-                }
+        self.sys.units[k].drive = drive;
+        self.update_breakpoints();
+        Ok(())
+    }
+
+    /// Holds a constant terminal current (A) on unit `k` from now on.
+    pub fn set_current(&mut self, k: usize, current: f64) -> Result<()> {
+        if !current.is_finite() {
+            return Err(Error::Input(format!(
+                "the current must be finite, found {current}"
+            )));
+        }
+        self.set_drive(k, Drive::Constant { current })
+    }
+
+    /// The breakpoints of every unit's drive after now, and the duration.
+    fn update_breakpoints(&mut self) {
+        let mut bps: Vec<f64> = Vec::new();
+        for u in &self.sys.units {
+            bps.extend(u.drive.breakpoints(self.duration));
+        }
+        bps.retain(|&b| b > self.t);
+        bps.push(self.duration);
+        bps.sort_by(f64::total_cmp);
+        bps.dedup();
+        self.breakpoints = bps;
+    }
+
+    /// Advances to `t_target` (at most the duration) through the drive's breakpoints; returns the
+    /// time reached.
+    pub fn advance_to(&mut self, t_target: f64) -> Result<f64> {
+        if t_target.is_nan() {
+            return Err(Error::Input("the time to advance to is NaN".into()));
+        }
+        let target = t_target.min(self.duration);
+        if self.samples.is_empty() {
+            self.start()?;
+        }
+        while self.t < target {
+            let b = self.breakpoints[0].min(target);
+            self.segment(b)?;
+            if b >= self.breakpoints[0] && self.breakpoints.len() > 1 {
+                self.breakpoints.remove(0);
             }
-            // the force balance at the midpoint and the end, and the trace rows in the step, in time
-            // order (the balance's warm start follows): Simpson's rule for the electrical energy on
-            // the written path, extremes and crossings
-            let (tm, t1) = (step.t0 + 0.5 * step.h, step.t1());
-            let mut rows = |sys: &mut System, until: f64, probe: &mut Probe| -> Result<()> {
-                while next <= n_out && out_time(next) <= until * (1.0 + 1e-14) {
-                    let tk = out_time(next);
-                    if tk < step.t0 {
-                        break;
+        }
+        Ok(self.t)
+    }
+
+    /// Integrates one segment from now to b, where the drive is smooth.
+    fn segment(&mut self, b: f64) -> Result<()> {
+        let t = self.t;
+        let sys = &mut self.sys;
+        sys.segment = (t, b);
+        // the state at a segment's start is the previous segment's end: only the current differs
+        let mut p_prev = sys.power_at(t, self.resistances);
+        let (probe, samples, next, resistances) = (
+            &mut self.probe,
+            &mut self.samples,
+            &mut self.next_row,
+            &mut self.resistances,
+        );
+        let (n_out, dt_out, duration, l0) =
+            (self.rows, self.output_interval, self.duration, self.l0);
+        let max_temperature = sys.scenario.simulation.max_temperature;
+        let out_time = |k: usize| (k as f64 * dt_out).min(duration);
+        // after a discontinuity the step size is chosen afresh (h = 0), never inherited across it
+        let (y_end, _) = integrate(
+            sys,
+            t,
+            self.y,
+            b,
+            0.0,
+            &self.tol,
+            &mut self.stats,
+            |sys, step| {
+                // states at eight points inside the step: peaks of T and ξ, and the temperature limit
+                for j in 1..=8 {
+                    let tj = step.t0 + step.h * j as f64 / 8.0;
+                    let yj = step.eval(tj);
+                    probe.state(&yj);
+                    for k in 0..sys.units.len() {
+                        if yj[2 * k] > max_temperature {
+                            return Err(overheated(sys, tj, yj[2 * k], k, max_temperature));
+                        }
                     }
-                    let s = sys.sample(tk, &step.eval(tk), l0)?;
-                    probe.point(&s, step);
-                    samples.push(s);
-                    next += 1;
                 }
+                // the force balance at the midpoint and the end, and the trace rows in the step, in time
+                // order (the balance's warm start follows): Simpson's rule for the electrical energy on
+                // the written path, extremes and crossings
+                let (tm, t1) = (step.t0 + 0.5 * step.h, step.t1());
+                let mut rows = |sys: &mut System, until: f64, probe: &mut Probe| -> Result<()> {
+                    while *next <= n_out && out_time(*next) <= until * (1.0 + 1e-14) {
+                        let tk = out_time(*next);
+                        if tk < step.t0 {
+                            break;
+                        }
+                        let s = sys.sample(tk, &step.eval(tk), l0)?;
+                        probe.point(&s, step);
+                        samples.push(s);
+                        *next += 1;
+                    }
+                    Ok(())
+                };
+                rows(sys, tm * (1.0 - 1e-15), probe)?;
+                let (sm, rm) = sys.probe_point(tm, &step.eval(tm), l0)?;
+                let pm = sys.power_at(tm, rm);
+                probe.point(&sm, step);
+                rows(sys, t1, probe)?;
+                let (s1, r1) = sys.probe_point(t1, &step.eval(t1), l0)?;
+                let p1 = sys.power_at(t1, r1);
+                probe.point(&s1, step);
+                probe.energy(step.t0, t1, p_prev, pm, p1);
+                p_prev = p1;
+                *resistances = r1;
                 Ok(())
-            };
-            rows(sys, tm * (1.0 - 1e-15), &mut probe)?;
-            let (sm, rm) = sys.probe_point(tm, &step.eval(tm), l0)?;
-            let pm = sys.power_at(tm, rm);
-            probe.point(&sm, step);
-            rows(sys, t1, &mut probe)?;
-            let (s1, r1) = sys.probe_point(t1, &step.eval(t1), l0)?;
-            let p1 = sys.power_at(t1, r1);
-            probe.point(&s1, step);
-            probe.energy(step.t0, t1, p_prev, pm, p1);
-            p_prev = p1;
-            resistances = r1;
-            Ok(())
-        })?;
-        t = b;
-        y = y_end;
+            },
+        )?;
+        self.t = b;
+        self.y = y_end;
+        Ok(())
     }
-    if samples
-        .last()
-        .is_some_and(|s| s.time < duration * (1.0 - 1e-12))
-    {
-        samples.push(sys.sample(duration, &y, l0)?);
+
+    /// Ends the run where it is (normally at the duration): the last row and the summary.
+    pub fn finish(mut self) -> Result<Outcome> {
+        if self.samples.is_empty() {
+            self.start()?;
+        }
+        if self
+            .samples
+            .last()
+            .is_some_and(|s| s.time < self.t * (1.0 - 1e-12))
+        {
+            let (t, y, l0) = (self.t, self.y, self.l0);
+            let s = self.sys.sample(t, &y, l0)?;
+            self.samples.push(s);
+        }
+        let (y0, y, l0) = (self.y0, self.y, self.l0);
+        let summary = self.probe.summarize(
+            self.stats,
+            self.started.elapsed(),
+            &mut self.sys,
+            &y0,
+            &y,
+            l0,
+        )?;
+        Ok(Outcome {
+            samples: self.samples,
+            summary,
+            stats: self.stats,
+        })
     }
-    let summary = probe.summarize(stats, started.elapsed(), &mut sys, &y0, &y, l0)?;
-    Ok(Outcome {
-        samples,
-        summary,
-        stats,
-    })
 }
 
 impl System {
@@ -219,6 +367,7 @@ impl System {
 }
 
 /// Wall-clock time where there is a clock (not on wasm32, where `Instant::now` panics).
+#[derive(Debug, Clone)]
 struct Clock(#[cfg(not(target_arch = "wasm32"))] std::time::Instant);
 
 impl Clock {
