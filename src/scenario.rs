@@ -2,7 +2,7 @@
 //! what the simulator, `check`, `curves`, sweeps and design consume. No file-format knowledge here.
 
 use crate::model::actuator::ActuatorSpec;
-use crate::model::drive::Drive;
+use crate::model::drive::{Drive, Supply};
 use crate::model::load::{Inertia, Load};
 use crate::model::material::Material;
 use crate::model::phase::KineticsKind;
@@ -34,6 +34,8 @@ pub struct Antagonist {
     pub actuator: ActuatorSpec,
     /// Its own drive (Drive::Off: cold).
     pub drive: Drive,
+    /// What its drive's waveform prescribes (a current by default).
+    pub supply: Supply,
 }
 
 /// Default `simulation.max_temperature`: 500 °C, NiTi's shape-setting (annealing) temperature; above
@@ -99,5 +101,7 @@ pub struct Scenario {
     /// Present exactly when `load` is `Load::Antagonist`.
     pub antagonist: Option<Antagonist>,
     pub drive: Drive,
+    /// What the drive's waveform prescribes (a current by default).
+    pub supply: Supply,
     pub simulation: SimulationSettings,
 }

@@ -350,6 +350,7 @@ pub(crate) fn build(cfg: &Config) -> Result<Built, ConfigError> {
         Some(Antagonist {
             actuator: b.actuator(Side::Antagonist, &material)?,
             drive: b.drive("antagonist_drive")?,
+            supply: Default::default(),
         })
     } else {
         None
@@ -381,6 +382,7 @@ pub(crate) fn build(cfg: &Config) -> Result<Built, ConfigError> {
             inertia,
             antagonist,
             drive,
+            supply: Default::default(),
             simulation,
         },
         warnings: b.warnings,

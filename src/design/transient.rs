@@ -74,6 +74,7 @@ pub fn scenario(
         inertia: None,
         antagonist: None,
         drive,
+        supply: Default::default(),
         simulation: SimulationSettings {
             duration,
             output_interval: duration / 4000.0,

@@ -218,3 +218,62 @@ fn interpolate(points: &[(f64, f64)], t: f64) -> f64 {
         }
     }
 }
+
+/// What a drive's waveform prescribes at the actuator's terminals.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub enum Source {
+    /// The waveform is the terminal current, A.
+    #[default]
+    Current,
+    /// The waveform is a source voltage V behind a source resistance R_s (Ω): I = V/(R_s + R(t)),
+    /// so the current follows the wire's resistance.
+    Voltage { source_resistance: f64 },
+    /// The waveform is the electrical power into the actuator P (W): I = √(P/R(t)).
+    Power,
+}
+
+/// A supply: the source kind and the limits a driver has (the actuator's current and the voltage
+/// across it), SI.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Supply {
+    pub source: Source,
+    /// Largest terminal current |I|, A (∞: none).
+    pub max_current: f64,
+    /// Largest terminal voltage |I R|, V (∞: none).
+    pub max_voltage: f64,
+}
+
+impl Default for Supply {
+    fn default() -> Self {
+        Supply {
+            source: Source::Current,
+            max_current: f64::INFINITY,
+            max_voltage: f64::INFINITY,
+        }
+    }
+}
+
+impl Supply {
+    /// Terminal current for the waveform value w and the actuator's terminal resistance r (Ω), A:
+    /// I = w (current), w/(R_s + r) (voltage), sign(w) √(|w|/r) (power); then limited to
+    /// |I| ≤ min(I_max, V_max/r).
+    pub fn current(&self, w: f64, r: f64) -> f64 {
+        let i = match self.source {
+            Source::Current => w,
+            Source::Voltage { source_resistance } => w / (source_resistance + r),
+            Source::Power => w.signum() * (w.abs() / r).sqrt(),
+        };
+        if w == 0.0 {
+            return 0.0;
+        }
+        let limit = self.max_current.min(self.max_voltage / r);
+        i.clamp(-limit, limit)
+    }
+
+    /// Whether the waveform is the terminal current itself (no resistance needed, no limits).
+    pub fn is_plain_current(&self) -> bool {
+        matches!(self.source, Source::Current)
+            && self.max_current == f64::INFINITY
+            && self.max_voltage == f64::INFINITY
+    }
+}

@@ -18,7 +18,7 @@ mod summary;
 use crate::error::{Error, Result};
 use crate::model::actuator::{ActuatorSpec, Mechanics};
 use crate::model::constitutive::Constitutive;
-use crate::model::drive::Drive;
+use crate::model::drive::{Drive, Supply};
 use crate::model::load::{Inertia, Load};
 use crate::model::material::Material;
 use crate::model::phase::Kinetics;
@@ -71,6 +71,7 @@ pub struct Sample {
 pub(crate) struct Unit {
     pub spec: ActuatorSpec,
     pub drive: Drive,
+    pub supply: Supply,
     /// Mass of one fibre segment, kg.
     pub segment_mass: f64,
     /// Number of fibre segments.
@@ -113,9 +114,14 @@ impl System {
     /// Builds the models of a scenario.
     pub fn new(sc: &Scenario) -> Result<Self> {
         let material = sc.material.clone();
-        let mut units = vec![Unit::new(&sc.actuator, sc.drive.clone(), &material)];
+        let mut units = vec![Unit::new(
+            &sc.actuator,
+            sc.drive.clone(),
+            sc.supply,
+            &material,
+        )];
         if let Some(a) = &sc.antagonist {
-            units.push(Unit::new(&a.actuator, a.drive.clone(), &material));
+            units.push(Unit::new(&a.actuator, a.drive.clone(), a.supply, &material));
         } else if matches!(sc.load, Load::Antagonist) {
             return Err(Error::Input(
                 "load.kind = \"antagonist\" needs an antagonist actuator".into(),
@@ -152,27 +158,41 @@ impl System {
         self.units.len() > 1
     }
 
-    /// Terminal current of unit k at t, on the piece of the drive that holds the current segment.
-    pub(crate) fn terminal_current(&self, k: usize, t: f64) -> f64 {
+    /// The drive's waveform of unit k at t, on the piece that holds the current segment (A, V or W).
+    pub(crate) fn drive_value(&self, k: usize, t: f64) -> f64 {
         let (a, b) = self.segment;
         self.units[k].drive.current_in(t, a, b)
+    }
+
+    /// Terminal current of unit k at t with terminal resistance r (Ω), through its supply, A.
+    pub(crate) fn terminal_current(&self, k: usize, t: f64, r: f64) -> f64 {
+        self.units[k].supply.current(self.drive_value(k, t), r)
+    }
+
+    /// Resistance of one fibre segment of unit k, Ω; with the paper's constants, C m c_p (so that
+    /// i² R is the paper's Joule term).
+    fn fiber_r(&self, k: usize, xi: f64, temp: f64, strain: f64) -> f64 {
+        let u = &self.units[k];
+        match self.scenario.environment.lumped {
+            Some(l) => l.c * u.segment_mass * self.material.specific_heat,
+            None => u.spec.fiber_resistance(&self.material, xi, temp, strain),
+        }
     }
 
     /// Joule heating and losses of one fibre segment of unit k [PHYSICS §1]:
     /// P = i² R(ξ, T, ε), Q = q(T) π d_f l_A √(1+ε); or, with the paper's constants, m c_p (C i², a (T − T∞)).
     pub(crate) fn heat(&self, k: usize, t: f64, temp: f64, xi: f64, strain: f64) -> Heat {
         let u = &self.units[k];
-        let i_f = self.terminal_current(k, t) / u.spec.paths as f64;
+        let r = self.fiber_r(k, xi, temp, strain);
+        let i_f = self.terminal_current(k, t, u.spec.terminal_resistance(r)) / u.spec.paths as f64;
         let env = &self.scenario.environment;
         let mcp = u.segment_mass * self.material.specific_heat;
         if let Some(l) = env.lumped {
-            let r = l.c * mcp;
             return Heat {
                 joule: i_f * i_f * r,
                 loss: l.a * mcp * (temp - env.ambient),
             };
         }
-        let r = u.spec.fiber_resistance(&self.material, xi, temp, strain);
         let q = env.cooling.heat_flux(
             temp,
             env.ambient,
@@ -255,15 +275,7 @@ impl System {
         let eq = self.state_mechanics(y)?;
         let u = &self.units[k];
         let strain = eq.unit(k).map(|m| m.kin.strain).unwrap_or(0.0);
-        let fiber_r = match self.scenario.environment.lumped {
-            Some(l) => l.c * u.segment_mass * self.material.specific_heat,
-            None => u.spec.fiber_resistance(
-                &self.material,
-                y[2 * k + 1].clamp(0.0, 1.0),
-                y[2 * k],
-                strain,
-            ),
-        };
+        let fiber_r = self.fiber_r(k, y[2 * k + 1].clamp(0.0, 1.0), y[2 * k], strain);
         Ok(u.spec.terminal_resistance(fiber_r))
     }
 
@@ -273,15 +285,9 @@ impl System {
         let eq = self.state_mechanics(y)?;
         let u = &self.units[0];
         let m = eq.unit(0).expect("unit 0");
-        let current = self.terminal_current(0, t);
-        let fiber_r = match self.scenario.environment.lumped {
-            Some(l) => l.c * u.segment_mass * self.material.specific_heat,
-            None => {
-                u.spec
-                    .fiber_resistance(&self.material, y[1].clamp(0.0, 1.0), y[0], m.kin.strain)
-            }
-        };
+        let fiber_r = self.fiber_r(0, y[1].clamp(0.0, 1.0), y[0], m.kin.strain);
         let resistance = u.spec.terminal_resistance(fiber_r);
+        let current = self.terminal_current(0, t, resistance);
         let voltage = current * resistance;
         let force = match self.load {
             Load::None => 0.0,
@@ -308,10 +314,11 @@ impl System {
 }
 
 impl Unit {
-    fn new(spec: &ActuatorSpec, drive: Drive, m: &Material) -> Self {
+    fn new(spec: &ActuatorSpec, drive: Drive, supply: Supply, m: &Material) -> Self {
         Unit {
             spec: spec.clone(),
             drive,
+            supply,
             segment_mass: spec.fiber_segment_mass(m),
             fibers: spec.geometry.fiber_count() as f64,
             rest_length: spec.geometry.rest_length(),

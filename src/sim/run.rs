@@ -7,7 +7,7 @@ use super::dopri::{integrate, Stats, Tolerances};
 use super::summary::{self, Probe};
 use super::{Sample, System, MAX_SAMPLES, N};
 use crate::error::{Error, Result};
-use crate::model::drive::Drive;
+use crate::model::drive::{Drive, Supply};
 use crate::model::thermal::ZERO_CELSIUS;
 use crate::scenario::Scenario;
 
@@ -50,9 +50,11 @@ pub fn simulate(sc: &Scenario) -> Result<Outcome> {
 }
 
 /// The run-stopping error of a fibre of unit k above `simulation.max_temperature`.
-fn overheated(sys: &System, t: f64, temp: f64, k: usize, limit: f64) -> Error {
+fn overheated(sys: &mut System, t: f64, y: &[f64; N], k: usize, limit: f64) -> Error {
+    let temp = y[2 * k];
+    let r = sys.terminal_resistance_at(k, y).unwrap_or(f64::NAN);
+    let i = sys.terminal_current(k, t, r);
     let u = &sys.units[k];
-    let i = sys.terminal_current(k, t);
     let (paths, per_path) = (u.spec.paths, u.spec.fibers_per_path());
     Error::Run(format!(
         "the {} fibres reach {:.0} °C at t = {t:.6} s, above simulation.max_temperature = {:.0} °C: {:.4} A per fibre ({:.4} A at the terminals, wired as {} parallel path{} of {} fibre{} in series); lower the current or raise the limit",
@@ -196,7 +198,18 @@ impl Simulation {
         Ok(())
     }
 
-    /// Holds a constant terminal current (A) on unit `k` from now on.
+    /// Sets what unit `k`'s waveform prescribes (current, voltage behind a source resistance, power)
+    /// and the supply's limits, from now on.
+    pub fn set_supply(&mut self, k: usize, supply: Supply) -> Result<()> {
+        if k >= self.sys.units.len() {
+            return Err(Error::Input(format!("no unit {k}")));
+        }
+        self.sys.units[k].supply = supply;
+        Ok(())
+    }
+
+    /// Holds a constant terminal current (A) on unit `k` from now on (or, with another source, a
+    /// constant voltage or power).
     pub fn set_current(&mut self, k: usize, current: f64) -> Result<()> {
         if !current.is_finite() {
             return Err(Error::Input(format!(
@@ -273,7 +286,7 @@ impl Simulation {
                     probe.state(&yj);
                     for k in 0..sys.units.len() {
                         if yj[2 * k] > max_temperature {
-                            return Err(overheated(sys, tj, yj[2 * k], k, max_temperature));
+                            return Err(overheated(sys, tj, &yj, k, max_temperature));
                         }
                     }
                 }
@@ -359,7 +372,7 @@ impl System {
     fn power_at(&self, t: f64, resistances: [f64; 2]) -> f64 {
         (0..self.units.len())
             .map(|k| {
-                let i = self.terminal_current(k, t);
+                let i = self.terminal_current(k, t, resistances[k]);
                 i * i * resistances[k]
             })
             .sum()

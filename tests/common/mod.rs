@@ -79,6 +79,7 @@ pub fn scenario(actuator: ActuatorSpec, load: Load, drive: Drive, duration: f64)
     let antagonist = matches!(load, Load::Antagonist).then(|| Antagonist {
         actuator: actuator.clone(),
         drive: Drive::Off,
+        supply: Default::default(),
     });
     Scenario {
         name: "test".into(),
@@ -89,6 +90,7 @@ pub fn scenario(actuator: ActuatorSpec, load: Load, drive: Drive, duration: f64)
         inertia: None,
         antagonist,
         drive,
+        supply: Default::default(),
         simulation: SimulationSettings {
             duration,
             ..SimulationSettings::default()

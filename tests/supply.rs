@@ -1,0 +1,193 @@
+//! Issue 10's supplies: a voltage behind a source resistance, a constant power, and a driver's current
+//! and voltage limits, against the closed forms of a constant-resistance wire.
+use smasim::config::Config;
+use smasim::model::drive::{Drive, Source, Supply};
+use smasim::scenario::Scenario;
+use smasim::sim::simulate;
+use std::f64::consts::PI;
+
+/// A 250 µm × 100 mm wire at 3 % prestrain, blocked, one resistivity for both phases and no
+/// temperature coefficient: R = ρ L (1 + ε)/s = 2.0983 Ω whatever the phase or temperature.
+fn constant_r() -> (Scenario, f64) {
+    let text = r#"
+[material]
+preset = "flexinol-lt"
+resistivity_martensite = "100 uohm cm"
+resistivity_austenite = "100 uohm cm"
+[actuator]
+kind = "wire"
+diameter = "250 um"
+length = "100 mm"
+count = 1
+prestrain = "3 %"
+[load]
+kind = "blocked"
+[drive]
+kind = "pwm"
+current = "1 A"
+period = "10 ms"
+duty = "25 %"
+[simulation]
+duration = "5 s"
+output_interval = "10 ms"
+"#;
+    let sc = Config::from_str("supply.toml", text, None)
+        .unwrap()
+        .build()
+        .unwrap()
+        .scenario;
+    let r = 100e-8 * 0.1 * 1.03 / (PI * 250e-6 * 250e-6 / 4.0);
+    (sc, r)
+}
+
+fn with(sc: &Scenario, drive: Drive, supply: Supply) -> Scenario {
+    let mut sc = sc.clone();
+    sc.drive = drive;
+    sc.supply = supply;
+    sc
+}
+
+fn close(a: f64, b: f64, rel: f64, what: &str) {
+    assert!((a - b).abs() <= rel * b.abs(), "{what}: {a} against {b}");
+}
+
+#[test]
+fn voltage_pwm_delivers_duty_v2_over_r() {
+    let (sc, r) = constant_r();
+    let v = 0.6;
+    for rs in [0.0, 1.5] {
+        let supply = Supply {
+            source: Source::Voltage {
+                source_resistance: rs,
+            },
+            ..Supply::default()
+        };
+        // the waveform is now a voltage: a 0.6 V PWM
+        let drive = Drive::Pwm {
+            current: v,
+            period: 0.01,
+            duty: 0.25,
+            count: None,
+            start: 0.0,
+        };
+        let out = simulate(&with(&sc, drive, supply)).unwrap();
+        let i = v / (rs + r);
+        // E = duty · I² R t
+        close(out.summary.energy_J, 0.25 * i * i * r * 5.0, 1e-9, "energy");
+        close(
+            out.summary.electrical_energy_J,
+            0.25 * i * i * r * 5.0,
+            1e-9,
+            "written energy",
+        );
+        let on = out.samples.iter().find(|s| s.current > 0.0).unwrap();
+        close(on.current, i, 1e-12, "current");
+        close(on.voltage, i * r, 1e-12, "terminal voltage");
+    }
+}
+
+#[test]
+fn constant_power_drive_delivers_p_t() {
+    let (sc, _) = constant_r();
+    let supply = Supply {
+        source: Source::Power,
+        ..Supply::default()
+    };
+    let out = simulate(&with(&sc, Drive::Constant { current: 0.25 }, supply)).unwrap();
+    close(out.summary.energy_J, 0.25 * 5.0, 1e-9, "energy");
+    for s in out.samples.iter().skip(1) {
+        close(s.power, 0.25, 1e-12, "power");
+    }
+}
+
+#[test]
+fn limits_cap_the_current_and_the_voltage() {
+    let (sc, r) = constant_r();
+    // 10 V on 2.1 Ω would be 4.8 A: the driver's 0.3 A limit holds it
+    let limited = Supply {
+        source: Source::Voltage {
+            source_resistance: 0.0,
+        },
+        max_current: 0.3,
+        max_voltage: f64::INFINITY,
+    };
+    let out = simulate(&with(&sc, Drive::Constant { current: 10.0 }, limited)).unwrap();
+    close(out.samples[5].current, 0.3, 1e-12, "current limit");
+    close(
+        out.summary.energy_J,
+        0.09 * r * 5.0,
+        1e-9,
+        "energy at the limit",
+    );
+    // 1 A asked through 2.1 Ω with a 1 V compliance: 1/R amperes
+    let compliance = Supply {
+        source: Source::Current,
+        max_current: f64::INFINITY,
+        max_voltage: 1.0,
+    };
+    let out = simulate(&with(&sc, Drive::Constant { current: 1.0 }, compliance)).unwrap();
+    close(out.samples[5].current, 1.0 / r, 1e-12, "voltage limit");
+    close(
+        out.samples[5].voltage,
+        1.0,
+        1e-12,
+        "terminal voltage at the limit",
+    );
+}
+
+#[test]
+fn a_voltage_drive_follows_the_wires_resistance() {
+    // the Flexinol preset's resistivities differ by phase: at a constant voltage the current changes
+    // as the wire transforms, and V = I (R_s + R) holds on every row
+    let text = r#"
+[material]
+preset = "flexinol-lt"
+[actuator]
+kind = "wire"
+diameter = "250 um"
+length = "100 mm"
+count = 1
+prestrain = "3 %"
+[load]
+kind = "force"
+force = "5 N"
+[drive]
+kind = "constant"
+current = "1 A"
+[simulation]
+duration = "5 s"
+output_interval = "10 ms"
+"#;
+    let sc = Config::from_str("v.toml", text, None)
+        .unwrap()
+        .build()
+        .unwrap()
+        .scenario;
+    let rs = 0.5;
+    let supply = Supply {
+        source: Source::Voltage {
+            source_resistance: rs,
+        },
+        ..Supply::default()
+    };
+    let out = simulate(&with(&sc, Drive::Constant { current: 3.0 }, supply)).unwrap();
+    let (mut lo, mut hi) = (f64::INFINITY, 0.0f64);
+    for s in out.samples.iter().skip(1) {
+        close(
+            s.current * (rs + s.resistance),
+            3.0,
+            1e-12,
+            "V = I (R_s + R)",
+        );
+        lo = lo.min(s.current);
+        hi = hi.max(s.current);
+    }
+    assert!(hi / lo > 1.02, "the current moves with R: {lo}..{hi} A");
+    // Simpson's rule on steps across the transformation, where R moves fast: a quadrature error,
+    // far below the 0.4 % a wrong drive edge makes
+    assert!(
+        out.summary.electrical_energy_error < 1e-4,
+        "{}",
+        out.summary.electrical_energy_error
+    );
+}
