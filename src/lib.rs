@@ -1,7 +1,9 @@
 //! smasim: simulate and design shape memory alloy (NiTi) tension actuators, after
 //! Lu, Grant & Hayward, "Design and comparison of high strain shape memory alloy actuators", ICRA 1997.
 //!
-//! Data flows one way: configuration file → validated [`scenario::Scenario`] → [`sim`] → trace → outputs.
+//! This facade re-exports the workspace's crates under one name for the command line, the tests and
+//! the benches: the physics is [`smasim_core`] (no file, plot or CLI dependency), the configuration
+//! layer [`smasim_config`], the outputs [`smasim_plot`] and the paper's cases [`smasim_paper`].
 //!
 //! ```
 //! let cfg = smasim::reproduce::example_config("prototype").unwrap();
@@ -9,21 +11,8 @@
 //! let out = smasim::sim::simulate(&scenario).unwrap();
 //! assert!(out.summary.max_stroke_m > 0.0);
 //! ```
-pub mod check;
-pub mod compare;
-pub mod config;
-pub mod curves;
-pub mod design;
-pub mod error;
-pub mod examples;
-pub mod model;
-pub mod output;
-pub mod plot;
-pub mod reproduce;
-pub mod scenario;
-pub mod sim;
-pub mod sweep;
-pub mod trace;
-pub mod units;
-
-pub use error::{Error, Result};
+pub use smasim_config::{config, examples, sweep};
+pub use smasim_core::{check, compare, curves, design, error, model, scenario, sim, trace, units};
+pub use smasim_core::{Error, Result};
+pub use smasim_paper::reproduce;
+pub use smasim_plot::{output, plot};

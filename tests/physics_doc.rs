@@ -8,7 +8,9 @@ use std::fs;
 use std::path::{Path, PathBuf};
 
 /// Where citations are looked for, relative to the package root: directories (walked) and files.
-const SCANNED_DIRS: &[&str] = &["src", "tests", "benches", "examples", "data", "docs"];
+const SCANNED_DIRS: &[&str] = &[
+    "src", "crates", "tests", "benches", "examples", "data", "docs",
+];
 const SCANNED_FILES: &[&str] = &["README.md", "ARCHITECTURE.md"];
 const EXTENSIONS: &[&str] = &["rs", "toml", "md"];
 /// Fewer citations than this means the scanner is broken, not that the code stopped citing.

@@ -80,7 +80,7 @@ pub fn exec(args: CompareArgs) -> anyhow::Result<u8> {
     let mut written = Vec::new();
     let list: Vec<&dyn smasim::model::comparison::Comparable> =
         cmp.actuators.iter().map(|a| a.as_ref()).collect();
-    let chart = smasim::compare::force_travel_chart(
+    let chart = smasim::plot::force_travel_chart(
         format!(
             "force against travel in Ø{:.1} × {:.1} mm",
             req.diameter * 1e3,

@@ -19,13 +19,16 @@ pub struct Preset {
 const FILES: &[(&str, &str)] = &[
     (
         "flexinol-lt",
-        include_str!("../../data/materials/flexinol-lt.toml"),
+        include_str!("../../../../data/materials/flexinol-lt.toml"),
     ),
     (
         "flexinol-ht",
-        include_str!("../../data/materials/flexinol-ht.toml"),
+        include_str!("../../../../data/materials/flexinol-ht.toml"),
     ),
-    ("lgh97", include_str!("../../data/materials/lgh97.toml")),
+    (
+        "lgh97",
+        include_str!("../../../../data/materials/lgh97.toml"),
+    ),
 ];
 
 /// Every preset, in the order of `material.preset`'s allowed values.

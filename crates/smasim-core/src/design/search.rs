@@ -26,6 +26,7 @@ use super::speed;
 use super::*;
 use crate::model::constitutive::Constitutive;
 use crate::model::material::Material;
+#[cfg(feature = "parallel")]
 use rayon::prelude::*;
 use std::cmp::Ordering as CmpOrdering;
 use std::collections::BinaryHeap;
@@ -327,16 +328,23 @@ pub fn search(
     let ctx = prepare(material, req, space, objective)?;
     let top = space.top;
     let shared = AtomicU64::new(key(f64::INFINITY));
+    let visit = |mut local: Local, ci| {
+        examine(&ctx, &mut local, ci, &shared);
+        if let Some(p) = progress {
+            p(ctx.per_class());
+        }
+        local
+    };
+    // in parallel over the classes with the `parallel` feature (the default), else in order
+    #[cfg(feature = "parallel")]
     let local = (0..ctx.n_classes)
         .into_par_iter()
-        .fold(Local::new, |mut local, ci| {
-            examine(&ctx, &mut local, ci, &shared);
-            if let Some(p) = progress {
-                p(ctx.per_class());
-            }
-            local
-        })
+        .fold(Local::new, visit)
         .reduce(Local::new, |a, b| a.merge(b, top));
+    #[cfg(not(feature = "parallel"))]
+    let local = (0..ctx.n_classes)
+        .fold(Local::new(), visit)
+        .merge(Local::new(), top);
     let mut entries = local.heap.into_vec();
     entries.sort();
     let mut designs: Vec<Design> = entries.iter().map(|e| make_design(&ctx, e)).collect();

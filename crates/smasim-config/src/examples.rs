@@ -14,44 +14,44 @@ pub const EXAMPLES: &[Example] = &[
     Example {
         name: "fig2-fibre",
         description: "LGH97 Fig. 2: one 100 µm fibre heated by a 50 ms pulse",
-        text: include_str!("../examples/fig2-fibre.toml"),
+        text: include_str!("../../../examples/fig2-fibre.toml"),
     },
     Example {
         name: "prototype",
         description:
             "LGH97 §4.2 prototype (8 disks, 6 notches, 100 µm) pulsed against a cold antagonist",
-        text: include_str!("../examples/prototype.toml"),
+        text: include_str!("../../../examples/prototype.toml"),
     },
     Example {
         name: "prototype-ripples",
         description:
             "the prototype with a 20 g mass and a damper on the output: the ripples of Fig. 8",
-        text: include_str!("../examples/prototype-ripples.toml"),
+        text: include_str!("../../../examples/prototype-ripples.toml"),
     },
     Example {
         name: "microgripper-a",
         description: "LGH97 §4.3 configuration A (5 disks, 4 notches, 90°) in Ø6 × 13 mm",
-        text: include_str!("../examples/microgripper-a.toml"),
+        text: include_str!("../../../examples/microgripper-a.toml"),
     },
     Example {
         name: "microgripper-b",
         description: "LGH97 §4.3 configuration B (3 disks, 5 notches, 108°) in Ø6 × 13 mm",
-        text: include_str!("../examples/microgripper-b.toml"),
+        text: include_str!("../../../examples/microgripper-b.toml"),
     },
     Example {
         name: "muscle-100um",
         description: "LGH97 §4.4 muscle-size actuator (35 disks, 24 notches, 90°), 100 µm fibres",
-        text: include_str!("../examples/muscle-100um.toml"),
+        text: include_str!("../../../examples/muscle-100um.toml"),
     },
     Example {
         name: "muscle-200um",
         description: "LGH97 §4.4 muscle-size actuator (35 disks, 24 notches, 90°), 200 µm fibres",
-        text: include_str!("../examples/muscle-200um.toml"),
+        text: include_str!("../../../examples/muscle-200um.toml"),
     },
     Example {
         name: "flexinol-weight",
         description: "a 150 µm Flexinol wire lifting a 2 N weight on a bias spring, PWM drive",
-        text: include_str!("../examples/flexinol-weight.toml"),
+        text: include_str!("../../../examples/flexinol-weight.toml"),
     },
 ];
 

@@ -1349,6 +1349,26 @@ fn point_along(pl: &[(i32, i32)], f: f64) -> (i32, i32) {
     pl.last().copied().unwrap_or((0, 0))
 }
 
+/// One chart of pull against travel from the start of each actuator's stroke (mm, N).
+pub fn force_travel_chart(
+    title: impl Into<String>,
+    actuators: &[&dyn crate::model::comparison::Comparable],
+) -> Chart {
+    let mut chart = Chart::new(
+        title,
+        "travel from the start of the stroke (mm)",
+        "force (N)",
+    );
+    for a in actuators {
+        chart = chart.series(
+            a.name(),
+            a.curve(121).into_iter().map(|(x, f)| (x * 1e3, f)),
+            Style::Line,
+        );
+    }
+    chart
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -167,26 +167,6 @@ pub fn row(a: &dyn Comparable, stroke: f64) -> Row {
     }
 }
 
-/// One chart of pull against travel from the start of each actuator's stroke (mm, N).
-pub fn force_travel_chart(
-    title: impl Into<String>,
-    actuators: &[&dyn Comparable],
-) -> crate::plot::Chart {
-    let mut chart = crate::plot::Chart::new(
-        title,
-        "travel from the start of the stroke (mm)",
-        "force (N)",
-    );
-    for a in actuators {
-        chart = chart.series(
-            a.name(),
-            a.curve(121).into_iter().map(|(x, f)| (x * 1e3, f)),
-            crate::plot::Style::Line,
-        );
-    }
-    chart
-}
-
 /// What `compare` is asked.
 #[derive(Debug, Clone)]
 pub struct Request {

@@ -6,7 +6,7 @@
 //! produces the typed, SI [`crate::scenario::Scenario`], plus warnings about doubtful values.
 //!
 //! ```
-//! use smasim::config::Config;
+//! use smasim_config::Config;
 //! let mut cfg = Config::from_str(
 //!     "demo",
 //!     "[actuator]\nkind = \"wire\"\ndiameter = \"100 um\"\nlength = \"50 mm\"\nprestrain = \"3 %\"\n",
@@ -16,7 +16,7 @@
 //! cfg.set("drive.kind=constant").unwrap();
 //! cfg.set("drive.current=200 mA").unwrap();
 //! let built = cfg.build().unwrap();
-//! assert_eq!(built.scenario.drive, smasim::model::drive::Drive::Constant { current: 0.2 });
+//! assert_eq!(built.scenario.drive, smasim_core::model::drive::Drive::Constant { current: 0.2 });
 //! ```
 
 mod build;

@@ -548,10 +548,11 @@ fn paper_comparisons(
     figures: &mut Vec<Figure>,
     progress: &(dyn Fn(&str) + Sync),
 ) -> Result<(Vec<SpeedRow>, Vec<ComparisonTable>)> {
-    use crate::compare::{force_travel_chart, row as table_row, SmaActuator};
+    use crate::compare::{row as table_row, SmaActuator};
     use crate::design::{transient, Speed};
     use crate::model::comparison::{Comparable, McKibben, Solenoid};
     use crate::model::thermal::{Cooling, Fluid};
+    use crate::plot::force_travel_chart;
     progress("§4.3–4.4: comparisons and rise times");
     let m = lgh97()?;
     let air = Speed {

@@ -266,8 +266,13 @@ impl Supply {
         if w == 0.0 {
             return 0.0;
         }
+        // (written without clamp: a trial stage may carry a non-finite r, which the integrator rejects)
         let limit = self.max_current.min(self.max_voltage / r);
-        i.clamp(-limit, limit)
+        if i.abs() > limit {
+            limit.copysign(i)
+        } else {
+            i
+        }
     }
 
     /// Whether the waveform is the terminal current itself (no resistance needed, no limits).

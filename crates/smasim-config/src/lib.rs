@@ -1,0 +1,14 @@
+//! smasim-config: the configuration layer. TOML (with spans for errors), the key schema that
+//! docs/CONFIG.md is generated from, the material presets (data/materials) and the embedded examples,
+//! built into a validated [`smasim_core::scenario::Scenario`]; sweeps of any numeric key through the
+//! same `--set` path.
+// the core's modules under their own names, as the configuration code refers to them
+use smasim_core::{check, error, model, scenario, sim, units};
+#[allow(unused_imports)]
+use smasim_core::{Error, Result};
+
+pub mod config;
+pub mod examples;
+pub mod sweep;
+
+pub use config::*;
