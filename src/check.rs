@@ -16,6 +16,81 @@ pub const LONG_LIFE_STRAIN: f64 = 0.04;
 /// Surface temperature at which `thermal_a` and the time constant are quoted, K (PHYSICS §1).
 pub const THERMAL_REFERENCE_TEMPERATURE: f64 = 90.0 + ZERO_CELSIUS;
 
+/// Recommended current through one Flexinol wire in still air at room temperature, by diameter
+/// (m, A): Dynalloy, "Technical Characteristics of Flexinol Actuator Wires", F1140 Rev I.2,
+/// physical-properties table ("approximate current for 1 second contraction"; the same figures
+/// are repeated in the distributors' tables, e.g. the 100 µm wire's 180–200 mA). It is the current
+/// at which a wire in still air contracts in about a second without overheating; a shorter pulse may
+/// carry more, and water or oil cool better.
+pub const RATED_CURRENT: [(f64, f64); 12] = [
+    (25e-6, 0.045),
+    (38e-6, 0.055),
+    (50e-6, 0.085),
+    (76e-6, 0.150),
+    (100e-6, 0.200),
+    (127e-6, 0.320),
+    (150e-6, 0.410),
+    (200e-6, 0.660),
+    (250e-6, 1.050),
+    (300e-6, 1.500),
+    (375e-6, 2.250),
+    (510e-6, 4.000),
+];
+
+/// The still-air rated current of a wire of diameter `d` (m), A, interpolated linearly in diameter
+/// between the entries of [`RATED_CURRENT`]; None outside the catalogue's 25–510 µm.
+pub fn rated_current(d: f64) -> Option<f64> {
+    let t = &RATED_CURRENT;
+    let tol = 1e-12;
+    if !(d >= t[0].0 * (1.0 - tol) && d <= t[t.len() - 1].0 * (1.0 + tol)) {
+        return None;
+    }
+    let d = d.clamp(t[0].0, t[t.len() - 1].0);
+    let k = t.partition_point(|p| p.0 < d).clamp(1, t.len() - 1);
+    let ((d0, i0), (d1, i1)) = (t[k - 1], t[k]);
+    Some(i0 + (i1 - i0) * (d - d0) / (d1 - d0))
+}
+
+/// The current per fibre that heats like the drive's for the rating: the peak of a constant current,
+/// a pulse or a table, the RMS I √duty of a pulse train, A.
+pub fn rating_current(drive: &Drive, paths: u32) -> f64 {
+    let i = match drive {
+        Drive::Pwm { current, duty, .. } => current.abs() * duty.sqrt(),
+        other => peak_current(other),
+    };
+    i / paths as f64
+}
+
+/// A warning when the drive's current per fibre exceeds the still-air rating of its diameter,
+/// saying by how much; `who` names the actuator ("" for the main one, " of the antagonist").
+pub fn rated_current_warning(drive: &Drive, spec: &ActuatorSpec, who: &str) -> Option<String> {
+    let d = spec.geometry.fiber_diameter();
+    let rated = rated_current(d)?;
+    let i = rating_current(drive, spec.paths);
+    if i <= rated * (1.0 + 1e-9) {
+        return None;
+    }
+    let what = match drive {
+        Drive::Pwm { .. } => "the RMS current per fibre",
+        _ => "the current per fibre",
+    };
+    let note = match drive {
+        Drive::Pulse { width, .. } if *width < 1.0 => format!(
+            "; a {:.0} ms pulse may carry more than the 1 s rating if the peak temperature stays safe",
+            width * 1e3
+        ),
+        _ => String::new(),
+    };
+    Some(format!(
+        "{what}{who}, {:.0} mA, exceeds the {:.0} mA recommended for a {:.0} µm wire in still air by {:.0} % ({:.2}×; Dynalloy's 1 s contraction current){note}",
+        i * 1e3,
+        rated * 1e3,
+        d * 1e6,
+        (i / rated - 1.0) * 100.0,
+        i / rated
+    ))
+}
+
 /// Derived quantities of one scenario, SI.
 #[allow(non_snake_case)]
 #[derive(Debug, Clone, serde::Serialize)]
@@ -51,6 +126,10 @@ pub struct CheckReport {
     pub heat_transfer_W_per_m2K: f64,
     /// Peak terminal current of the drive, A, and C i²/a for its fibre current, K.
     pub drive_peak_current_A: f64,
+    /// Still-air recommended current of one fibre of this diameter, A (None outside 25–510 µm).
+    pub rated_current_per_fiber_A: Option<f64>,
+    /// The drive's current per fibre compared with it (peak, RMS for a pulse train), A.
+    pub rating_current_per_fiber_A: f64,
     pub steady_rise_K: f64,
     /// Temperature rise the drive can reach (end of a single pulse, duty-averaged steady value of a train), K.
     pub drive_rise_K: f64,
@@ -176,6 +255,14 @@ pub fn check(sc: &Scenario) -> Result<CheckReport> {
             ));
         }
     }
+    if let Some(w) = rated_current_warning(&sc.drive, spec, "") {
+        warnings.push(w);
+    }
+    if let Some(a) = &sc.antagonist {
+        if let Some(w) = rated_current_warning(&a.drive, &a.actuator, " of the antagonist") {
+            warnings.push(w);
+        }
+    }
     if let Some(a_c) = sc.environment.lumped {
         let rise1 = a_c.c / a_c.a;
         if !(1.0..=500.0).contains(&rise1) {
@@ -220,6 +307,8 @@ pub fn check(sc: &Scenario) -> Result<CheckReport> {
         time_constant_s: 1.0 / a,
         heat_transfer_W_per_m2K: h,
         drive_peak_current_A: i_peak,
+        rated_current_per_fiber_A: rated_current(g.fiber_diameter()),
+        rating_current_per_fiber_A: rating_current(&sc.drive, spec.paths),
         steady_rise_K: rise,
         drive_rise_K: reachable,
         cold_stress_Pa: cold.stress,

@@ -10,6 +10,7 @@ use crate::model::actuator::ActuatorSpec;
 use crate::model::comparison::{Comparable, McKibben, Solenoid};
 use crate::model::constitutive::Constitutive;
 use crate::model::material::Material;
+use crate::units::{format_quantity, Dimension};
 use std::f64::consts::PI;
 
 /// Density of the disks (acetal), kg/m³, for the structural mass estimate.
@@ -229,6 +230,7 @@ pub fn default_current(
 /// The strongest SMA designs (largest margin over a nominal 0.1 N) for each fibre, the solenoid
 /// scaled to the envelope and the Bridgestone McKibben muscle scaled to it.
 pub fn compare(material: &Material, req: &Request) -> Result<Comparison> {
+    validate(req)?;
     let mut actuators: Vec<Box<dyn Comparable>> = Vec::new();
     for &d_f in &req.fibers {
         let mut r = Requirement::new(0.1, req.stroke, req.diameter, req.length);
@@ -256,6 +258,14 @@ pub fn compare(material: &Material, req: &Request) -> Result<Comparison> {
             )?));
         }
     }
+    if actuators.is_empty() {
+        return Err(Error::Run(format!(
+            "no SMA design gives a stroke of {} in a Ø{} × {} envelope: nothing to compare (try a shorter --stroke, a longer --length or other --fiber diameters)",
+            format_quantity(req.stroke, Dimension::Length),
+            format_quantity(req.diameter, Dimension::Length),
+            format_quantity(req.length, Dimension::Length)
+        )));
+    }
     let solenoid = Solenoid::microgripper()
         .scaled(req.diameter, req.length)
         .map_err(|e| Error::Input(format!("solenoid: {e}")))?;
@@ -264,9 +274,82 @@ pub fn compare(material: &Material, req: &Request) -> Result<Comparison> {
         .scaled(req.length, req.diameter, req.pressure)
         .map_err(|e| Error::Input(format!("McKibben muscle: {e}")))?;
     actuators.push(Box::new(muscle));
-    let rows = actuators
+    let rows: Vec<Row> = actuators
         .iter()
         .map(|a| row(a.as_ref(), req.stroke))
         .collect();
+    for r in &rows {
+        let figures = [
+            ("force_at_stroke_N", r.force_at_stroke_N),
+            ("max_force_N", r.max_force_N),
+            ("stroke_m", r.stroke_m),
+            ("mass_kg", r.mass_kg),
+            ("rise_time_s", r.rise_time_s),
+            ("work_J", r.work_J),
+            ("work_per_mass_J_per_kg", r.work_per_mass_J_per_kg),
+            ("power_W", r.power_W),
+        ];
+        if let Some((name, Some(v))) = figures
+            .iter()
+            .find(|(_, v)| v.is_some_and(|v| !v.is_finite()))
+        {
+            return Err(Error::Run(format!(
+                "{} ({}): {name} is not a finite number ({v}); nothing written",
+                r.name, r.kind
+            )));
+        }
+    }
     Ok(Comparison { actuators, rows })
+}
+
+/// The envelope, stroke and drive of a request within what the models accept (exit 2 naming the
+/// flag): a 1e300 m envelope gave NaN in the table, a 1 km stroke in a 13 mm envelope no SMA rows.
+fn validate(req: &Request) -> Result<()> {
+    let len = |v: f64| format_quantity(v, Dimension::Length);
+    let within = |flag: &str, v: f64, lo: f64, hi: f64, d: Dimension| -> Result<()> {
+        if v >= lo && v <= hi {
+            Ok(())
+        } else {
+            Err(Error::Input(format!(
+                "--{flag}: expected {} from {} to {}, found {}",
+                d.name(),
+                format_quantity(lo, d),
+                format_quantity(hi, d),
+                format_quantity(v, d)
+            )))
+        }
+    };
+    within("diameter", req.diameter, 1e-4, 1.0, Dimension::Length)?;
+    within("length", req.length, 1e-4, 10.0, Dimension::Length)?;
+    if !(req.stroke > 0.0 && req.stroke < req.length) {
+        return Err(Error::Input(format!(
+            "--stroke: expected a stroke above 0 and below the envelope length ({}), found {}",
+            len(req.length),
+            len(req.stroke)
+        )));
+    }
+    within("pressure", req.pressure, 1e3, 1e8, Dimension::Pressure)?;
+    for &d in &req.fibers {
+        within("fiber", d, 1e-6, 1e-2, Dimension::Length)?;
+        if d >= req.diameter {
+            return Err(Error::Input(format!(
+                "--fiber: a fibre of {} does not fit in an envelope of diameter {}",
+                len(d),
+                len(req.diameter)
+            )));
+        }
+    }
+    if let Some(i) = req.current_per_fiber {
+        within("current", i, 1e-6, 1e4, Dimension::Current)?;
+    }
+    if let Some(s) = req.max_stress {
+        within("max-stress", s, 1e3, 1e10, Dimension::Pressure)?;
+    }
+    if req.top > 100 {
+        return Err(Error::Input(format!(
+            "--top: at most 100 designs per fibre diameter, found {}",
+            req.top
+        )));
+    }
+    Ok(())
 }

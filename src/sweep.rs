@@ -2,7 +2,7 @@
 //! range, each point rebuilt through the same validation as `--set`, scalar metrics per point.
 
 use crate::check::check;
-use crate::config::{key_doc, Config, KeyKind};
+use crate::config::{check_limits, key_doc, Config, KeyKind};
 use crate::error::{Error, Result};
 use crate::model::constitutive::Constitutive;
 use crate::sim::simulate;
@@ -107,6 +107,23 @@ impl Metric {
     }
 }
 
+/// Most points of one varied key and of a whole sweep grid (10⁷ points used a GB and ran for
+/// minutes, issue 7).
+pub const MAX_SWEEP_POINTS: usize = 10_000;
+
+/// The k-th of n values from a to b (n ≥ 2), written so that no intermediate overflows: a linear
+/// step as a (1 − f) + b f, a log step through the logarithms.
+fn spaced(a: f64, b: f64, k: usize, n: usize, spacing: Spacing) -> f64 {
+    if k + 1 == n {
+        return b;
+    }
+    let f = k as f64 / (n - 1) as f64;
+    match spacing {
+        Spacing::Linear => a * (1.0 - f) + b * f,
+        Spacing::Log => (a.ln() * (1.0 - f) + b.ln() * f).exp(),
+    }
+}
+
 /// Parses `KEY=A..B[:N][:log]` against the key schema (units allowed on A and B).
 pub fn parse_vary(spec: &str) -> Result<Vary> {
     let bad = |m: &str| {
@@ -150,24 +167,44 @@ pub fn parse_vary(spec: &str) -> Result<Vary> {
     if spacing == Spacing::Log && a <= 0.0 {
         return Err(bad("log spacing needs A > 0"));
     }
+    // the ends must be values the key accepts: a range beyond them gives only failed points (or,
+    // for 1e-300..1e300, non-finite ones)
+    for (end, x) in [("A", a), ("B", b)] {
+        check_limits(key, x).map_err(|m| bad(&format!("{end}: {m}")))?;
+    }
+    if let Some(n) = n {
+        if n > MAX_SWEEP_POINTS {
+            return Err(bad(&format!(
+                "{n} points; at most {MAX_SWEEP_POINTS} are accepted"
+            )));
+        }
+    }
     let values: Vec<f64> = if integer {
         if a.fract() != 0.0 || b.fract() != 0.0 {
             return Err(bad(&format!("`{key}` takes whole numbers")));
         }
-        let all: Vec<f64> = (a as i64..=b as i64).map(|v| v as f64).collect();
+        let count = b - a + 1.0;
+        if n.is_none() && count > MAX_SWEEP_POINTS as f64 {
+            return Err(bad(&format!(
+                "{} whole numbers from A to B; at most {MAX_SWEEP_POINTS} points are accepted: give :N",
+                crate::units::fmt_num(count)
+            )));
+        }
+        let all: Vec<f64> = if count > MAX_SWEEP_POINTS as f64 {
+            Vec::new()
+        } else {
+            (a as i64..=b as i64).map(|v| v as f64).collect()
+        };
         match n {
-            Some(n) if n >= 2 && n < all.len() => {
+            Some(n) if n >= 2 && (count > MAX_SWEEP_POINTS as f64 || n < all.len()) => {
                 let mut v: Vec<f64> = (0..n)
-                    .map(|k| {
-                        let f = k as f64 / (n - 1) as f64;
-                        match spacing {
-                            Spacing::Linear => (a + (b - a) * f).round(),
-                            Spacing::Log => (a * (b / a).powf(f)).round(),
-                        }
-                    })
+                    .map(|k| spaced(a, b, k, n, spacing).round())
                     .collect();
                 v.dedup();
                 v
+            }
+            Some(_) if count > MAX_SWEEP_POINTS as f64 => {
+                return Err(bad("at least 2 points"));
             }
             _ => all,
         }
@@ -176,15 +213,7 @@ pub fn parse_vary(spec: &str) -> Result<Vary> {
         if n < 2 {
             return Err(bad("at least 2 points"));
         }
-        (0..n)
-            .map(|k| {
-                let f = k as f64 / (n - 1) as f64;
-                match spacing {
-                    Spacing::Linear => a + (b - a) * f,
-                    Spacing::Log => a * (b / a).powf(f),
-                }
-            })
-            .collect()
+        (0..n).map(|k| spaced(a, b, k, n, spacing)).collect()
     };
     Ok(Vary {
         key: key.to_string(),
@@ -259,6 +288,21 @@ pub fn sweep(
     if metrics.contains(&Metric::ForceAtStroke) && stroke.is_none() {
         return Err(Error::Input("metric force_at_stroke needs --stroke".into()));
     }
+    let total = varies
+        .iter()
+        .map(|v| v.values.len())
+        .try_fold(1usize, usize::checked_mul)
+        .filter(|&t| t <= MAX_SWEEP_POINTS);
+    if total.is_none() {
+        return Err(Error::Input(format!(
+            "the sweep grid has {} points; at most {MAX_SWEEP_POINTS} are accepted: give fewer points per --vary (:N)",
+            varies
+                .iter()
+                .map(|v| v.values.len().to_string())
+                .collect::<Vec<_>>()
+                .join(" × ")
+        )));
+    }
     let mut grid: Vec<Vec<f64>> = vec![vec![]];
     for v in varies {
         grid = grid
@@ -280,7 +324,22 @@ pub fn sweep(
                 .iter()
                 .zip(&values)
                 .try_for_each(|(v, &x)| cfg.set_number(&v.key, x).map_err(Error::from))
-                .and_then(|_| evaluate(&cfg, metrics, stroke));
+                .and_then(|_| evaluate(&cfg, metrics, stroke))
+                .and_then(|m| {
+                    // a metric that is not a finite number is a failed point, never a NaN in the CSV
+                    match metrics
+                        .iter()
+                        .zip(&m)
+                        .find(|(_, x)| x.is_some_and(|x| !x.is_finite()))
+                    {
+                        Some((name, x)) => Err(Error::Run(format!(
+                            "metric {} is not finite ({})",
+                            name.name(),
+                            x.unwrap_or(f64::NAN)
+                        ))),
+                        None => Ok(m),
+                    }
+                });
             progress();
             match result {
                 Ok(m) => Point {

@@ -36,21 +36,36 @@ impl Dims {
     /// No dimension at all.
     pub const NONE: Dims = Dims::new(0, 0, 0, 0, 0, 0);
 
-    fn mul(self, o: Dims) -> Dims {
+    /// The product's dimensions; None when an exponent would leave ±[`MAX_EXPONENT`] (exponents
+    /// are checked, never saturated: `m^100 m^100/m^100/m^26` is m^74, not a length).
+    fn mul(self, o: Dims) -> Option<Dims> {
         let mut d = self.0;
         for (x, y) in d.iter_mut().zip(o.0) {
-            *x = x.saturating_add(y);
+            *x = bounded(*x as i32 + y as i32)?;
         }
-        Dims(d)
+        Some(Dims(d))
     }
 
-    fn powi(self, n: i32) -> Dims {
+    /// The dimensions raised to `n`; None when an exponent would leave ±[`MAX_EXPONENT`].
+    fn powi(self, n: i32) -> Option<Dims> {
         let mut d = self.0;
         for x in d.iter_mut() {
-            *x = (*x as i32 * n).clamp(-100, 100) as i8;
+            *x = bounded((*x as i32).checked_mul(n)?)?;
         }
-        Dims(d)
+        Some(Dims(d))
     }
+}
+
+/// Largest magnitude of a dimension exponent inside a unit (m^12 is already far beyond any
+/// quantity of this tool; the bound keeps the exponent arithmetic exact).
+pub const MAX_EXPONENT: i32 = 12;
+/// Deepest nesting of parentheses in a unit (the parser recurses once per level).
+pub const MAX_NESTING: usize = 8;
+/// Longest unit expression, in characters (the longest real one, `W/(m^2*K)`, has 9).
+pub const MAX_UNIT_CHARS: usize = 100;
+
+fn bounded(e: i32) -> Option<i8> {
+    (e.abs() <= MAX_EXPONENT).then_some(e as i8)
 }
 
 impl fmt::Display for Dims {
@@ -443,6 +458,7 @@ pub fn parse_quantity(text: &str) -> Result<Quantity, UnitError> {
     let mut p = Parser {
         toks: &toks,
         pos: 0,
+        depth: 0,
     };
     let u = p.expr()?;
     if p.pos < toks.len() {
@@ -570,6 +586,12 @@ fn is_ident_char(c: char) -> bool {
 
 fn lex(s: &str) -> Result<Vec<Tok>, UnitError> {
     let cs: Vec<char> = s.chars().collect();
+    if cs.len() > MAX_UNIT_CHARS {
+        return err(format!(
+            "the unit is {} characters long; at most {MAX_UNIT_CHARS} are accepted",
+            cs.len()
+        ));
+    }
     let mut out = Vec::new();
     let mut i = 0;
     while i < cs.len() {
@@ -697,20 +719,35 @@ struct Unit {
     dims: Dims,
 }
 
+fn exponent_error<T>() -> Result<T, UnitError> {
+    err(format!(
+        "a unit exponent beyond ±{MAX_EXPONENT} (no quantity of this tool has one)"
+    ))
+}
+
 impl Unit {
-    fn mul(self, o: Unit) -> Unit {
-        Unit {
+    fn mul(self, o: Unit) -> Result<Unit, UnitError> {
+        let Some(dims) = self.dims.mul(o.dims) else {
+            return exponent_error();
+        };
+        Ok(Unit {
             coeff: self.coeff * o.coeff,
             exp10: self.exp10.saturating_add(o.exp10),
-            dims: self.dims.mul(o.dims),
-        }
+            dims,
+        })
     }
-    fn powi(self, n: i32) -> Unit {
-        Unit {
+    fn powi(self, n: i32) -> Result<Unit, UnitError> {
+        if n.abs() > MAX_EXPONENT {
+            return exponent_error();
+        }
+        let Some(dims) = self.dims.powi(n) else {
+            return exponent_error();
+        };
+        Ok(Unit {
             coeff: self.coeff.powi(n),
             exp10: self.exp10.saturating_mul(n),
-            dims: self.dims.powi(n),
-        }
+            dims,
+        })
     }
 }
 
@@ -730,6 +767,8 @@ fn scale(x: f64, coeff: f64, exp10: i32) -> f64 {
 struct Parser<'a> {
     toks: &'a [Tok],
     pos: usize,
+    /// Parentheses open at this point (bounded by [`MAX_NESTING`]).
+    depth: usize,
 }
 
 impl Parser<'_> {
@@ -744,11 +783,11 @@ impl Parser<'_> {
             match self.peek() {
                 Some(Tok::Mul) => {
                     self.pos += 1;
-                    u = u.mul(self.jterm()?);
+                    u = u.mul(self.jterm()?)?;
                 }
                 Some(Tok::Div) => {
                     self.pos += 1;
-                    u = u.mul(self.jterm()?.powi(-1));
+                    u = u.mul(self.jterm()?.powi(-1)?)?;
                 }
                 _ => return Ok(u),
             }
@@ -762,7 +801,7 @@ impl Parser<'_> {
             self.peek(),
             Some(Tok::Ident(_)) | Some(Tok::Open) | Some(Tok::Int(_))
         ) {
-            u = u.mul(self.power()?);
+            u = u.mul(self.power()?)?;
         }
         Ok(u)
     }
@@ -773,7 +812,7 @@ impl Parser<'_> {
         if let Some(Tok::Exp(n)) = self.peek() {
             let n = *n;
             self.pos += 1;
-            u = u.powi(n);
+            u = u.powi(n)?;
         }
         Ok(u)
     }
@@ -795,7 +834,14 @@ impl Parser<'_> {
             }
             Some(Tok::Open) => {
                 self.pos += 1;
+                if self.depth >= MAX_NESTING {
+                    return err(format!(
+                        "parentheses nested deeper than {MAX_NESTING} levels in the unit"
+                    ));
+                }
+                self.depth += 1;
                 let u = self.expr()?;
+                self.depth -= 1;
                 if self.peek() != Some(&Tok::Close) {
                     return err("unclosed parenthesis in the unit");
                 }
@@ -1168,5 +1214,29 @@ mod tests {
         assert_eq!(fmt_num(1e-6), "1e-6");
         assert_eq!(fmt_num(0.04), "0.04");
         assert_eq!(fmt_num(6450.0), "6450");
+    }
+
+    #[test]
+    fn exponents_are_checked_not_saturated() {
+        // m^100 m^100 / m^100 / m^26 saturated to m^1 and was taken for a length (issue 7)
+        let e = parse("0.00015 m^100 m^100/m^100/m^26", Length).unwrap_err();
+        assert!(e.0.contains("exponent beyond"), "{e}");
+        assert!(parse("1 m^13", Length).is_err());
+        assert!(parse("1 m^7 m^7/m^13", Length).is_err());
+        assert!(close(si("1 m^12/m^11", Length), 1.0));
+        assert!(close(si("150 W/m^2/K", HeatTransfer), 150.0));
+    }
+
+    #[test]
+    fn nesting_and_length_are_bounded() {
+        // 100 000 nested parentheses overflowed the stack (an abort, issue 7)
+        let deep = format!("1 {}m{}", "(".repeat(100_000), ")".repeat(100_000));
+        let e = parse(&deep, Length).unwrap_err();
+        assert!(e.0.contains("characters long"), "{e}");
+        let nested = format!("1 {}m{}", "(".repeat(9), ")".repeat(9));
+        let e = parse(&nested, Length).unwrap_err();
+        assert!(e.0.contains("nested deeper than 8"), "{e}");
+        let ok = format!("1 {}m{}", "(".repeat(8), ")".repeat(8));
+        assert!(close(si(&ok, Length), 1.0));
     }
 }

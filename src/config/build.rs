@@ -1,7 +1,9 @@
 //! From a [`Config`] (values as written) to a validated, SI [`Scenario`].
 
 use super::presets::{preset, set_field};
-use super::schema::{KeyDoc, KeyKind, MATERIAL_FIELDS};
+use super::schema::{
+    KeyDoc, KeyKind, MATERIAL_FIELDS, MAX_DRIVE_EDGES, MAX_DRIVE_POINTS, MAX_FORCED_STEPS,
+};
 use super::{key_doc, suggest, Config, ConfigError, Raw};
 use crate::model::actuator::ActuatorSpec;
 use crate::model::constitutive::Sublayers;
@@ -109,7 +111,7 @@ fn integer_value(raw: &Raw) -> Option<i64> {
 /// An integer key's value within its bounds.
 fn integer_of(key: &str, raw: &Raw) -> Result<i64, String> {
     let (lo, hi) = integer_bounds(key);
-    let expected = if hi < i64::MAX / 2 && hi < u32::MAX as i64 {
+    let expected = if hi < i64::MAX / 2 {
         format!("an integer between {lo} and {hi}")
     } else if lo > i64::MIN {
         format!("an integer >= {lo}")
@@ -119,6 +121,7 @@ fn integer_of(key: &str, raw: &Raw) -> Result<i64, String> {
     match integer_value(raw) {
         Some(i) if i >= lo && i <= hi => Ok(i),
         Some(i) if i < lo => Err(format!("expected an integer >= {lo}, found {i}")),
+        Some(i) => Err(format!("expected {expected}, found {i}")),
         _ => Err(format!("expected {expected}, found {}", raw.describe())),
     }
 }
@@ -137,6 +140,56 @@ fn quantity_of(raw: &Raw, d: Dimension) -> Result<Parsed, String> {
             other.describe()
         )),
     }
+}
+
+/// A bound in words for messages: "10 mm", "1000 K".
+fn bound_text(v: f64, d: Dimension) -> String {
+    match d {
+        Dimension::Temperature => format!("{} K ({})", fmt_num(v), format_quantity(v, d)),
+        Dimension::Time => format!("{} s", fmt_num(v)),
+        _ => format_quantity(v, d),
+    }
+}
+
+/// Checks a value against its key's [`super::limits`] (sign and order are checked elsewhere:
+/// only positive values below the minimum, and magnitudes above the maximum, fail here). The
+/// error is "expected ..." without the "found" part.
+fn within_limits(key: &str, v: f64, d: Dimension) -> Result<(), String> {
+    let Some(l) = super::limits(key) else {
+        return Ok(());
+    };
+    if v.abs() > l.max || (v > 0.0 && v < l.min) {
+        let range = if l.min > 0.0 {
+            format!("from {} to {}", bound_text(l.min, d), bound_text(l.max, d))
+        } else if d == Dimension::Temperature {
+            format!("of at most {}", bound_text(l.max, d))
+        } else {
+            format!("of magnitude at most {}", bound_text(l.max, d))
+        };
+        return Err(format!(
+            "expected {} {range} (the accepted range: beyond it the model's arithmetic overflows or its work is unbounded)",
+            d.name()
+        ));
+    }
+    Ok(())
+}
+
+/// Checks an SI value against the accepted range of a numeric key (for sweeps, designs and fits
+/// that choose values themselves); the error says what is accepted.
+pub fn check_limits(key: &str, v: f64) -> Result<(), String> {
+    let d = match key_doc(&super::canonical(key)).map(|d| d.kind) {
+        Some(KeyKind::Quantity(d)) => d,
+        Some(KeyKind::Integer) => {
+            let raw = if v.fract() == 0.0 && v.abs() < 9.0e15 {
+                Raw::Int(v as i64)
+            } else {
+                Raw::Float(v)
+            };
+            return integer_of(key, &raw).map(|_| ());
+        }
+        _ => Dimension::Dimensionless,
+    };
+    within_limits(key, v, d).map_err(|m| format!("{m}, found {}", bound_text(v, d)))
 }
 
 /// One of the allowed names (case is ignored).
@@ -194,6 +247,9 @@ fn points_of(raw: &Raw) -> Result<Points, (String, Option<usize>)> {
             None,
         ));
     }
+    if items.len() > MAX_DRIVE_POINTS {
+        return Err((too_many_points(items.len()), None));
+    }
     let mut out: Vec<(f64, f64)> = Vec::with_capacity(items.len());
     for (n, (item, line)) in items.iter().enumerate() {
         let n = n + 1;
@@ -213,11 +269,11 @@ fn points_of(raw: &Raw) -> Result<Points, (String, Option<usize>)> {
             }
         };
         let t = quantity_of(&pair[0].0, Dimension::Time)
-            .map_err(|m| (format!("point {n}: time: {m}"), *line))?
-            .value;
+            .and_then(|p| point_limits(p.value, Dimension::Time))
+            .map_err(|m| (format!("point {n}: time: {m}"), *line))?;
         let i = quantity_of(&pair[1].0, Dimension::Current)
-            .map_err(|m| (format!("point {n}: current: {m}"), *line))?
-            .value;
+            .and_then(|p| point_limits(p.value, Dimension::Current))
+            .map_err(|m| (format!("point {n}: current: {m}"), *line))?;
         if let Some(&(t0, _)) = out.last() {
             if t <= t0 {
                 return Err((
@@ -233,6 +289,33 @@ fn points_of(raw: &Raw) -> Result<Points, (String, Option<usize>)> {
         out.push((t, i));
     }
     Ok(out)
+}
+
+fn too_many_points(n: usize) -> String {
+    format!(
+        "a drive of {n} points; at most {MAX_DRIVE_POINTS} are accepted (each point restarts the integrator): resample the drive"
+    )
+}
+
+/// A drive point's time or current within the bounds of `drive.start` and `drive.current`.
+fn point_limits(v: f64, d: Dimension) -> Result<f64, String> {
+    let key = if d == Dimension::Time {
+        "drive.start"
+    } else {
+        "drive.current"
+    };
+    within_limits(key, v, d)
+        .map(|()| v)
+        .map_err(|m| format!("{m}, found {}", fmt_num(v)))
+}
+
+/// Whether the first field of a CSV row is a column name: it starts with a letter and is not a
+/// spelled non-finite number (`nan,0` is a bad row, not a header, issue 7).
+fn looks_like_header(field: &str) -> bool {
+    let lower = field.trim_start_matches(['+', '-']).to_ascii_lowercase();
+    let word: String = lower.chars().take_while(|c| c.is_alphabetic()).collect();
+    field.chars().next().is_some_and(char::is_alphabetic)
+        && !matches!(word.as_str(), "nan" | "inf" | "infinity")
 }
 
 /// Rows of `time, current` from a CSV text (header optional); errors carry the 1-based row.
@@ -257,11 +340,7 @@ pub(crate) fn parse_csv(text: &str) -> Result<Points, (Option<usize>, String)> {
         .map(|f| f.trim().trim_matches('"').trim())
         .filter(|f| !f.is_empty())
         .collect();
-        if header_allowed
-            && fields
-                .first()
-                .is_some_and(|f| units::parse_quantity(f).is_err())
-        {
+        if header_allowed && fields.first().is_some_and(|f| looks_like_header(f)) {
             header_allowed = false;
             continue;
         }
@@ -276,11 +355,13 @@ pub(crate) fn parse_csv(text: &str) -> Result<Points, (Option<usize>, String)> {
             ));
         }
         let t = units::parse(fields[0], Dimension::Time)
-            .map_err(|e| (Some(row), format!("time: {e}")))?
-            .value;
+            .map_err(|e| e.0)
+            .and_then(|p| point_limits(p.value, Dimension::Time))
+            .map_err(|e| (Some(row), format!("time: {e}")))?;
         let c = units::parse(fields[1], Dimension::Current)
-            .map_err(|e| (Some(row), format!("current: {e}")))?
-            .value;
+            .map_err(|e| e.0)
+            .and_then(|p| point_limits(p.value, Dimension::Current))
+            .map_err(|e| (Some(row), format!("current: {e}")))?;
         if let Some(&(t0, _)) = out.last() {
             if t <= t0 {
                 return Err((
@@ -292,6 +373,9 @@ pub(crate) fn parse_csv(text: &str) -> Result<Points, (Option<usize>, String)> {
                     ),
                 ));
             }
+        }
+        if out.len() == MAX_DRIVE_POINTS {
+            return Err((Some(row), too_many_points(out.len() + 1)));
         }
         out.push((t, c));
     }
@@ -354,6 +438,10 @@ pub(crate) fn build(cfg: &Config) -> Result<Built, ConfigError> {
         None
     };
     let simulation = b.simulation()?;
+    b.drive_edges("drive", &drive, simulation.duration)?;
+    if let Some(a) = &antagonist {
+        b.drive_edges("antagonist_drive", &a.drive, simulation.duration)?;
+    }
     b.lumped_check(&environment, &actuator, &drive);
     let name = Path::new(cfg.name())
         .file_stem()
@@ -422,6 +510,8 @@ impl B<'_> {
                 if let Some(w) = p.warning {
                     self.warn(key, w);
                 }
+                within_limits(key, p.value, d)
+                    .map_err(|m| self.err(key, format!("{m}, found {}", e.value.describe())))?;
                 Ok(Some(p.value))
             }
             Err(m) => Err(self.err(key, m)),
@@ -1165,7 +1255,7 @@ impl B<'_> {
                     Some(base) if p.is_relative() && !base.as_os_str().is_empty() => base.join(p),
                     _ => p.to_path_buf(),
                 };
-                let text = std::fs::read_to_string(&full).map_err(|err| {
+                let text = super::read_input(&full).map_err(|err| {
                     self.err(
                         &fk,
                         format!("cannot read the drive file {}: {err}", full.display()),
@@ -1182,6 +1272,37 @@ impl B<'_> {
             }
             _ => Drive::Off,
         })
+    }
+
+    /// Refuses a pulse train with more than [`MAX_DRIVE_EDGES`] edges within the duration: each
+    /// edge restarts the integrator, so `period = "1 ns"` would be 2·10⁹ restarts.
+    fn drive_edges(&self, table: &str, drive: &Drive, duration: f64) -> Result<(), ConfigError> {
+        let Drive::Pwm {
+            period,
+            count,
+            start,
+            ..
+        } = drive
+        else {
+            return Ok(());
+        };
+        let periods = ((duration - start) / period).ceil().max(0.0);
+        let periods = count.map_or(periods, |n| periods.min(n as f64));
+        let edges = 2.0 * periods;
+        if edges > MAX_DRIVE_EDGES {
+            let pk = format!("{table}.period");
+            return Err(self.err(
+                &pk,
+                format!(
+                    "a period of {} gives {} current edges within simulation.duration ({}); at most {} are accepted (each restarts the integrator): lengthen the period, shorten the duration or set {table}.count",
+                    format_quantity(*period, Dimension::Time),
+                    fmt_num(edges),
+                    format_quantity(duration, Dimension::Time),
+                    fmt_num(MAX_DRIVE_EDGES)
+                ),
+            ));
+        }
+        Ok(())
     }
 
     fn simulation(&mut self) -> Result<SimulationSettings, ConfigError> {
@@ -1208,11 +1329,17 @@ impl B<'_> {
             None => d.output_interval.min(duration),
         };
         let rows = duration / output_interval;
-        if rows > 1e7 {
-            self.warn(
+        let max_rows = crate::sim::MAX_SAMPLES as f64;
+        if rows > max_rows * (1.0 + 1e-9) {
+            return Err(self.err(
                 ok,
-                format!("the trace will have {} rows", fmt_num(rows.round())),
-            );
+                format!(
+                    "the trace would have {} rows (simulation.duration / simulation.output_interval); at most {} are accepted (the trace is held in memory for the summary and plots): raise the interval to at least {}",
+                    fmt_num(rows.round()),
+                    fmt_num(max_rows),
+                    format_quantity(duration / max_rows, Dimension::Time)
+                ),
+            ));
         }
         let rk = "simulation.rtol";
         let rtol = self.q_or(rk, d.rtol)?;
@@ -1233,6 +1360,19 @@ impl B<'_> {
             Some(v) => self.positive(mk, v)?,
             None => d.max_step,
         };
+        if duration / max_step > MAX_FORCED_STEPS {
+            return Err(self.err(
+                mk,
+                format!(
+                    "{} forces {} steps over simulation.duration ({}); at most {} are accepted: raise it to at least {}",
+                    format_quantity(max_step, Dimension::Time),
+                    fmt_num((duration / max_step).round()),
+                    format_quantity(duration, Dimension::Time),
+                    fmt_num(MAX_FORCED_STEPS),
+                    format_quantity(duration / MAX_FORCED_STEPS, Dimension::Time)
+                ),
+            ));
+        }
         let kinetics = match self.text("simulation.kinetics")? {
             "tanaka" => {
                 if self.is_set("simulation.kappa") {

@@ -23,10 +23,11 @@ mod build;
 mod presets;
 mod schema;
 
-pub use build::Built;
+pub use build::{check_limits, Built};
 pub use presets::{get_field as material_field, preset, presets, Preset};
 pub use schema::{
-    key_doc, reference_markdown, schema, KeyDoc, KeyKind, MATERIAL_KEYS, PRESET_NAMES,
+    key_doc, limits, reference_markdown, schema, KeyDoc, KeyKind, Limits, MATERIAL_KEYS,
+    MAX_DRIVE_EDGES, MAX_DRIVE_POINTS, MAX_DURATION, MAX_FORCED_STEPS, PRESET_NAMES,
 };
 
 use crate::units::{self, fmt_num};
@@ -86,12 +87,29 @@ pub(crate) enum Raw {
     Table,
 }
 
+/// Longest piece of the user's text quoted back in a message, in characters.
+pub const MAX_QUOTE_CHARS: usize = 200;
+
+/// `s` cut to [`MAX_QUOTE_CHARS`] characters, with an ellipsis and the full length when cut (a
+/// 10 MB single-line file must not be echoed into stderr).
+pub fn clip(s: &str) -> String {
+    match s.char_indices().nth(MAX_QUOTE_CHARS) {
+        None => s.to_string(),
+        Some((i, _)) => format!("{}… ({} characters)", &s[..i], s.chars().count()),
+    }
+}
+
+/// [`clip`] applied to every line of a message.
+pub fn clip_lines(s: &str) -> String {
+    s.lines().map(clip).collect::<Vec<_>>().join("\n")
+}
+
 impl Raw {
     /// What the user wrote, for "found ..." in messages.
     pub(crate) fn describe(&self) -> String {
         match self {
             Raw::Str(s) if s.is_empty() => "an empty string".into(),
-            Raw::Str(s) => format!("\"{s}\""),
+            Raw::Str(s) => format!("\"{}\"", clip(s)),
             Raw::Int(i) => i.to_string(),
             Raw::Float(x) if x.is_nan() => "nan".into(),
             Raw::Float(x) if x.is_infinite() => {
@@ -140,17 +158,85 @@ fn table_names() -> Vec<&'static str> {
     schema::TABLES.iter().map(|(t, _)| *t).collect()
 }
 
-/// 1-based line of a byte offset.
-fn line_of(text: &str, offset: usize) -> usize {
-    let end = offset.min(text.len());
-    text.as_bytes()[..end]
-        .iter()
-        .filter(|&&b| b == b'\n')
-        .count()
-        + 1
+/// Byte offsets of the line starts of a text, so that the line of an offset is a binary search
+/// (recounting newlines per value made a 100 000-point table take over a minute, issue 7).
+struct Lines(Vec<usize>);
+
+impl Lines {
+    fn new(text: &str) -> Lines {
+        let mut starts = vec![0];
+        starts.extend(
+            text.bytes()
+                .enumerate()
+                .filter(|(_, b)| *b == b'\n')
+                .map(|(i, _)| i + 1),
+        );
+        Lines(starts)
+    }
+
+    /// 1-based line of a byte offset.
+    fn line(&self, offset: usize) -> usize {
+        self.0.partition_point(|&s| s <= offset)
+    }
 }
 
-fn to_raw(v: &Spanned<DeValue<'_>>, text: Option<&str>) -> Raw {
+/// 1-based line of a byte offset.
+#[cfg(test)]
+fn line_of(text: &str, offset: usize) -> usize {
+    Lines::new(text).line(offset)
+}
+
+/// Largest input file (configuration or drive CSV) that is read, bytes.
+pub const MAX_INPUT_BYTES: u64 = 16 << 20;
+
+/// Reads a text input file: only a regular file (a FIFO would block, a device never end), at most
+/// [`MAX_INPUT_BYTES`]. The error says what is wrong, without the path (the caller names it).
+pub(crate) fn read_input(path: &Path) -> Result<String, String> {
+    use std::io::Read;
+    let meta = std::fs::metadata(path).map_err(|e| os_message(&e))?;
+    if !meta.is_file() {
+        return Err(if meta.is_dir() {
+            "it is a directory, not a file".to_string()
+        } else {
+            "it is not a regular file (a device, FIFO or socket); expected a text file".to_string()
+        });
+    }
+    if meta.len() > MAX_INPUT_BYTES {
+        return Err(format!(
+            "it holds {} MB; input files are limited to {} MB",
+            meta.len() >> 20,
+            MAX_INPUT_BYTES >> 20
+        ));
+    }
+    let file = std::fs::File::open(path).map_err(|e| os_message(&e))?;
+    let mut bytes = Vec::new();
+    file.take(MAX_INPUT_BYTES + 1)
+        .read_to_end(&mut bytes)
+        .map_err(|e| os_message(&e))?;
+    if bytes.len() as u64 > MAX_INPUT_BYTES {
+        return Err(format!(
+            "it holds more than {} MB; input files are limited to that",
+            MAX_INPUT_BYTES >> 20
+        ));
+    }
+    String::from_utf8(bytes).map_err(|e| {
+        format!(
+            "it is not UTF-8 text (invalid byte at offset {})",
+            e.utf8_error().valid_up_to()
+        )
+    })
+}
+
+/// An operating-system error as a short phrase ("No such file or directory").
+fn os_message(e: &std::io::Error) -> String {
+    let s = e.to_string();
+    match s.find(" (os error") {
+        Some(i) => s[..i].to_string(),
+        None => s,
+    }
+}
+
+fn to_raw(v: &Spanned<DeValue<'_>>, text: Option<&Lines>) -> Raw {
     match v.get_ref() {
         DeValue::String(s) => Raw::Str(s.to_string()),
         DeValue::Integer(i) => match i64::from_str_radix(i.as_str(), i.radix()) {
@@ -162,12 +248,7 @@ fn to_raw(v: &Spanned<DeValue<'_>>, text: Option<&str>) -> Raw {
         DeValue::Datetime(d) => Raw::Datetime(d.to_string()),
         DeValue::Array(a) => Raw::Array(
             a.iter()
-                .map(|item| {
-                    (
-                        to_raw(item, text),
-                        text.map(|t| line_of(t, item.span().start)),
-                    )
-                })
+                .map(|item| (to_raw(item, text), text.map(|t| t.line(item.span().start))))
                 .collect(),
         ),
         DeValue::Table(_) => Raw::Table,
@@ -247,7 +328,7 @@ impl Config {
     /// Reads a configuration file; its directory is the base of relative paths (`drive.file`).
     pub fn from_file(path: &Path) -> Result<Config, ConfigError> {
         let name = path.display().to_string();
-        let text = std::fs::read_to_string(path).map_err(|e| ConfigError {
+        let text = read_input(path).map_err(|e| ConfigError {
             file: name.clone(),
             line: None,
             key: None,
@@ -269,9 +350,10 @@ impl Config {
             key,
             message,
         };
+        let lines = Lines::new(text);
         let root = DeTable::parse(text).map_err(|e| {
-            let line = e.span().map(|s| line_of(text, s.start));
-            fail(line, None, e.to_string().trim_end().to_string())
+            let line = e.span().map(|s| lines.line(s.start));
+            fail(line, None, clip_lines(e.to_string().trim_end()))
         })?;
         let root = root.get_ref();
         if root.is_empty() {
@@ -293,7 +375,7 @@ impl Config {
         let tables = table_names();
         for (tkey, tval) in tops {
             let tname: &str = tkey.get_ref();
-            let tline = line_of(text, tkey.span().start);
+            let tline = lines.line(tkey.span().start);
             let known = tables.contains(&tname) || tname == "wire";
             let DeValue::Table(t) = tval.get_ref() else {
                 // a key outside any table
@@ -304,7 +386,7 @@ impl Config {
                     Some(d) => format!("a key outside any table (did you mean `{}`?)", d.key),
                     None if known => format!(
                         "expected a table [{tname}], found {}",
-                        to_raw(tval, Some(text)).describe()
+                        to_raw(tval, Some(&lines)).describe()
                     ),
                     None => "unknown key outside any table".to_string(),
                 };
@@ -337,7 +419,7 @@ impl Config {
             for (k, v) in keys {
                 let written = format!("{tname}.{}", k.get_ref());
                 let key = canonical(&written);
-                let line = line_of(text, k.span().start);
+                let line = lines.line(k.span().start);
                 if key_doc(&key).is_none() || (tname == "wire" && k.get_ref() == "kind") {
                     let msg = if tname == "wire" && k.get_ref() == "kind" {
                         "[wire] is always kind = \"wire\"; use [actuator] to choose the kind"
@@ -352,7 +434,7 @@ impl Config {
                 cfg.entries.insert(
                     key,
                     Entry {
-                        value: to_raw(v, Some(text)),
+                        value: to_raw(v, Some(&lines)),
                         origin: Origin::File { line },
                         written,
                     },

@@ -496,6 +496,100 @@ const BASE: &[KeyDoc] = &[
     ),
 ];
 
+/// The accepted magnitude of a numeric key, SI: a value that passes its sign and order checks
+/// must also lie here, so that no key alone can make the first evaluation non-finite or the work
+/// unbounded (issue 7: `ambient = "1e6 degC"`, `density = 1e-308`, `notch_diameter = 1e308`).
+/// The bounds are far outside any real NiTi actuator and far inside what f64 arithmetic survives.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Limits {
+    /// Smallest accepted magnitude of a non-zero value (0: none).
+    pub min: f64,
+    /// Largest accepted magnitude.
+    pub max: f64,
+}
+
+const fn lim(min: f64, max: f64) -> Option<Limits> {
+    Some(Limits { min, max })
+}
+
+/// Longest simulated time, s (about 11.6 days; a lumped thermal model has nothing to say beyond).
+pub const MAX_DURATION: f64 = 1e6;
+/// Most internal steps that `simulation.max_step` alone may force (duration / max_step).
+pub const MAX_FORCED_STEPS: f64 = 1e6;
+/// Most drive edges (instants where the current jumps) in one run: every edge restarts the
+/// integrator, so a 1 ns PWM period or a 10⁷-row drive file is refused up front.
+pub const MAX_DRIVE_EDGES: f64 = 1e6;
+/// Most points of a table or CSV drive.
+pub const MAX_DRIVE_POINTS: usize = 100_000;
+
+/// The accepted range of a numeric key (by its name within its table, so `[antagonist]` and
+/// `[antagonist_drive]` share the bounds of `[actuator]` and `[drive]`).
+pub fn limits(key: &str) -> Option<Limits> {
+    let name = key.rsplit('.').next().unwrap_or(key);
+    let in_load = key.starts_with("load.");
+    match name {
+        "fiber_diameter" | "diameter" => lim(1e-6, 1e-2),
+        "notch_diameter" => lim(1e-6, 10.0),
+        "disk_thickness" => lim(0.0, 10.0),
+        "gap" => lim(1e-7, 10.0),
+        "length" => lim(1e-6, 1e3),
+        "free_stroke" => lim(0.0, 1e3),
+        "spring_stiffness" => lim(0.0, 1e10),
+        "spring_preload" => lim(0.0, 1e6),
+        "density" => lim(100.0, 1e5),
+        "specific_heat" => lim(1.0, 1e5),
+        "latent_heat" => lim(0.0, 1e7),
+        "resistivity_martensite" | "resistivity_austenite" => lim(1e-10, 1e-2),
+        "resistivity_temperature_coefficient" => lim(0.0, 0.1),
+        "resistivity_reference_temperature"
+        | "austenite_start"
+        | "austenite_finish"
+        | "martensite_start"
+        | "martensite_finish"
+        | "ambient" => lim(0.0, 1000.0),
+        "stress_slope_austenite" | "stress_slope_martensite" => lim(1e3, 1e10),
+        "austenite_modulus" | "martensite_modulus" | "detwinned_modulus" => lim(1e6, 1e13),
+        "plateau_modulus" => lim(0.0, 1e13),
+        "detwinning_stress" => lim(1e3, 1e10),
+        "thermal_conductivity" => lim(1e-3, 1e4),
+        "heat_transfer" => lim(1e-3, 1e6),
+        "heat_transfer_quadratic" => lim(0.0, 1e3),
+        "thermal_C" => lim(1e-6, 1e10),
+        "thermal_a" => lim(1e-6, 1e5),
+        "force" if in_load => lim(0.0, 1e6),
+        "stiffness" if in_load => lim(0.0, 1e10),
+        "preload" if in_load => lim(0.0, 1e6),
+        "mass" => lim(1e-6, 1e6),
+        "damping" => lim(0.0, 1e9),
+        "current" => lim(0.0, 1e4),
+        "width" | "period" => lim(1e-9, MAX_DURATION * 10.0),
+        "start" => lim(0.0, MAX_DURATION * 10.0),
+        "duration" => lim(1e-9, MAX_DURATION),
+        "output_interval" => lim(1e-12, MAX_DURATION),
+        "rtol" => lim(1e-12, 0.1),
+        "atol_temperature" => lim(1e-10, 100.0),
+        "max_step" => lim(1e-12, MAX_DURATION * 10.0),
+        "kappa" => lim(1e-3, 1e3),
+        _ => None,
+    }
+}
+
+/// A key's range in words for the reference page ("1 µm – 10 mm"), "" when it has none.
+pub(crate) fn limits_text(doc: &KeyDoc) -> String {
+    let (Some(l), Quantity(d)) = (limits(doc.key), doc.kind) else {
+        return String::new();
+    };
+    let f = |v: f64| match d {
+        D::Temperature => format!("{} K", crate::units::fmt_num(v)),
+        _ => format_quantity(v, d),
+    };
+    if l.min > 0.0 {
+        format!("{} – {}", f(l.min), f(l.max))
+    } else {
+        format!("≤ {}", f(l.max))
+    }
+}
+
 /// The `[actuator]` keys that `[antagonist]` may override.
 pub(crate) const ACTUATOR_KEYS: &[&str] = &[
     "kind",
@@ -645,11 +739,20 @@ pub fn reference_markdown() -> String {
            `\"10.3 MPa/degC\"` is 10.3 MPa/K. A plain temperature is kelvin; below 150 it is accepted with a \
            warning (it looks like °C).\n\
          - Plain angles are radians: write `\"60 deg\"`.\n\
-         - NaN and infinity (`nan`, `inf`, `\"inf\"`) are rejected.\n\n",
+         - NaN and infinity (`nan`, `inf`, `\"inf\"`) are rejected.\n\
+         - A unit has at most 100 characters, 8 levels of parentheses and exponents within ±12.\n\
+         - Every numeric key has an accepted magnitude (the column below): far outside any real \
+           actuator, but inside what the arithmetic survives, so that no single value makes the first \
+           evaluation non-finite or the work unbounded. Beyond the keys' own bounds: at most \
+           1e6 internal steps forced by `simulation.max_step` (duration / max_step), 2e6 trace rows \
+           (duration / output_interval), 1e6 drive edges (a PWM's 2 per period), 100 000 table or \
+           CSV points, and input files of at most 16 MB.\n\n",
     );
     for (table, intro) in TABLES {
         s.push_str(&format!("## `[{table}]`\n\n{intro}\n\n"));
-        s.push_str("| key | type | SI unit | default | meaning |\n|---|---|---|---|---|\n");
+        s.push_str(
+            "| key | type | SI unit | default | accepted magnitude | meaning |\n|---|---|---|---|---|---|\n",
+        );
         for d in schema()
             .iter()
             .filter(|d| d.key.split('.').next() == Some(*table))
@@ -667,11 +770,12 @@ pub fn reference_markdown() -> String {
                 },
             };
             s.push_str(&format!(
-                "| `{}` | {} | {} | {} | {} |\n",
+                "| `{}` | {} | {} | {} | {} | {} |\n",
                 d.key,
                 kind_text(d.kind),
                 d.unit,
                 default,
+                limits_text(d),
                 d.doc
             ));
         }

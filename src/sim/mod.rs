@@ -28,8 +28,8 @@ pub use summary::{run_warnings, Summary};
 /// Dimension of the integrated state.
 pub const N: usize = 8;
 
-/// Most output rows one run may write (≈ 1.5 GB of samples).
-pub const MAX_SAMPLES: usize = 10_000_000;
+/// Most output rows one run may write (≈ 300 MB of samples; issue 7: 1e7 rows needed 12 GB).
+pub const MAX_SAMPLES: usize = 2_000_000;
 
 /// One output instant of the trace, SI (temperatures in K).
 #[derive(Debug, Clone, Copy, PartialEq)]

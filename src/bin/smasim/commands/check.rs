@@ -90,6 +90,15 @@ pub fn exec(args: CheckArgs) -> anyhow::Result<u8> {
             ),
         ),
         (
+            "current per fibre / still-air rating",
+            format!(
+                "{} / {}",
+                eng(r.rating_current_per_fiber_A, "A"),
+                r.rated_current_per_fiber_A
+                    .map_or("— (outside 25–510 µm)".into(), |i| eng(i, "A"))
+            ),
+        ),
+        (
             "temperature rise the drive reaches",
             format!("{:.1} K (before latent heat)", r.drive_rise_K),
         ),

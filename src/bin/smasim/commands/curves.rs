@@ -29,6 +29,9 @@ pub struct CurvesArgs {
     pub json: bool,
 }
 
+/// Most points of one curve.
+const MAX_CURVE_POINTS: usize = 100_000;
+
 /// Parses "A..B:N" (A and B lengths with optional units) into (a, b, n).
 pub fn parse_range(
     text: &str,
@@ -61,6 +64,11 @@ pub fn parse_range(
     if n < 2 {
         return Err(bad("at least 2 points".into()));
     }
+    if n > MAX_CURVE_POINTS {
+        return Err(bad(format!(
+            "{n} points; at most {MAX_CURVE_POINTS} are accepted"
+        )));
+    }
     if !(a.is_finite() && b.is_finite()) || b <= a {
         return Err(bad("B must be above A".into()));
     }
@@ -75,7 +83,11 @@ pub fn exec(args: CurvesArgs) -> anyhow::Result<u8> {
         t.split(',')
             .map(|v| {
                 smasim::units::parse(v.trim(), smasim::units::Dimension::Temperature)
-                    .map(|p| Family::Temperature(p.value))
+                    .map_err(|e| e.to_string())
+                    .and_then(|p| {
+                        smasim::config::check_limits("environment.ambient", p.value)
+                            .map(|()| Family::Temperature(p.value))
+                    })
                     .map_err(|e| Error::Input(format!("--temperatures `{v}`: {e}")))
             })
             .collect::<Result<_, _>>()?
@@ -96,8 +108,45 @@ pub fn exec(args: CurvesArgs) -> anyhow::Result<u8> {
         Some(e) => parse_range(e, smasim::units::Dimension::Length, "--extension")?,
         None => (0.0, (1.5 * rest).max(1e-6), 61),
     };
+    // the actuator may be compressed to nothing at most and stretched to twice its memorized
+    // length: beyond, the geometry has no meaning (0..1e308 m wrote NaN and infinity, issue 7)
+    let l_mem = g.memorized_length();
+    if args.extension.is_some() && (a <= -l_mem || b > l_mem) {
+        return Err(Error::Input(format!(
+            "--extension: the range must lie within ({}, {}] (the memorized length {} compressed to nothing or doubled), found {} m..{} m",
+            smasim::units::format_quantity(-l_mem, smasim::units::Dimension::Length),
+            smasim::units::format_quantity(l_mem, smasim::units::Dimension::Length),
+            smasim::units::format_quantity(l_mem, smasim::units::Dimension::Length),
+            smasim::units::fmt_num(a),
+            smasim::units::fmt_num(b)
+        ))
+        .into());
+    }
     let xs = extension_range(a, b, n, Some(rest));
     let cs = curves(sc, &families, &xs);
+    for c in &cs {
+        if let Some(p) = c.points.iter().find(|p| {
+            ![
+                p.displacement_m,
+                p.force_N,
+                p.strain,
+                p.stress_Pa,
+                p.martensite_fraction,
+            ]
+            .iter()
+            .all(|x| x.is_finite())
+        }) {
+            return Err(Error::Run(format!(
+                "the curve {} is not finite at an extension of {}: nothing written",
+                match c.family {
+                    Family::Fraction(x) => format!("ξ = {x}"),
+                    Family::Temperature(t) => format!("at {:.1} °C", t - 273.15),
+                },
+                smasim::units::format_quantity(p.displacement_m, smasim::units::Dimension::Length)
+            ))
+            .into());
+        }
+    }
     let label = |f: &Family| match f {
         Family::Fraction(x) => format!("ξ = {x:.2}"),
         Family::Temperature(t) => format!("{:.1} °C", t - 273.15),
