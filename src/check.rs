@@ -122,8 +122,9 @@ pub struct CheckReport {
     /// a = h A/(ρ c_p V) at a 90 °C surface in the configured medium, radiation included, 1/s.
     pub thermal_a: f64,
     pub time_constant_s: f64,
-    /// h at a 90 °C surface (radiation included), W/(m²·K).
-    pub heat_transfer_W_per_m2K: f64,
+    /// h at a 90 °C surface (radiation included), W/(m²·K); None when thermal_C and thermal_a
+    /// replace the physical heat transfer.
+    pub heat_transfer_W_per_m2K: Option<f64>,
     /// Peak terminal current of the drive, A, and C i²/a for its fibre current, K.
     pub drive_peak_current_A: f64,
     /// Still-air recommended current of one fibre of this diameter, A (None outside 25–510 µm).
@@ -305,7 +306,7 @@ pub fn check(sc: &Scenario) -> Result<CheckReport> {
         thermal_C: c,
         thermal_a: a,
         time_constant_s: 1.0 / a,
-        heat_transfer_W_per_m2K: h,
+        heat_transfer_W_per_m2K: h.is_finite().then_some(h),
         drive_peak_current_A: i_peak,
         rated_current_per_fiber_A: rated_current(g.fiber_diameter()),
         rating_current_per_fiber_A: rating_current(&sc.drive, spec.paths),

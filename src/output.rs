@@ -25,6 +25,16 @@ fn io_error(path: &Path, source: io::Error) -> Error {
 /// file next to the target, is synced, and the temporary file is renamed over the target (replacing
 /// an existing file). On failure the temporary file is removed and the target is left untouched.
 pub fn write_atomic(path: &Path, bytes: &[u8]) -> Result<()> {
+    write_atomic_with(path, |w| w.write_all(bytes).map_err(|e| io_error(path, e)))
+}
+
+/// As [`write_atomic`], with the content streamed by `fill` into a buffered writer on the
+/// temporary file (a trace of millions of rows is never held as text in memory). If `fill` fails
+/// the temporary file is removed and the target is left untouched.
+pub fn write_atomic_with(
+    path: &Path,
+    fill: impl FnOnce(&mut dyn Write) -> Result<()>,
+) -> Result<()> {
     let file_name = path.file_name().ok_or_else(|| {
         io_error(
             path,
@@ -36,9 +46,10 @@ pub fn write_atomic(path: &Path, bytes: &[u8]) -> Result<()> {
         _ => PathBuf::from("."),
     };
     fs::create_dir_all(&dir).map_err(|e| io_error(&dir, e))?;
+    remove_stale_temporaries(&dir, &file_name.to_string_lossy());
 
     // Create a fresh temporary file; `create_new` guarantees we never clobber someone else's.
-    let (tmp, mut file) = {
+    let (tmp, file) = {
         let mut attempt = 0;
         loop {
             let n = TEMP_COUNTER.fetch_add(1, Ordering::Relaxed);
@@ -57,18 +68,88 @@ pub fn write_atomic(path: &Path, bytes: &[u8]) -> Result<()> {
         }
     };
 
-    let written = file
-        .write_all(bytes)
-        .and_then(|()| file.sync_all())
-        .and_then(|()| {
-            drop(file);
-            fs::rename(&tmp, path)
-        });
-    if let Err(e) = written {
+    let mut w = io::BufWriter::new(file);
+    let written = fill(&mut w).and_then(|()| {
+        let file = w.into_inner().map_err(|e| io_error(path, e.into_error()))?;
+        file.sync_all()
+            .and_then(|()| {
+                drop(file);
+                fs::rename(&tmp, path)
+            })
+            .map_err(|e| io_error(path, e))
+    });
+    if written.is_err() {
         let _ = fs::remove_file(&tmp);
-        return Err(io_error(path, e));
     }
-    Ok(())
+    written
+}
+
+/// Removes the temporaries `.NAME.PID-N.tmp` that a killed writer left in `dir` (a killed
+/// write of a large trace left hundreds of MB that later runs never removed). A temporary is
+/// stale when its process no longer runs; without a `/proc` to ask, none is removed.
+pub fn remove_stale_temporaries(dir: &Path, name: &str) {
+    let proc_fs = Path::new("/proc/self");
+    if !proc_fs.exists() {
+        return;
+    }
+    let Ok(entries) = fs::read_dir(dir) else {
+        return;
+    };
+    let prefix = format!(".{name}.");
+    for e in entries.flatten() {
+        let file = e.file_name();
+        let file = file.to_string_lossy();
+        let Some(rest) = file
+            .strip_prefix(&prefix)
+            .and_then(|r| r.strip_suffix(".tmp"))
+        else {
+            continue;
+        };
+        let Some((pid, n)) = rest.split_once('-') else {
+            continue;
+        };
+        if pid.parse::<u32>().is_err() || n.parse::<u64>().is_err() {
+            continue;
+        }
+        if !Path::new("/proc").join(pid).exists() {
+            let _ = fs::remove_file(e.path());
+        }
+    }
+}
+
+/// Writes a CSV file of numbers streamed row by row (the trace): the same checks as [`write_csv`]
+/// (one value per column, every value finite), without holding the text in memory.
+pub fn write_csv_stream(
+    path: &Path,
+    header: &[&str],
+    rows: impl Iterator<Item = Vec<f64>>,
+) -> Result<()> {
+    let header: Vec<String> = header.iter().map(|h| h.to_string()).collect();
+    write_atomic_with(path, |w| {
+        let mut writer = csv::Writer::from_writer(w);
+        let csv_error = |e: csv::Error| Error::Run(format!("{}: {e}", path.display()));
+        writer.write_record(&header).map_err(csv_error)?;
+        for (i, row) in rows.enumerate() {
+            check_width(path, &header, i, row.len())?;
+            let mut text = Vec::with_capacity(row.len());
+            for (v, name) in row.iter().zip(&header) {
+                if !v.is_finite() {
+                    return Err(non_finite(path, *v, name, i));
+                }
+                text.push(format_f64(*v));
+            }
+            writer.write_record(&text).map_err(csv_error)?;
+        }
+        writer.flush().map_err(|e| io_error(path, e))
+    })
+}
+
+fn non_finite(path: &Path, v: f64, column: &str, row: usize) -> Error {
+    Error::Run(format!(
+        "{}: refusing to write non-finite value {v} in column `{column}` (data row {}); nothing written",
+        path.display(),
+        row + 1
+    ))
 }
 
 /// Formats a finite `f64` so that parsing the text gives back the same number: the shortest
@@ -94,11 +175,7 @@ pub fn write_csv(path: &Path, header: &[&str], rows: &[Vec<f64>]) -> Result<()> 
         let mut text = Vec::with_capacity(row.len());
         for (v, name) in row.iter().zip(&header) {
             if !v.is_finite() {
-                return Err(Error::Run(format!(
-                    "{}: refusing to write non-finite value {v} in column `{name}` (data row {})",
-                    path.display(),
-                    i + 1
-                )));
+                return Err(non_finite(path, *v, name, i));
             }
             text.push(format_f64(*v));
         }
@@ -143,6 +220,524 @@ pub fn write_json(path: &Path, value: &serde_json::Value) -> Result<()> {
     write_atomic(path, text.as_bytes())
 }
 
+/// Name of the manifest a committed output set leaves in its directory: the files of the last run.
+pub const MANIFEST: &str = "smasim-manifest.json";
+const LOCK: &str = ".smasim-lock";
+const STAGING_PREFIX: &str = ".smasim-staging-";
+
+/// Whether process `pid` still runs (true when it cannot be told: nothing is removed then).
+fn alive(pid: u32) -> bool {
+    if !Path::new("/proc/self").exists() {
+        return true;
+    }
+    Path::new("/proc").join(pid.to_string()).exists()
+}
+
+/// The files of one run, written whole as a set (issue 7: two runs into the same `--out`, or a
+/// kill during plotting, left a trace of one run beside plots of another).
+///
+/// Files are written into a staging directory inside the target; [`OutputSet::commit`] then, under
+/// a lock file, removes the files of the previous set (listed in its [`MANIFEST`]) that this one
+/// does not replace, renames every staged file into place and writes the new manifest. A run that
+/// fails or is dropped before committing leaves nothing (its staging directory is removed); the
+/// staging directories and locks of killed runs are removed by the next run.
+#[derive(Debug)]
+pub struct OutputSet {
+    target: PathBuf,
+    staging: PathBuf,
+    committed: bool,
+}
+
+impl OutputSet {
+    /// Creates `target` if needed and a fresh staging directory inside it.
+    pub fn begin(target: &Path) -> Result<OutputSet> {
+        fs::create_dir_all(target).map_err(|e| io_error(target, e))?;
+        remove_stale_staging(target);
+        let mut attempt = 0;
+        loop {
+            let n = TEMP_COUNTER.fetch_add(1, Ordering::Relaxed);
+            let staging = target.join(format!("{STAGING_PREFIX}{}-{n}", std::process::id()));
+            match fs::create_dir(&staging) {
+                Ok(()) => {
+                    return Ok(OutputSet {
+                        target: target.to_path_buf(),
+                        staging,
+                        committed: false,
+                    })
+                }
+                Err(e) if e.kind() == io::ErrorKind::AlreadyExists && attempt < 100 => attempt += 1,
+                Err(e) => return Err(io_error(&staging, e)),
+            }
+        }
+    }
+
+    /// The directory to write the set's files into (the staging directory).
+    pub fn dir(&self) -> &Path {
+        &self.staging
+    }
+
+    /// Moves the written files (paths inside [`OutputSet::dir`]) into the target and returns
+    /// their final paths.
+    pub fn commit(mut self, written: &[PathBuf]) -> Result<Vec<PathBuf>> {
+        let rel: Vec<PathBuf> = written
+            .iter()
+            .map(|p| p.strip_prefix(&self.staging).map(Path::to_path_buf))
+            .collect::<std::result::Result<_, _>>()
+            .map_err(|_| Error::Run("internal error: a file outside the output set".into()))?;
+        let _lock = Lock::acquire(&self.target)?;
+        // files of the previous set that this one does not replace would be left beside it
+        let manifest = self.target.join(MANIFEST);
+        if let Ok(text) = fs::read_to_string(&manifest) {
+            if let Ok(old) = serde_json::from_str::<serde_json::Value>(&text) {
+                for f in old["files"].as_array().into_iter().flatten() {
+                    let Some(f) = f.as_str() else { continue };
+                    let f = Path::new(f);
+                    let inside = f
+                        .components()
+                        .all(|c| matches!(c, std::path::Component::Normal(_)));
+                    if inside && !rel.iter().any(|r| r == f) {
+                        let _ = fs::remove_file(self.target.join(f));
+                    }
+                }
+            }
+        }
+        let mut out = Vec::with_capacity(rel.len());
+        for r in &rel {
+            let to = self.target.join(r);
+            if let Some(parent) = to.parent() {
+                fs::create_dir_all(parent).map_err(|e| io_error(parent, e))?;
+            }
+            fs::rename(self.staging.join(r), &to).map_err(|e| io_error(&to, e))?;
+            out.push(to);
+        }
+        let files: Vec<String> = rel
+            .iter()
+            .map(|r| r.to_string_lossy().into_owned())
+            .collect();
+        write_json(
+            &manifest,
+            &serde_json::json!({ "files": files, "pid": std::process::id() }),
+        )?;
+        self.committed = true;
+        let _ = fs::remove_dir_all(&self.staging);
+        Ok(out)
+    }
+}
+
+impl Drop for OutputSet {
+    fn drop(&mut self) {
+        if !self.committed {
+            let _ = fs::remove_dir_all(&self.staging);
+        }
+    }
+}
+
+/// Removes the staging directories of runs that no longer run (killed during writing).
+fn remove_stale_staging(target: &Path) {
+    let Ok(entries) = fs::read_dir(target) else {
+        return;
+    };
+    for e in entries.flatten() {
+        let name = e.file_name();
+        let name = name.to_string_lossy();
+        let Some(rest) = name.strip_prefix(STAGING_PREFIX) else {
+            continue;
+        };
+        let pid = rest.split('-').next().and_then(|p| p.parse::<u32>().ok());
+        if pid.is_some_and(|p| !alive(p)) {
+            let _ = fs::remove_dir_all(e.path());
+        }
+    }
+}
+
+/// A lock file holding the pid of the run that commits into a directory.
+struct Lock(PathBuf);
+
+impl Lock {
+    fn acquire(dir: &Path) -> Result<Lock> {
+        let path = dir.join(LOCK);
+        let started = std::time::Instant::now();
+        loop {
+            match OpenOptions::new().write(true).create_new(true).open(&path) {
+                Ok(mut f) => {
+                    let _ = write!(f, "{}", std::process::id());
+                    return Ok(Lock(path));
+                }
+                Err(e) if e.kind() == io::ErrorKind::AlreadyExists => {
+                    let holder = fs::read_to_string(&path)
+                        .ok()
+                        .and_then(|t| t.trim().parse::<u32>().ok());
+                    match holder {
+                        Some(pid) if !alive(pid) => {
+                            let _ = fs::remove_file(&path);
+                            continue;
+                        }
+                        // a lock being written, or one whose holder runs: wait for it
+                        _ if started.elapsed() < std::time::Duration::from_secs(30) => {
+                            std::thread::sleep(std::time::Duration::from_millis(20));
+                        }
+                        _ => {
+                            return Err(Error::Run(format!(
+                                "{}: another smasim run is writing into {} (remove {} if none is)",
+                                path.display(),
+                                dir.display(),
+                                path.display()
+                            )))
+                        }
+                    }
+                }
+                Err(e) => return Err(io_error(&path, e)),
+            }
+        }
+    }
+}
+
+impl Drop for Lock {
+    fn drop(&mut self) {
+        let _ = fs::remove_file(&self.0);
+    }
+}
+
+/// The path (`summary.rise_time_s`, `points[3].force_N`) of the first non-finite number in a
+/// serializable value, or None. serde_json writes NaN and infinity as `null`, indistinguishable
+/// from a figure that does not apply: outputs call this first and refuse to write instead.
+pub fn first_non_finite<T: serde::Serialize + ?Sized>(value: &T) -> Option<String> {
+    let mut c = finite::Checker::default();
+    let _ = value.serialize(&mut c);
+    c.found
+}
+
+/// Serializes to JSON, refusing (`Error::Run` naming the field) any non-finite number rather than
+/// turning it into a silent `null`.
+pub fn to_json_finite<T: serde::Serialize + ?Sized>(
+    what: &str,
+    value: &T,
+) -> Result<serde_json::Value> {
+    if let Some(at) = first_non_finite(value) {
+        return Err(Error::Run(format!(
+            "{what}: `{at}` is not a finite number; nothing written"
+        )));
+    }
+    serde_json::to_value(value).map_err(|e| Error::Run(format!("{what}: {e}")))
+}
+
+mod finite {
+    use serde::ser::{self, Serialize};
+    use std::fmt;
+
+    #[derive(Debug)]
+    pub struct Stop;
+    impl fmt::Display for Stop {
+        fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+            f.write_str("non-finite number")
+        }
+    }
+    impl std::error::Error for Stop {}
+    impl ser::Error for Stop {
+        fn custom<T: fmt::Display>(_: T) -> Self {
+            Stop
+        }
+    }
+
+    /// Walks a value; stops at the first non-finite float, keeping its path.
+    #[derive(Default)]
+    pub struct Checker {
+        path: Vec<String>,
+        index: Vec<usize>,
+        pub found: Option<String>,
+    }
+
+    impl Checker {
+        fn float(&mut self, v: f64) -> Result<(), Stop> {
+            if v.is_finite() {
+                return Ok(());
+            }
+            let mut s = String::new();
+            for p in &self.path {
+                if p.starts_with('[') || s.is_empty() {
+                    s.push_str(p);
+                } else {
+                    s.push('.');
+                    s.push_str(p);
+                }
+            }
+            self.found = Some(if s.is_empty() { "value".into() } else { s });
+            Err(Stop)
+        }
+        fn field<T: Serialize + ?Sized>(&mut self, name: String, v: &T) -> Result<(), Stop> {
+            self.path.push(name);
+            let r = v.serialize(&mut *self);
+            self.path.pop();
+            r
+        }
+        fn item<T: Serialize + ?Sized>(&mut self, v: &T) -> Result<(), Stop> {
+            let i = self.index.last_mut().map_or(0, |i| {
+                *i += 1;
+                *i - 1
+            });
+            self.field(format!("[{i}]"), v)
+        }
+        fn open(&mut self) -> Result<&mut Self, Stop> {
+            self.index.push(0);
+            Ok(self)
+        }
+        fn close(&mut self) -> Result<(), Stop> {
+            self.index.pop();
+            Ok(())
+        }
+    }
+
+    macro_rules! ok {
+        ($($f:ident: $t:ty),*) => {$(
+            fn $f(self, _: $t) -> Result<(), Stop> { Ok(()) }
+        )*};
+    }
+
+    impl ser::Serializer for &mut Checker {
+        type Ok = ();
+        type Error = Stop;
+        type SerializeSeq = Self;
+        type SerializeTuple = Self;
+        type SerializeTupleStruct = Self;
+        type SerializeTupleVariant = Self;
+        type SerializeMap = Self;
+        type SerializeStruct = Self;
+        type SerializeStructVariant = Self;
+        ok!(serialize_bool: bool, serialize_i8: i8, serialize_i16: i16, serialize_i32: i32,
+            serialize_i64: i64, serialize_u8: u8, serialize_u16: u16, serialize_u32: u32,
+            serialize_u64: u64, serialize_char: char, serialize_str: &str, serialize_bytes: &[u8],
+            serialize_unit_struct: &'static str);
+        fn serialize_f32(self, v: f32) -> Result<(), Stop> {
+            self.float(v as f64)
+        }
+        fn serialize_f64(self, v: f64) -> Result<(), Stop> {
+            self.float(v)
+        }
+        fn serialize_none(self) -> Result<(), Stop> {
+            Ok(())
+        }
+        fn serialize_some<T: Serialize + ?Sized>(self, v: &T) -> Result<(), Stop> {
+            v.serialize(self)
+        }
+        fn serialize_unit(self) -> Result<(), Stop> {
+            Ok(())
+        }
+        fn serialize_unit_variant(
+            self,
+            _: &'static str,
+            _: u32,
+            _: &'static str,
+        ) -> Result<(), Stop> {
+            Ok(())
+        }
+        fn serialize_newtype_struct<T: Serialize + ?Sized>(
+            self,
+            _: &'static str,
+            v: &T,
+        ) -> Result<(), Stop> {
+            v.serialize(self)
+        }
+        fn serialize_newtype_variant<T: Serialize + ?Sized>(
+            self,
+            _: &'static str,
+            _: u32,
+            variant: &'static str,
+            v: &T,
+        ) -> Result<(), Stop> {
+            self.field(variant.to_string(), v)
+        }
+        fn serialize_seq(self, _: Option<usize>) -> Result<Self, Stop> {
+            self.open()
+        }
+        fn serialize_tuple(self, _: usize) -> Result<Self, Stop> {
+            self.open()
+        }
+        fn serialize_tuple_struct(self, _: &'static str, _: usize) -> Result<Self, Stop> {
+            self.open()
+        }
+        fn serialize_tuple_variant(
+            self,
+            _: &'static str,
+            _: u32,
+            _: &'static str,
+            _: usize,
+        ) -> Result<Self, Stop> {
+            self.open()
+        }
+        fn serialize_map(self, _: Option<usize>) -> Result<Self, Stop> {
+            self.open()
+        }
+        fn serialize_struct(self, _: &'static str, _: usize) -> Result<Self, Stop> {
+            self.open()
+        }
+        fn serialize_struct_variant(
+            self,
+            _: &'static str,
+            _: u32,
+            _: &'static str,
+            _: usize,
+        ) -> Result<Self, Stop> {
+            self.open()
+        }
+    }
+
+    macro_rules! seq {
+        ($tr:ident, $m:ident) => {
+            impl ser::$tr for &mut Checker {
+                type Ok = ();
+                type Error = Stop;
+                fn $m<T: Serialize + ?Sized>(&mut self, v: &T) -> Result<(), Stop> {
+                    self.item(v)
+                }
+                fn end(self) -> Result<(), Stop> {
+                    self.close()
+                }
+            }
+        };
+    }
+    seq!(SerializeSeq, serialize_element);
+    seq!(SerializeTuple, serialize_element);
+    seq!(SerializeTupleStruct, serialize_field);
+    seq!(SerializeTupleVariant, serialize_field);
+
+    macro_rules! fields {
+        ($tr:ident) => {
+            impl ser::$tr for &mut Checker {
+                type Ok = ();
+                type Error = Stop;
+                fn serialize_field<T: Serialize + ?Sized>(
+                    &mut self,
+                    key: &'static str,
+                    v: &T,
+                ) -> Result<(), Stop> {
+                    self.field(key.to_string(), v)
+                }
+                fn end(self) -> Result<(), Stop> {
+                    self.close()
+                }
+            }
+        };
+    }
+    fields!(SerializeStruct);
+    fields!(SerializeStructVariant);
+
+    /// Map keys are rendered for the path; map values are checked under them.
+    struct Key(Option<String>);
+    impl ser::Serializer for &mut Key {
+        type Ok = ();
+        type Error = Stop;
+        type SerializeSeq = ser::Impossible<(), Stop>;
+        type SerializeTuple = ser::Impossible<(), Stop>;
+        type SerializeTupleStruct = ser::Impossible<(), Stop>;
+        type SerializeTupleVariant = ser::Impossible<(), Stop>;
+        type SerializeMap = ser::Impossible<(), Stop>;
+        type SerializeStruct = ser::Impossible<(), Stop>;
+        type SerializeStructVariant = ser::Impossible<(), Stop>;
+        fn serialize_str(self, v: &str) -> Result<(), Stop> {
+            self.0 = Some(v.to_string());
+            Ok(())
+        }
+        ok!(serialize_bool: bool, serialize_i8: i8, serialize_i16: i16, serialize_i32: i32,
+            serialize_i64: i64, serialize_u8: u8, serialize_u16: u16, serialize_u32: u32,
+            serialize_u64: u64, serialize_char: char, serialize_bytes: &[u8],
+            serialize_unit_struct: &'static str, serialize_f32: f32, serialize_f64: f64);
+        fn serialize_none(self) -> Result<(), Stop> {
+            Ok(())
+        }
+        fn serialize_some<T: Serialize + ?Sized>(self, v: &T) -> Result<(), Stop> {
+            v.serialize(self)
+        }
+        fn serialize_unit(self) -> Result<(), Stop> {
+            Ok(())
+        }
+        fn serialize_unit_variant(
+            self,
+            _: &'static str,
+            _: u32,
+            v: &'static str,
+        ) -> Result<(), Stop> {
+            self.0 = Some(v.to_string());
+            Ok(())
+        }
+        fn serialize_newtype_struct<T: Serialize + ?Sized>(
+            self,
+            _: &'static str,
+            v: &T,
+        ) -> Result<(), Stop> {
+            v.serialize(self)
+        }
+        fn serialize_newtype_variant<T: Serialize + ?Sized>(
+            self,
+            _: &'static str,
+            _: u32,
+            _: &'static str,
+            _: &T,
+        ) -> Result<(), Stop> {
+            Ok(())
+        }
+        fn serialize_seq(self, _: Option<usize>) -> Result<Self::SerializeSeq, Stop> {
+            Err(Stop)
+        }
+        fn serialize_tuple(self, _: usize) -> Result<Self::SerializeTuple, Stop> {
+            Err(Stop)
+        }
+        fn serialize_tuple_struct(
+            self,
+            _: &'static str,
+            _: usize,
+        ) -> Result<Self::SerializeTupleStruct, Stop> {
+            Err(Stop)
+        }
+        fn serialize_tuple_variant(
+            self,
+            _: &'static str,
+            _: u32,
+            _: &'static str,
+            _: usize,
+        ) -> Result<Self::SerializeTupleVariant, Stop> {
+            Err(Stop)
+        }
+        fn serialize_map(self, _: Option<usize>) -> Result<Self::SerializeMap, Stop> {
+            Err(Stop)
+        }
+        fn serialize_struct(
+            self,
+            _: &'static str,
+            _: usize,
+        ) -> Result<Self::SerializeStruct, Stop> {
+            Err(Stop)
+        }
+        fn serialize_struct_variant(
+            self,
+            _: &'static str,
+            _: u32,
+            _: &'static str,
+            _: usize,
+        ) -> Result<Self::SerializeStructVariant, Stop> {
+            Err(Stop)
+        }
+    }
+
+    impl ser::SerializeMap for &mut Checker {
+        type Ok = ();
+        type Error = Stop;
+        fn serialize_key<T: Serialize + ?Sized>(&mut self, key: &T) -> Result<(), Stop> {
+            let mut k = Key(None);
+            let _ = key.serialize(&mut k);
+            self.path.push(k.0.unwrap_or_else(|| "?".into()));
+            Ok(())
+        }
+        fn serialize_value<T: Serialize + ?Sized>(&mut self, v: &T) -> Result<(), Stop> {
+            let r = v.serialize(&mut **self);
+            self.path.pop();
+            r
+        }
+        fn end(self) -> Result<(), Stop> {
+            self.close()
+        }
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::format_f64;
@@ -168,5 +763,61 @@ mod tests {
         assert_eq!(format_f64(1.5e-9), "1.5e-9");
         assert_eq!(format_f64(0.02), "0.02");
         assert_eq!(format_f64(200e6), "200000000");
+    }
+
+    #[test]
+    fn non_finite_numbers_are_found_with_their_path() {
+        #[derive(serde::Serialize)]
+        struct P {
+            force_n: f64,
+            rise: Option<f64>,
+        }
+        #[derive(serde::Serialize)]
+        struct S {
+            name: &'static str,
+            points: Vec<P>,
+            fall: Option<f64>,
+        }
+        let ok = S {
+            name: "a",
+            points: vec![P {
+                force_n: 1.0,
+                rise: None,
+            }],
+            fall: None,
+        };
+        assert_eq!(super::first_non_finite(&ok), None);
+        let bad = S {
+            name: "a",
+            points: vec![
+                P {
+                    force_n: 1.0,
+                    rise: Some(2.0),
+                },
+                P {
+                    force_n: f64::NAN,
+                    rise: None,
+                },
+            ],
+            fall: None,
+        };
+        assert_eq!(
+            super::first_non_finite(&bad).as_deref(),
+            Some("points[1].force_n")
+        );
+        let v = serde_json::json!({"a": [1.0, 2.0]});
+        assert_eq!(super::first_non_finite(&v), None);
+        let e = super::to_json_finite(
+            "summary.json",
+            &S {
+                fall: Some(f64::INFINITY),
+                ..ok
+            },
+        )
+        .unwrap_err();
+        assert!(
+            e.to_string().contains("`fall` is not a finite number"),
+            "{e}"
+        );
     }
 }

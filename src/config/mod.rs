@@ -90,18 +90,21 @@ pub(crate) enum Raw {
 /// Longest piece of the user's text quoted back in a message, in characters.
 pub const MAX_QUOTE_CHARS: usize = 200;
 
-/// `s` cut to [`MAX_QUOTE_CHARS`] characters, with an ellipsis and the full length when cut (a
-/// 10 MB single-line file must not be echoed into stderr).
-pub fn clip(s: &str) -> String {
-    match s.char_indices().nth(MAX_QUOTE_CHARS) {
+/// `s` cut to `max` characters, with an ellipsis and the full length when cut (a 10 MB
+/// single-line file must not be echoed into stderr).
+pub fn clip(s: &str, max: usize) -> String {
+    match s.char_indices().nth(max) {
         None => s.to_string(),
         Some((i, _)) => format!("{}… ({} characters)", &s[..i], s.chars().count()),
     }
 }
 
 /// [`clip`] applied to every line of a message.
-pub fn clip_lines(s: &str) -> String {
-    s.lines().map(clip).collect::<Vec<_>>().join("\n")
+pub fn clip_lines(s: &str, max: usize) -> String {
+    s.lines()
+        .map(|l| clip(l, max))
+        .collect::<Vec<_>>()
+        .join("\n")
 }
 
 impl Raw {
@@ -109,7 +112,7 @@ impl Raw {
     pub(crate) fn describe(&self) -> String {
         match self {
             Raw::Str(s) if s.is_empty() => "an empty string".into(),
-            Raw::Str(s) => format!("\"{}\"", clip(s)),
+            Raw::Str(s) => format!("\"{}\"", clip(s, MAX_QUOTE_CHARS)),
             Raw::Int(i) => i.to_string(),
             Raw::Float(x) if x.is_nan() => "nan".into(),
             Raw::Float(x) if x.is_infinite() => {
@@ -353,7 +356,11 @@ impl Config {
         let lines = Lines::new(text);
         let root = DeTable::parse(text).map_err(|e| {
             let line = e.span().map(|s| lines.line(s.start));
-            fail(line, None, clip_lines(e.to_string().trim_end()))
+            fail(
+                line,
+                None,
+                clip_lines(e.to_string().trim_end(), MAX_QUOTE_CHARS),
+            )
         })?;
         let root = root.get_ref();
         if root.is_empty() {

@@ -10,7 +10,7 @@ fn main() -> ExitCode {
     match commands::run(cli) {
         Ok(code) => ExitCode::from(code),
         Err(err) => {
-            eprintln!("error: {err:#}");
+            eprintln!("error: {}", message(&err));
             let code = err
                 .downcast_ref::<smasim::Error>()
                 .map(|e| e.exit_code())
@@ -18,4 +18,21 @@ fn main() -> ExitCode {
             ExitCode::from(code)
         }
     }
+}
+
+/// The error and its causes joined by ": ", leaving out a cause whose text the message already
+/// holds (an operating-system error was printed twice), every line cut to a readable length (a
+/// 10 MB single-line file must not be echoed into stderr).
+fn message(err: &anyhow::Error) -> String {
+    let mut text = String::new();
+    for cause in err.chain() {
+        let c = cause.to_string();
+        if !text.contains(&c) {
+            if !text.is_empty() {
+                text.push_str(": ");
+            }
+            text.push_str(&c);
+        }
+    }
+    smasim::config::clip_lines(&text, 2000)
 }

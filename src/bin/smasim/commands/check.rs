@@ -19,7 +19,7 @@ pub fn exec(args: CheckArgs) -> anyhow::Result<u8> {
     warnings.append(&mut rep.warnings);
     rep.warnings = warnings;
     if args.json {
-        print_json(&finite_json(serde_json::to_value(&rep)?))?;
+        print_json(&finite_json("check", &rep)?)?;
         return Ok(0);
     }
     warn_all(&rep.warnings);
@@ -79,7 +79,10 @@ pub fn exec(args: CheckArgs) -> anyhow::Result<u8> {
         ("time constant", eng(r.time_constant_s, "s")),
         (
             "h at 90 °C (with radiation)",
-            format!("{:.1} W/(m²·K)", r.heat_transfer_W_per_m2K),
+            r.heat_transfer_W_per_m2K
+                .map_or("— (thermal_C and thermal_a given)".into(), |h| {
+                    format!("{h:.1} W/(m²·K)")
+                }),
         ),
         (
             "drive peak current / C i²/a",

@@ -83,17 +83,13 @@ pub fn report_written(paths: &[PathBuf]) {
     }
 }
 
-/// Replaces non-finite numbers by null in a JSON value (the outputs never carry NaN).
-pub fn finite_json(v: serde_json::Value) -> serde_json::Value {
-    use serde_json::Value;
-    match v {
-        Value::Number(n) if n.as_f64().is_some_and(|x| !x.is_finite()) => Value::Null,
-        Value::Array(a) => Value::Array(a.into_iter().map(finite_json).collect()),
-        Value::Object(o) => {
-            Value::Object(o.into_iter().map(|(k, v)| (k, finite_json(v))).collect())
-        }
-        other => other,
-    }
+/// A value as JSON, refusing (exit 1, naming the field) a non-finite number instead of letting
+/// serde_json turn it into a silent `null`.
+pub fn finite_json<T: serde::Serialize + ?Sized>(
+    what: &str,
+    value: &T,
+) -> Result<serde_json::Value, smasim::Error> {
+    smasim::output::to_json_finite(what, value)
 }
 
 /// Engineering formatting of a number with a unit (3 significant digits and an SI prefix).

@@ -76,7 +76,9 @@ pub fn exec(args: CompareArgs) -> anyhow::Result<u8> {
         cooling,
     };
     let cmp = compare(&material, &req)?;
-    let dir = out_dir(&args.out, "compare");
+    // the files are written as one set: into a staging directory, then moved into place
+    let set = smasim::output::OutputSet::begin(&out_dir(&args.out, "compare"))?;
+    let dir = set.dir().to_path_buf();
     let mut written = Vec::new();
     let list: Vec<&dyn smasim::model::comparison::Comparable> =
         cmp.actuators.iter().map(|a| a.as_ref()).collect();
@@ -89,7 +91,7 @@ pub fn exec(args: CompareArgs) -> anyhow::Result<u8> {
         &list,
     );
     written.extend(write_chart(&chart, &dir.join("compare"))?);
-    let json = finite_json(serde_json::json!({ "actuators": cmp.rows }));
+    let json = serde_json::json!({ "actuators": finite_json("compare.json", &cmp.rows)? });
     let jp = dir.join("compare.json");
     write_json(&jp, &json)?;
     written.push(jp);
@@ -163,6 +165,7 @@ pub fn exec(args: CompareArgs) -> anyhow::Result<u8> {
             );
         }
     }
+    let written = set.commit(&written)?;
     report_written(&written);
     Ok(0)
 }

@@ -1,6 +1,6 @@
 //! `smasim curves CONFIG`: force–displacement curves at fixed fractions or temperatures (LGH97 Figs. 7, 10, 11).
 
-use super::common::{finite_json, out_dir, print_json, report_written, warn_all, ScenarioArgs};
+use super::common::{out_dir, print_json, report_written, warn_all, ScenarioArgs};
 use clap::Args;
 use smasim::curves::{curves, extension_range, Family};
 use smasim::output::write_csv_records;
@@ -151,7 +151,9 @@ pub fn exec(args: CurvesArgs) -> anyhow::Result<u8> {
         Family::Fraction(x) => format!("ξ = {x:.2}"),
         Family::Temperature(t) => format!("{:.1} °C", t - 273.15),
     };
-    let dir = out_dir(&args.out, "curves");
+    // the files are written as one set: into a staging directory, then moved into place
+    let set = smasim::output::OutputSet::begin(&out_dir(&args.out, "curves"))?;
+    let dir = set.dir().to_path_buf();
     let mut rows = Vec::new();
     let mut chart = Chart::new(
         format!("{}: force against displacement", sc.name),
@@ -216,7 +218,7 @@ pub fn exec(args: CurvesArgs) -> anyhow::Result<u8> {
                 o
             })
             .collect();
-        print_json(&finite_json(serde_json::json!({ "curves": json })))?;
+        print_json(&serde_json::json!({ "curves": json }))?;
     } else {
         for c in &cs {
             let hot = c
@@ -233,6 +235,7 @@ pub fn exec(args: CurvesArgs) -> anyhow::Result<u8> {
             );
         }
     }
+    let written = set.commit(&written)?;
     report_written(&written);
     Ok(0)
 }

@@ -237,9 +237,11 @@ pub fn exec(args: DesignArgs) -> anyhow::Result<u8> {
         d.cooling_time_s = *cool;
     }
     outcome.apply_rise_times(&req, |d| d.rise_time_s);
-    let dir = out_dir(&args.out, "design");
+    // the files are written as one set: into a staging directory, then moved into place
+    let set = smasim::output::OutputSet::begin(&out_dir(&args.out, "design"))?;
+    let dir = set.dir().to_path_buf();
     let mut written = Vec::new();
-    let json = finite_json(serde_json::to_value(&outcome)?);
+    let json = finite_json("design", &outcome)?;
     let jp = dir.join("designs.json");
     write_json(&jp, &json)?;
     written.push(jp);
@@ -360,6 +362,7 @@ pub fn exec(args: DesignArgs) -> anyhow::Result<u8> {
             }
         }
     }
+    let written = set.commit(&written)?;
     report_written(&written);
     if outcome.designs.is_empty() {
         match &outcome.infeasible {

@@ -24,7 +24,9 @@ pub fn exec(args: ReproduceArgs) -> anyhow::Result<u8> {
     bar.set_style(ProgressStyle::with_template("{spinner} {msg}").expect("valid template"));
     let rep = smasim::reproduce::reproduce(&|msg| bar.set_message(msg.to_string()))?;
     bar.finish_and_clear();
-    let dir = out_dir(&args.out, "reproduce");
+    // the files are written as one set: into a staging directory, then moved into place
+    let set = smasim::output::OutputSet::begin(&out_dir(&args.out, "reproduce"))?;
+    let dir = set.dir().to_path_buf();
     let mut written = Vec::new();
     for f in &rep.figures {
         written.extend(write_chart(&f.chart, &dir.join(&f.stem))?);
@@ -63,13 +65,14 @@ pub fn exec(args: ReproduceArgs) -> anyhow::Result<u8> {
     let csv = dir.join("table.csv");
     write_csv_records(&csv, &header, &rows)?;
     written.push(csv);
-    let json = super::common::finite_json(serde_json::json!({
-        "rows": rep.rows,
+    use super::common::finite_json;
+    let json = serde_json::json!({
+        "rows": finite_json("table.json", &rep.rows)?,
         "warnings": rep.warnings,
-        "rise_times": rep.speeds,
-        "comparisons": rep.comparisons,
-        "simulations": rep.simulations,
-    }));
+        "rise_times": finite_json("table.json", &rep.speeds)?,
+        "comparisons": finite_json("table.json", &rep.comparisons)?,
+        "simulations": finite_json("table.json", &rep.simulations)?,
+    });
     let jp = dir.join("table.json");
     write_json(&jp, &json)?;
     written.push(jp);
@@ -142,6 +145,7 @@ pub fn exec(args: ReproduceArgs) -> anyhow::Result<u8> {
             started.elapsed().as_secs_f64()
         );
     }
+    let written = set.commit(&written)?;
     report_written(&written);
     Ok(0)
 }

@@ -2,7 +2,7 @@
 
 use super::common::{finite_json, out_dir, print_json, report_written, warn_all, ScenarioArgs};
 use clap::Args;
-use smasim::output::{write_csv, write_json};
+use smasim::output::{write_csv_stream, write_json};
 use smasim::plot::{write_chart, write_panels, Chart, Style};
 use std::path::PathBuf;
 
@@ -26,21 +26,24 @@ pub fn exec(args: SimulateArgs) -> anyhow::Result<u8> {
     warn_all(&loaded.warnings);
     let sc = &loaded.scenario;
     let out = smasim::sim::simulate(sc)?;
-    let dir = out_dir(&args.out, "simulate");
+    // the files are written as one set: into a staging directory, then moved into place
+    let set = smasim::output::OutputSet::begin(&out_dir(&args.out, "simulate"))?;
+    let dir = set.dir().to_path_buf();
     let antagonist = sc.antagonist.is_some();
     let header = smasim::trace::header(antagonist);
-    let rows: Vec<Vec<f64>> = out
-        .samples
-        .iter()
-        .map(|s| smasim::trace::row(s, antagonist))
-        .collect();
     let mut written = Vec::new();
     let trace = dir.join("trace.csv");
-    write_csv(&trace, &header, &rows)?;
+    write_csv_stream(
+        &trace,
+        &header,
+        out.samples
+            .iter()
+            .map(|s| smasim::trace::row(s, antagonist)),
+    )?;
     written.push(trace);
     let run_warnings = smasim::sim::run_warnings(&out.samples);
     warn_all(&run_warnings);
-    let mut summary = serde_json::to_value(&out.summary)?;
+    let mut summary = finite_json("summary.json", &out.summary)?;
     if let serde_json::Value::Object(m) = &mut summary {
         m.insert("name".into(), sc.name.clone().into());
         m.insert("samples".into(), out.samples.len().into());
@@ -52,7 +55,6 @@ pub fn exec(args: SimulateArgs) -> anyhow::Result<u8> {
             .collect();
         m.insert("warnings".into(), all.into());
     }
-    let summary = finite_json(summary);
     let sp = dir.join("summary.json");
     write_json(&sp, &summary)?;
     written.push(sp);
@@ -154,6 +156,7 @@ pub fn exec(args: SimulateArgs) -> anyhow::Result<u8> {
             s.energy_J, s.energy_balance_error
         );
     }
+    let written = set.commit(&written)?;
     report_written(&written);
     Ok(0)
 }

@@ -1,7 +1,7 @@
 //! `smasim sweep CONFIG --vary KEY=A..B[:N] --metric NAME,...`: scalar outputs against one or two
 //! varied keys (LGH97 Fig. 6), CSV and plots (curves for one key, heat maps for two).
 
-use super::common::{finite_json, out_dir, print_json, report_written, warn_all, ScenarioArgs};
+use super::common::{out_dir, print_json, report_written, warn_all, ScenarioArgs};
 use clap::Args;
 use indicatif::{ProgressBar, ProgressStyle};
 use smasim::output::write_csv_records;
@@ -68,7 +68,9 @@ pub fn exec(args: SweepArgs) -> anyhow::Result<u8> {
     );
     let points = sweep(&loaded.config, &varies, &metrics, stroke, &|| bar.inc(1))?;
     bar.finish_and_clear();
-    let dir = out_dir(&args.out, "sweep");
+    // the files are written as one set: into a staging directory, then moved into place
+    let set = smasim::output::OutputSet::begin(&out_dir(&args.out, "sweep"))?;
+    let dir = set.dir().to_path_buf();
     let mut header: Vec<String> = varies.iter().map(|v| v.key.clone()).collect();
     header.extend(metrics.iter().map(|m| m.name().to_string()));
     header.push("error".into());
@@ -171,7 +173,7 @@ pub fn exec(args: SweepArgs) -> anyhow::Result<u8> {
                 serde_json::Value::Object(o)
             })
             .collect();
-        print_json(&finite_json(serde_json::json!({ "points": list })))?;
+        print_json(&serde_json::json!({ "points": list }))?;
     } else {
         println!("{} points, {} failed", points.len(), failed);
         println!("  {}", header.join("  "));
@@ -193,6 +195,7 @@ pub fn exec(args: SweepArgs) -> anyhow::Result<u8> {
             println!("  … ({} more in sweep.csv)", points.len() - 60);
         }
     }
+    let written = set.commit(&written)?;
     report_written(&written);
     if failed > 0 {
         for p in points.iter().filter(|p| p.error.is_some()).take(5) {
