@@ -321,3 +321,91 @@ pub fn check(sc: &Scenario) -> Result<CheckReport> {
         warnings,
     })
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::config::Config;
+
+    fn wire(current: &str, extra: &str) -> Scenario {
+        let text = format!(
+            "[actuator]\nkind = \"wire\"\ndiameter = \"100 um\"\nlength = \"50 mm\"\nprestrain = \"3 %\"\n\
+             [load]\nkind = \"force\"\nforce = \"1 N\"\n[drive]\n{current}\n{extra}"
+        );
+        Config::from_str("t", &text, None)
+            .unwrap()
+            .build()
+            .unwrap()
+            .scenario
+    }
+
+    #[test]
+    fn rated_current_follows_the_catalogue_and_interpolates_in_diameter() {
+        for (d, i) in RATED_CURRENT {
+            assert!((rated_current(d).unwrap() - i).abs() < 1e-12, "{d}");
+        }
+        // halfway between 100 µm (200 mA) and 127 µm (320 mA)
+        let mid = rated_current(113.5e-6).unwrap();
+        assert!((mid - 0.260).abs() < 1e-9, "{mid}");
+        assert_eq!(rated_current(20e-6), None);
+        assert_eq!(rated_current(600e-6), None);
+        // monotone over the catalogue
+        let xs: Vec<f64> = (0..=100)
+            .map(|k| 25e-6 + 485e-6 * k as f64 / 100.0)
+            .collect();
+        let is: Vec<f64> = xs.iter().map(|&d| rated_current(d).unwrap()).collect();
+        assert!(is.windows(2).all(|w| w[1] >= w[0]));
+    }
+
+    #[test]
+    fn check_warns_above_the_still_air_rating_and_says_by_how_much() {
+        let sc = wire("kind = \"constant\"\ncurrent = \"300 mA\"", "");
+        let rep = check(&sc).unwrap();
+        let w: Vec<&String> = rep
+            .warnings
+            .iter()
+            .filter(|w| w.contains("still air"))
+            .collect();
+        assert_eq!(w.len(), 1, "{:?}", rep.warnings);
+        assert!(
+            w[0].contains("300 mA, exceeds the 200 mA recommended for a 100 µm wire")
+                && w[0].contains("by 50 %"),
+            "{}",
+            w[0]
+        );
+        assert_eq!(rep.rated_current_per_fiber_A, Some(0.2));
+        // at the rating: no warning
+        let rep = check(&wire("kind = \"constant\"\ncurrent = \"200 mA\"", "")).unwrap();
+        assert!(
+            !rep.warnings.iter().any(|w| w.contains("still air")),
+            "{:?}",
+            rep.warnings
+        );
+        // two wires on two paths halve the current per fibre
+        let text = "[actuator]\nkind = \"wire\"\ndiameter = \"100 um\"\nlength = \"50 mm\"\nprestrain = \"3 %\"\ncount = 2\n\
+                    [electrical]\npaths = 2\n[drive]\nkind = \"constant\"\ncurrent = \"300 mA\"\n";
+        let sc = Config::from_str("t", text, None)
+            .unwrap()
+            .build()
+            .unwrap()
+            .scenario;
+        assert!(rated_current_warning(&sc.drive, &sc.actuator, "").is_none());
+    }
+
+    #[test]
+    fn a_pulse_train_is_rated_by_its_rms_current() {
+        // 400 mA at 25 % duty is 200 mA RMS: at the rating
+        let sc = wire(
+            "kind = \"pwm\"\ncurrent = \"400 mA\"\nperiod = \"20 ms\"\nduty = \"25 %\"",
+            "",
+        );
+        assert!((rating_current(&sc.drive, 1) - 0.2).abs() < 1e-12);
+        assert!(rated_current_warning(&sc.drive, &sc.actuator, "").is_none());
+        let sc = wire(
+            "kind = \"pwm\"\ncurrent = \"400 mA\"\nperiod = \"20 ms\"\nduty = \"50 %\"",
+            "",
+        );
+        let w = rated_current_warning(&sc.drive, &sc.actuator, "").unwrap();
+        assert!(w.contains("RMS current per fibre, 283 mA"), "{w}");
+    }
+}

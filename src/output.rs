@@ -46,7 +46,7 @@ pub fn write_atomic_with(
         _ => PathBuf::from("."),
     };
     fs::create_dir_all(&dir).map_err(|e| io_error(&dir, e))?;
-    remove_stale_temporaries(&dir, &file_name.to_string_lossy());
+    remove_stale_temporaries(&dir, Some(&file_name.to_string_lossy()));
 
     // Create a fresh temporary file; `create_new` guarantees we never clobber someone else's.
     let (tmp, file) = {
@@ -85,33 +85,36 @@ pub fn write_atomic_with(
 }
 
 /// Removes the temporaries `.NAME.PID-N.tmp` that a killed writer left in `dir` (a killed
-/// write of a large trace left hundreds of MB that later runs never removed). A temporary is
-/// stale when its process no longer runs; without a `/proc` to ask, none is removed.
-pub fn remove_stale_temporaries(dir: &Path, name: &str) {
-    let proc_fs = Path::new("/proc/self");
-    if !proc_fs.exists() {
+/// write of a large trace left hundreds of MB that later runs never removed); `name` limits it to
+/// one target file, None takes every one. A temporary is stale when its process no longer runs;
+/// without a `/proc` to ask, none is removed.
+pub fn remove_stale_temporaries(dir: &Path, name: Option<&str>) {
+    if !Path::new("/proc/self").exists() {
         return;
     }
     let Ok(entries) = fs::read_dir(dir) else {
         return;
     };
-    let prefix = format!(".{name}.");
     for e in entries.flatten() {
         let file = e.file_name();
         let file = file.to_string_lossy();
-        let Some(rest) = file
-            .strip_prefix(&prefix)
-            .and_then(|r| r.strip_suffix(".tmp"))
-        else {
+        let Some(rest) = file.strip_prefix('.').and_then(|r| r.strip_suffix(".tmp")) else {
             continue;
         };
-        let Some((pid, n)) = rest.split_once('-') else {
+        // NAME.PID-N
+        let Some((target, tag)) = rest.rsplit_once('.') else {
             continue;
         };
-        if pid.parse::<u32>().is_err() || n.parse::<u64>().is_err() {
+        if name.is_some_and(|n| n != target) {
             continue;
         }
-        if !Path::new("/proc").join(pid).exists() {
+        let Some((pid, n)) = tag.split_once('-') else {
+            continue;
+        };
+        let (Ok(pid), Ok(_)) = (pid.parse::<u32>(), n.parse::<u64>()) else {
+            continue;
+        };
+        if !alive(pid) && e.path().is_file() {
             let _ = fs::remove_file(e.path());
         }
     }
@@ -253,6 +256,7 @@ impl OutputSet {
     pub fn begin(target: &Path) -> Result<OutputSet> {
         fs::create_dir_all(target).map_err(|e| io_error(target, e))?;
         remove_stale_staging(target);
+        remove_stale_temporaries(target, None);
         let mut attempt = 0;
         loop {
             let n = TEMP_COUNTER.fetch_add(1, Ordering::Relaxed);

@@ -1488,4 +1488,35 @@ mod tests {
             .contains("found 2.5"));
         assert!(integer_of("drive.count", &Raw::Int(0)).is_err());
     }
+
+    #[test]
+    fn a_non_finite_first_row_is_an_error_not_a_header() {
+        // `nan,0` was taken for a header and dropped; `-inf` times were accepted
+        let e = parse_csv("nan,0\n0.1,1\n").unwrap_err();
+        assert_eq!(e.0, Some(1));
+        assert!(e.1.contains("NaN"), "{}", e.1);
+        let e = parse_csv("time,current\n-inf,0\n").unwrap_err();
+        assert_eq!(e.0, Some(2));
+        let e = parse_csv("Infinity,0\n").unwrap_err();
+        assert_eq!(e.0, Some(1));
+        assert_eq!(parse_csv("t,i\n0,0\n").unwrap(), vec![(0.0, 0.0)]);
+    }
+
+    #[test]
+    fn drive_points_are_bounded() {
+        let rows: String = (0..=MAX_DRIVE_POINTS).map(|i| format!("{i},0\n")).collect();
+        let e = parse_csv(&rows).unwrap_err();
+        assert!(e.1.contains("at most 100000"), "{}", e.1);
+        assert!(parse_csv("1e300,0\n")
+            .unwrap_err()
+            .1
+            .contains("accepted range"));
+    }
+
+    #[test]
+    fn count_bounds_are_stated_whole() {
+        // 2^32 was refused as "expected an integer >= 1"
+        let e = integer_of("drive.count", &Raw::Int(4_294_967_296)).unwrap_err();
+        assert!(e.contains("between 1 and 4294967295"), "{e}");
+    }
 }

@@ -1,0 +1,606 @@
+//! Hostile input (issue 7 item 6): the corpus of adversarial configurations under
+//! `tests/data/hostile/` and command lines that once aborted, panicked, hung, ran for minutes,
+//! took gigabytes or wrote NaN. Each runs the built binary with a wall-clock limit (the child is
+//! killed when it is exceeded) and must end with the expected exit status, a message naming the
+//! key or flag, no panic, and no result files when it fails.
+//!
+//! A fixture's first line says what is expected:
+//! `# hostile: COMMAND -> exit 2, stderr names `KEY``, several statuses as `1|2`; an optional
+//! `# args: ...` line adds whitespace-separated arguments.
+
+use std::fs;
+use std::path::{Path, PathBuf};
+use std::process::{Command, Stdio};
+use std::time::{Duration, Instant};
+
+/// Wall-clock limit of one case (debug build, two shared cores): far above what any bounded
+/// case takes, far below the minutes the unbounded ones ran.
+const LIMIT: Duration = Duration::from_secs(40);
+
+fn corpus() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/data/hostile")
+}
+
+/// What a run did.
+struct Run {
+    code: Option<i32>,
+    stderr: String,
+    stdout: String,
+    elapsed: Duration,
+    timed_out: bool,
+}
+
+/// Runs the binary with a wall-clock limit; output goes to files (no pipe can fill and block).
+fn run_limited(args: &[&str], cwd: &Path, limit: Duration) -> Run {
+    let dir = tempfile::tempdir().expect("temp dir");
+    let out = dir.path().join("stdout");
+    let err = dir.path().join("stderr");
+    let started = Instant::now();
+    let mut child = Command::new(env!("CARGO_BIN_EXE_smasim"))
+        .args(args)
+        .current_dir(cwd)
+        .stdin(Stdio::null())
+        .stdout(fs::File::create(&out).unwrap())
+        .stderr(fs::File::create(&err).unwrap())
+        .spawn()
+        .expect("runs the binary");
+    let mut timed_out = false;
+    let status = loop {
+        if let Some(s) = child.try_wait().expect("waits") {
+            break Some(s);
+        }
+        if started.elapsed() > limit {
+            let _ = child.kill();
+            let _ = child.wait();
+            timed_out = true;
+            break None;
+        }
+        std::thread::sleep(Duration::from_millis(10));
+    };
+    Run {
+        code: status.and_then(|s| s.code()),
+        stderr: fs::read_to_string(&err).unwrap_or_default(),
+        stdout: fs::read_to_string(&out).unwrap_or_default(),
+        elapsed: started.elapsed(),
+        timed_out,
+    }
+}
+
+fn run(args: &[&str]) -> Run {
+    run_limited(args, &corpus(), LIMIT)
+}
+
+/// Files (recursively) under `dir`, hidden ones included.
+fn files_under(dir: &Path) -> Vec<PathBuf> {
+    let mut out = Vec::new();
+    if let Ok(entries) = fs::read_dir(dir) {
+        for e in entries.flatten() {
+            let p = e.path();
+            if p.is_dir() {
+                out.extend(files_under(&p));
+            } else {
+                out.push(p);
+            }
+        }
+    }
+    out
+}
+
+/// Checks one run against the expected statuses and message; returns a failure description.
+fn verdict(name: &str, r: &Run, codes: &[i32], names: &str, out: Option<&Path>) -> Option<String> {
+    let mut why = Vec::new();
+    if r.timed_out {
+        why.push(format!("killed after {:.1} s", r.elapsed.as_secs_f64()));
+    } else if !r.code.is_some_and(|c| codes.contains(&c)) {
+        why.push(format!("exit {:?}, expected one of {codes:?}", r.code));
+    }
+    if r.stderr.contains("panicked") || r.code == Some(101) || r.code == Some(134) {
+        why.push("panicked or aborted".into());
+    }
+    if !names.is_empty() && r.code != Some(0) && !r.stderr.contains(names) {
+        why.push(format!("stderr does not name `{names}`"));
+    }
+    if r.stderr.len() > 20_000 {
+        why.push(format!("{} bytes of stderr", r.stderr.len()));
+    }
+    if let Some(dir) = out {
+        let files = files_under(dir);
+        if r.code.is_some_and(|c| c != 0) && !files.is_empty() {
+            // a failed run writes nothing (a sweep's recorded failures excepted, none here)
+            why.push(format!("a failed run left {files:?}"));
+        }
+        for f in files {
+            let text = fs::read_to_string(&f)
+                .unwrap_or_default()
+                .to_ascii_lowercase();
+            let non_finite = text
+                .split(|c: char| c == ',' || c == ':' || c == '"' || c.is_whitespace())
+                .any(|t| matches!(t.trim_start_matches(['-', '+']), "nan" | "inf" | "infinity"));
+            if f.extension().is_some_and(|e| e == "csv" || e == "json") && non_finite {
+                why.push(format!("{} holds a non-finite number", f.display()));
+            }
+        }
+    }
+    (!why.is_empty()).then(|| {
+        format!(
+            "{name}: {} ({:.1} s)\n  stderr: {}",
+            why.join("; "),
+            r.elapsed.as_secs_f64(),
+            r.stderr.chars().take(600).collect::<String>()
+        )
+    })
+}
+
+/// (command, statuses, message) from a fixture's `# hostile:` line, and its extra arguments.
+fn expectation(text: &str) -> (String, Vec<i32>, String, Vec<String>) {
+    let first = text.lines().next().unwrap_or("");
+    let spec = first
+        .strip_prefix("# hostile: ")
+        .unwrap_or_else(|| panic!("fixture header `# hostile: ...` missing: {first}"));
+    let (cmd, rest) = spec
+        .split_once(" -> exit ")
+        .expect("`-> exit` in the header");
+    let (codes, rest) = rest.split_once(',').unwrap_or((rest, ""));
+    let codes = codes
+        .split('|')
+        .map(|c| c.trim().parse().expect("an exit status"))
+        .collect();
+    let names = rest
+        .split_once("names `")
+        .and_then(|(_, r)| r.split_once('`'))
+        .map(|(n, _)| n.to_string())
+        .unwrap_or_default();
+    let args = text
+        .lines()
+        .nth(1)
+        .and_then(|l| l.strip_prefix("# args: "))
+        .map(|a| a.split_whitespace().map(String::from).collect())
+        .unwrap_or_default();
+    (cmd.trim().to_string(), codes, names, args)
+}
+
+/// Fixtures whose header says they need the integrator's work budget or maximum-temperature
+/// stop (the lead's part of issue 7) run in their own test.
+const NEEDS_INTEGRATOR: &str = "needs the lead's";
+
+#[test]
+fn every_fixture_of_the_corpus_ends_as_expected_within_its_limit() {
+    run_corpus(false);
+}
+
+#[test]
+fn fixtures_bounded_by_the_integrators_work_budget_end_within_their_limit() {
+    run_corpus(true);
+}
+
+fn run_corpus(integrator: bool) {
+    let mut names: Vec<PathBuf> = fs::read_dir(corpus())
+        .unwrap()
+        .flatten()
+        .map(|e| e.path())
+        .filter(|p| p.extension().is_some_and(|e| e == "toml"))
+        .collect();
+    names.sort();
+    assert!(names.len() >= 20, "the corpus has {} cases", names.len());
+    let mut failures = Vec::new();
+    for path in names {
+        let text = fs::read_to_string(&path).unwrap();
+        if text.lines().next().unwrap_or("").contains(NEEDS_INTEGRATOR) != integrator {
+            continue;
+        }
+        let (cmd, codes, msg, extra) = expectation(&text);
+        let file = path.file_name().unwrap().to_string_lossy().into_owned();
+        let out = tempfile::tempdir().unwrap();
+        let out_dir = out.path().join("out");
+        let mut args: Vec<String> = vec![cmd.clone(), file.clone()];
+        if cmd != "check" {
+            args.push("--out".into());
+            args.push(out_dir.display().to_string());
+        }
+        if cmd == "simulate" {
+            args.push("--no-plots".into());
+        }
+        args.extend(extra);
+        let argv: Vec<&str> = args.iter().map(String::as_str).collect();
+        let r = run(&argv);
+        let checked_out = (cmd != "check").then_some(out_dir.as_path());
+        if let Some(f) = verdict(&file, &r, &codes, &msg, checked_out) {
+            failures.push(f);
+        }
+    }
+    assert!(failures.is_empty(), "{}", failures.join("\n"));
+}
+
+/// A command-line case: arguments, statuses, the text stderr must hold, and whether it writes.
+fn expect(args: &[&str], codes: &[i32], names: &str) {
+    let out = tempfile::tempdir().unwrap();
+    let out_dir = out.path().join("out");
+    let mut argv: Vec<String> = args.iter().map(|s| s.to_string()).collect();
+    let writes = !matches!(args[0], "check" | "examples" | "materials");
+    if writes {
+        argv.push("--out".into());
+        argv.push(out_dir.display().to_string());
+    }
+    let argv: Vec<&str> = argv.iter().map(String::as_str).collect();
+    let r = run(&argv);
+    if let Some(f) = verdict(
+        &args.join(" "),
+        &r,
+        codes,
+        names,
+        writes.then_some(out_dir.as_path()),
+    ) {
+        panic!("{f}");
+    }
+}
+
+const WIRE: &str = "unit_exponent_saturation.toml";
+const WIRE_OK: &str = BASE;
+const BASE: &str = "duration_at_bound.toml";
+
+#[test]
+fn a_sweep_over_an_integer_key_to_1e12_is_refused_before_allocating() {
+    // aborted (exit 134) allocating 10^12 values
+    for range in ["2..1000000000000", "2..1000000000000:5"] {
+        expect(
+            &[
+                "sweep",
+                "../good/prototype.toml",
+                "--vary",
+                &format!("actuator.disks={range}"),
+                "--metric",
+                "length",
+            ],
+            &[2],
+            "B: expected an integer between 2 and 100000, found 1000000000000",
+        );
+    }
+    // within the key's range but more whole numbers than a sweep takes
+    expect(
+        &[
+            "sweep",
+            WIRE_OK,
+            "--vary",
+            "actuator.count=1..1000000",
+            "--metric",
+            "length",
+        ],
+        &[2],
+        "at most 10000 points",
+    );
+}
+
+#[test]
+fn ten_million_sweep_points_are_refused_with_the_bound() {
+    expect(
+        &[
+            "sweep",
+            "../good/prototype.toml",
+            "--vary",
+            "actuator.gap=1 mm..4 mm:10000000",
+            "--metric",
+            "length",
+        ],
+        &[2],
+        "at most 10000",
+    );
+    expect(
+        &[
+            "sweep",
+            "../good/prototype.toml",
+            "--vary",
+            "actuator.gap=1 mm..4 mm:200",
+            "--vary",
+            "actuator.notch_diameter=10 mm..20 mm:200",
+            "--metric",
+            "length",
+        ],
+        &[2],
+        "at most 10000",
+    );
+}
+
+#[test]
+fn a_sweep_from_1e_300_to_1e300_is_refused_naming_the_key() {
+    // wrote NaN and infinity into the CSV and JSON
+    expect(
+        &[
+            "sweep",
+            "../good/prototype.toml",
+            "--vary",
+            "environment.heat_transfer=1e-300..1e300:5:log",
+            "--metric",
+            "length",
+        ],
+        &[2],
+        "environment.heat_transfer",
+    );
+}
+
+#[test]
+fn drive_count_2_to_the_63_is_refused_with_its_range() {
+    // 2^63 panicked (exit 101); 2^32 was refused as "expected an integer >= 1"
+    for count in ["9223372036854775808", "4294967296"] {
+        expect(
+            &[
+                "check",
+                "pwm_count_2_32.toml",
+                "--set",
+                &format!("drive.count={count}"),
+            ],
+            &[2],
+            "expected an integer between 1 and 4294967295",
+        );
+    }
+}
+
+#[test]
+fn compare_refuses_a_1e300_m_envelope_and_a_stroke_longer_than_it() {
+    // the 1e300 m envelope wrote NaN into compare.csv; the 1 km stroke exited 0 with no SMA rows
+    expect(
+        &[
+            "compare",
+            "--diameter",
+            "1e300 m",
+            "--length",
+            "13 mm",
+            "--stroke",
+            "0.3 mm",
+        ],
+        &[2],
+        "--diameter",
+    );
+    expect(
+        &[
+            "compare",
+            "--diameter",
+            "6 mm",
+            "--length",
+            "13 mm",
+            "--stroke",
+            "1 km",
+        ],
+        &[2],
+        "--stroke",
+    );
+    // a stroke that fits the envelope but no design reaches: exit 1 with the reason, no files
+    expect(
+        &[
+            "compare",
+            "--diameter",
+            "6 mm",
+            "--length",
+            "13 mm",
+            "--stroke",
+            "12 mm",
+        ],
+        &[1],
+        "no SMA design",
+    );
+}
+
+#[test]
+fn curves_over_0_to_1e308_m_are_refused() {
+    expect(
+        &[
+            "curves",
+            "../good/prototype.toml",
+            "--extension=0 m..1e308 m:5",
+        ],
+        &[2],
+        "--extension",
+    );
+}
+
+#[test]
+fn dev_zero_as_a_configuration_is_refused_at_once() {
+    // read 8 GB before it was refused
+    let r = run(&["check", "/dev/zero"]);
+    assert_eq!(r.code, Some(2), "{}", r.stderr);
+    assert!(r.stderr.contains("not a regular file"), "{}", r.stderr);
+    assert!(r.elapsed < Duration::from_secs(5), "{:?}", r.elapsed);
+}
+
+#[test]
+fn a_fifo_as_the_drive_file_is_refused_instead_of_hanging() {
+    let dir = tempfile::tempdir().unwrap();
+    let fifo = dir.path().join("drive.csv");
+    let made = Command::new("mkfifo").arg(&fifo).status();
+    if !made.is_ok_and(|s| s.success()) {
+        eprintln!("no mkfifo here: the /dev/null fixture covers non-regular files");
+        return;
+    }
+    let cfg = fs::read_to_string(corpus().join("csv_fifo.toml"))
+        .unwrap()
+        .replace("\"/dev/null\"", "\"drive.csv\"");
+    fs::write(dir.path().join("fifo.toml"), cfg).unwrap();
+    let r = run_limited(&["check", "fifo.toml"], dir.path(), Duration::from_secs(10));
+    assert!(!r.timed_out, "hung on the FIFO");
+    assert_eq!(r.code, Some(2), "{}", r.stderr);
+    assert!(
+        r.stderr.contains("drive.file") && r.stderr.contains("not a regular file"),
+        "{}",
+        r.stderr
+    );
+}
+
+#[test]
+fn an_oversized_configuration_is_refused_and_a_long_line_is_not_echoed() {
+    let dir = tempfile::tempdir().unwrap();
+    // a 10 MB single line: a TOML error quoted the whole line into stderr
+    let line = "x".repeat(10_000_000);
+    fs::write(dir.path().join("line.toml"), &line).unwrap();
+    let r = run_limited(&["check", "line.toml"], dir.path(), LIMIT);
+    assert_eq!(r.code, Some(2), "{}", &r.stderr[..r.stderr.len().min(500)]);
+    assert!(r.stderr.len() < 5_000, "{} bytes of stderr", r.stderr.len());
+    // a 10 MB quoted value: the unit error quoted it whole
+    let cfg = format!("[actuator]\nkind = \"wire\"\ndiameter = \"{line}\"\n");
+    fs::write(dir.path().join("value.toml"), cfg).unwrap();
+    let r = run_limited(&["check", "value.toml"], dir.path(), LIMIT);
+    assert_eq!(r.code, Some(2));
+    assert!(
+        r.stderr.contains("actuator.diameter"),
+        "{}",
+        &r.stderr[..300]
+    );
+    assert!(r.stderr.len() < 5_000, "{} bytes of stderr", r.stderr.len());
+    // beyond 16 MB: refused by its size
+    fs::write(dir.path().join("big.toml"), "#".repeat(17 << 20)).unwrap();
+    let r = run_limited(&["check", "big.toml"], dir.path(), LIMIT);
+    assert_eq!(r.code, Some(2));
+    assert!(r.stderr.contains("limited to 16 MB"), "{}", r.stderr);
+}
+
+#[test]
+fn a_hundred_thousand_nested_parentheses_are_an_error_not_a_stack_overflow() {
+    // (too long for one command-line argument: in a file)
+    let dir = tempfile::tempdir().unwrap();
+    let cfg = fs::read_to_string(corpus().join(WIRE)).unwrap().replace(
+        "\"0.00015 m^100 m^100/m^100/m^26\"",
+        &format!("\"1 {}m{}\"", "(".repeat(100_000), ")".repeat(100_000)),
+    );
+    fs::write(dir.path().join("deep.toml"), cfg).unwrap();
+    let r = run_limited(&["check", "deep.toml"], dir.path(), LIMIT);
+    assert_eq!(r.code, Some(2), "{}", &r.stderr[..r.stderr.len().min(500)]);
+    assert!(r.stderr.contains("actuator.diameter"), "{}", r.stderr);
+    let unit = format!("actuator.diameter=100 {}um{}", "(".repeat(9), ")".repeat(9));
+    let r = run(&["check", WIRE, "--set", &unit]);
+    assert_eq!(r.code, Some(2));
+    assert!(r.stderr.contains("nested deeper than 8"), "{}", r.stderr);
+}
+
+/// A config with a table drive of `n` points.
+fn table_drive(dir: &Path, n: usize) -> PathBuf {
+    let base = fs::read_to_string(corpus().join(BASE)).unwrap();
+    let points: Vec<String> = (0..n)
+        .map(|i| {
+            format!(
+                "[{}, {}]",
+                i as f64 * 1e-5,
+                if i % 2 == 1 { 0.2 } else { 0.0 }
+            )
+        })
+        .collect();
+    let text = base
+        .replace(
+            "kind = \"pulse\"\ncurrent = \"200 mA\"\nwidth = \"200 ms\"",
+            &format!("kind = \"table\"\npoints = [\n{}\n]", points.join(",\n")),
+        )
+        .replace(
+            "duration = \"1e6 s\"\noutput_interval = \"10 s\"",
+            "duration = \"500 ms\"",
+        );
+    let p = dir.join(format!("table{n}.toml"));
+    fs::write(&p, text).unwrap();
+    p
+}
+
+#[test]
+fn a_table_of_100_000_points_checks_quickly_and_one_more_is_refused() {
+    // `check` took over a minute: the line of every point was recounted from the start
+    let dir = tempfile::tempdir().unwrap();
+    let ok = table_drive(dir.path(), 100_000);
+    let r = run_limited(&["check", ok.to_str().unwrap()], dir.path(), LIMIT);
+    assert_eq!(r.code, Some(0), "{}", r.stderr);
+    assert!(r.elapsed < Duration::from_secs(10), "{:?}", r.elapsed);
+    let over = table_drive(dir.path(), 100_001);
+    let r = run_limited(&["check", over.to_str().unwrap()], dir.path(), LIMIT);
+    assert_eq!(r.code, Some(2));
+    assert!(
+        r.stderr.contains("drive.points") && r.stderr.contains("at most 100000"),
+        "{}",
+        r.stderr
+    );
+}
+
+#[test]
+fn a_killed_writer_leaves_nothing_that_later_runs_keep() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("out");
+    fs::create_dir_all(out.join(".smasim-staging-999999999-0")).unwrap();
+    fs::write(out.join(".smasim-staging-999999999-0/trace.csv"), "partial").unwrap();
+    fs::write(out.join(".trace.csv.999999999-3.tmp"), "x".repeat(1000)).unwrap();
+    fs::write(out.join(".smasim-lock"), "999999999").unwrap();
+    let r = run(&[
+        "simulate",
+        "../good/prototype.toml",
+        "--no-plots",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert_eq!(r.code, Some(0), "{}", r.stderr);
+    let mut left: Vec<String> = fs::read_dir(&out)
+        .unwrap()
+        .flatten()
+        .map(|e| e.file_name().to_string_lossy().into_owned())
+        .collect();
+    left.sort();
+    assert_eq!(left, ["smasim-manifest.json", "summary.json", "trace.csv"]);
+}
+
+#[test]
+fn an_output_directory_holds_one_run_as_a_set() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("out");
+    let o = out.to_str().unwrap();
+    let r = run(&["simulate", "../good/prototype.toml", "--out", o]);
+    assert_eq!(r.code, Some(0), "{}", r.stderr);
+    assert!(out.join("response.svg").exists());
+    fs::write(out.join("notes.txt"), "the user's own file").unwrap();
+    // a second run without plots: the first run's plots must not stay beside its trace
+    let r = run(&[
+        "simulate",
+        "../good/prototype.toml",
+        "--no-plots",
+        "--out",
+        o,
+    ]);
+    assert_eq!(r.code, Some(0), "{}", r.stderr);
+    assert!(!out.join("response.svg").exists());
+    assert!(
+        out.join("notes.txt").exists(),
+        "a file not of a set is kept"
+    );
+    let manifest: serde_json::Value =
+        serde_json::from_str(&fs::read_to_string(out.join("smasim-manifest.json")).unwrap())
+            .unwrap();
+    assert_eq!(
+        manifest["files"],
+        serde_json::json!(["trace.csv", "summary.json"])
+    );
+}
+
+#[test]
+fn a_failed_run_writes_nothing_and_says_why_once() {
+    let dir = tempfile::tempdir().unwrap();
+    let blocker = dir.path().join("file");
+    fs::write(&blocker, "").unwrap();
+    let out = blocker.join("out");
+    let r = run(&[
+        "simulate",
+        "../good/prototype.toml",
+        "--no-plots",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert_eq!(r.code, Some(1), "{}", r.stderr);
+    // the operating system's reason was printed twice
+    let reason = "Not a directory";
+    assert_eq!(r.stderr.matches(reason).count(), 1, "{}", r.stderr);
+}
+
+#[test]
+fn json_outputs_never_carry_a_null_for_a_number_that_applies() {
+    let r = run(&["check", "../good/prototype.toml", "--json"]);
+    assert_eq!(r.code, Some(0), "{}", r.stderr);
+    let v: serde_json::Value = serde_json::from_str(&r.stdout).unwrap();
+    for k in [
+        "thermal_C",
+        "thermal_a",
+        "time_constant_s",
+        "heat_transfer_W_per_m2K",
+        "rating_current_per_fiber_A",
+    ] {
+        assert!(v[k].as_f64().is_some_and(f64::is_finite), "{k}: {}", v[k]);
+    }
+}
