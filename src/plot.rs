@@ -436,16 +436,18 @@ fn decimate(run: Vec<(f64, f64)>, max: usize) -> Vec<(f64, f64)> {
     let size = run.len().div_ceil(buckets);
     let mut out = Vec::with_capacity(max + 1);
     for chunk in run.chunks(size) {
-        let arg = |f: &dyn Fn(&(f64, f64), &(f64, f64)) -> bool| {
-            (0..chunk.len()).fold(0, |b, i| if f(&chunk[i], &chunk[b]) { i } else { b })
+        // index of the least (sign 1) or greatest (sign -1) x (axis 0) or y (axis 1)
+        let arg = |axis: usize, sign: f64| {
+            let key = |p: &(f64, f64)| sign * if axis == 0 { p.0 } else { p.1 };
+            (0..chunk.len()).fold(0, |b, i| {
+                if key(&chunk[i]) < key(&chunk[b]) {
+                    i
+                } else {
+                    b
+                }
+            })
         };
-        let mut keep = vec![
-            0,
-            arg(&|a, b| a.0 < b.0),
-            arg(&|a, b| a.0 > b.0),
-            arg(&|a, b| a.1 < b.1),
-            arg(&|a, b| a.1 > b.1),
-        ];
+        let mut keep = vec![0, arg(0, 1.0), arg(0, -1.0), arg(1, 1.0), arg(1, -1.0)];
         keep.sort_unstable();
         keep.dedup();
         out.extend(keep.into_iter().map(|i| chunk[i]));
