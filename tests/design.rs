@@ -1136,3 +1136,161 @@ fn the_hand_built_material_is_the_lgh97_preset_mechanically() {
     let b = search(&m, &req, &space, Objective::Margin, None).unwrap();
     assert_eq!(a.designs, b.designs);
 }
+
+/// Regression: `transient::scenario` takes its drive per fibre and must scale every drive kind by the
+/// parallel paths, not only constant and pulse drives (a PWM or table current per fibre was applied as
+/// the terminal current, 1/paths of the intended per-fibre current). On microgripper A (8 paths) with
+/// 0.5 A per fibre: the trace's terminal current over the paths peaks at the per-fibre 0.5 A for
+/// every kind (it was 0.0625 A for PWM and table), and a PWM of one full-duty period and a flat table
+/// put in the energy of the equal pulse and constant drives (it was 1/64 of it).
+#[test]
+fn transient_scenario_scales_every_per_fibre_drive_by_the_paths() {
+    use smasim::model::drive::Drive;
+    use smasim::sim::simulate;
+    let m = lgh97();
+    let cfg = smasim::reproduce::example_config("microgripper-a").unwrap();
+    let spec = cfg.build().unwrap().scenario.actuator;
+    let paths = spec.paths as f64;
+    assert_eq!(spec.paths, 8, "a multi-path design");
+    let speed = Speed {
+        current_per_fiber: 0.5,
+        ambient: 293.15,
+        cooling: Cooling::Natural(Fluid::Air),
+    };
+    let i = 0.5;
+    let (w, span) = (0.020, 0.040);
+    let run = |drive: Drive| {
+        let sc = transient::scenario(
+            &m,
+            &spec,
+            &speed,
+            smasim::model::load::Load::Blocked,
+            drive,
+            span,
+        );
+        simulate(&sc).unwrap()
+    };
+    let pulse = Drive::Pulse {
+        current: i,
+        width: w,
+        start: 0.0,
+    };
+    let pwm = Drive::Pwm {
+        current: i,
+        period: w,
+        duty: 1.0,
+        count: Some(1),
+        start: 0.0,
+    };
+    let constant = Drive::Constant { current: i };
+    let table = Drive::Table {
+        points: vec![(0.0, i), (span, i)],
+    };
+    let pwm_train = Drive::Pwm {
+        current: i,
+        period: 0.010,
+        duty: 0.4,
+        count: Some(3),
+        start: 0.002,
+    };
+    let ramp = Drive::Table {
+        points: vec![(0.0, 0.0), (0.010, i), (0.030, i), (0.035, 0.0)],
+    };
+    let mut energy = Vec::new();
+    for (name, drive) in [
+        ("pulse", pulse),
+        ("pwm", pwm),
+        ("constant", constant),
+        ("table", table),
+        ("pwm train", pwm_train),
+        ("ramp table", ramp),
+    ] {
+        let out = run(drive.clone());
+        let peak = out.samples.iter().map(|s| s.current).fold(0.0, f64::max) / paths;
+        assert!(
+            (peak - i).abs() < 1e-12,
+            "{name}: peak per-fibre current {peak} A, given {i} A"
+        );
+        for s in &out.samples {
+            let want = drive.current(s.time) * paths;
+            let near_edge = drive
+                .breakpoints(span)
+                .iter()
+                .any(|&b| (s.time - b).abs() < 1e-9);
+            assert!(
+                near_edge || (s.current - want).abs() <= 1e-12 * want.abs().max(1.0),
+                "{name} at {} s: terminal {} A, want {want} A",
+                s.time,
+                s.current
+            );
+        }
+        energy.push(out.summary.energy_J);
+    }
+    // A full-duty single PWM period is the pulse, a flat table the constant drive.
+    assert!(
+        (energy[1] / energy[0] - 1.0).abs() < 1e-9,
+        "pwm {} J, pulse {} J",
+        energy[1],
+        energy[0]
+    );
+    assert!(
+        (energy[3] / energy[2] - 1.0).abs() < 1e-9,
+        "table {} J, constant {} J",
+        energy[3],
+        energy[2]
+    );
+}
+
+/// `Drive::scaled` multiplies every current and keeps every time; Off stays off.
+#[test]
+fn drive_scaled_multiplies_currents_only() {
+    use smasim::model::drive::Drive;
+    assert_eq!(Drive::Off.scaled(7.0), Drive::Off);
+    assert_eq!(
+        Drive::Constant { current: 0.5 }.scaled(4.0),
+        Drive::Constant { current: 2.0 }
+    );
+    assert_eq!(
+        Drive::Pulse {
+            current: 0.5,
+            width: 0.05,
+            start: 0.01
+        }
+        .scaled(4.0),
+        Drive::Pulse {
+            current: 2.0,
+            width: 0.05,
+            start: 0.01
+        }
+    );
+    let pwm = Drive::Pwm {
+        current: 0.25,
+        period: 0.01,
+        duty: 0.3,
+        count: Some(5),
+        start: 0.002,
+    };
+    assert_eq!(
+        pwm.scaled(8.0),
+        Drive::Pwm {
+            current: 2.0,
+            period: 0.01,
+            duty: 0.3,
+            count: Some(5),
+            start: 0.002,
+        }
+    );
+    let table = Drive::Table {
+        points: vec![(0.0, 0.0), (0.01, 0.5), (0.02, -0.25)],
+    };
+    assert_eq!(
+        table.scaled(2.0),
+        Drive::Table {
+            points: vec![(0.0, 0.0), (0.01, 1.0), (0.02, -0.5)],
+        }
+    );
+    for t in [0.0, 0.003, 0.004, 0.015, 0.05] {
+        assert_eq!(pwm.scaled(8.0).current(t), 8.0 * pwm.current(t));
+        assert_eq!(table.scaled(2.0).current(t), 2.0 * table.current(t));
+    }
+}

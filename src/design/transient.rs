@@ -36,7 +36,8 @@ pub fn design_spec(d: &Design) -> Result<ActuatorSpec> {
     })
 }
 
-/// A scenario of `spec` against `load` with a drive given per fibre (scaled by the paths).
+/// A scenario of `spec` against `load` with a drive given per fibre: the terminal drive is
+/// `drive_per_fiber.scaled(paths)`, whatever its kind (constant, pulse, PWM, table; Off stays off).
 pub fn scenario(
     m: &Material,
     spec: &ActuatorSpec,
@@ -45,22 +46,8 @@ pub fn scenario(
     drive_per_fiber: Drive,
     duration: f64,
 ) -> Scenario {
-    let scale = spec.paths as f64;
-    let drive = match drive_per_fiber {
-        Drive::Constant { current } => Drive::Constant {
-            current: current * scale,
-        },
-        Drive::Pulse {
-            current,
-            width,
-            start,
-        } => Drive::Pulse {
-            current: current * scale,
-            width,
-            start,
-        },
-        other => other,
-    };
+    // Every kind of drive: each path carries the per-fibre current, the terminals their sum.
+    let drive = drive_per_fiber.scaled(spec.paths as f64);
     Scenario {
         name: "speed".into(),
         material: m.clone(),

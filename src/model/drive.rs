@@ -181,6 +181,44 @@ impl Drive {
     }
 }
 
+impl Drive {
+    /// The same waveform with every current multiplied by `factor` (times unchanged): i'(t) = k i(t).
+    /// A drive given per fibre becomes the terminal drive of `factor` parallel paths. Off stays off.
+    pub fn scaled(&self, factor: f64) -> Drive {
+        match self {
+            Drive::Off => Drive::Off,
+            Drive::Constant { current } => Drive::Constant {
+                current: current * factor,
+            },
+            Drive::Pulse {
+                current,
+                width,
+                start,
+            } => Drive::Pulse {
+                current: current * factor,
+                width: *width,
+                start: *start,
+            },
+            Drive::Pwm {
+                current,
+                period,
+                duty,
+                count,
+                start,
+            } => Drive::Pwm {
+                current: current * factor,
+                period: *period,
+                duty: *duty,
+                count: *count,
+                start: *start,
+            },
+            Drive::Table { points } => Drive::Table {
+                points: points.iter().map(|&(t, i)| (t, i * factor)).collect(),
+            },
+        }
+    }
+}
+
 /// The straight piece of the table that holds `mid`, evaluated at t (held flat outside the knots).
 fn interpolate_on_piece(points: &[(f64, f64)], t: f64, mid: f64) -> f64 {
     if points.len() < 2 || mid <= points[0].0 || mid >= points[points.len() - 1].0 {
