@@ -1,28 +1,29 @@
 //! `smasim reproduce`: the case studies of LGH97 run end to end from the embedded examples, with a
-//! table of the paper's figures beside the tool's.
+//! table of the paper's figures beside the tool's. The cases and the paper's figures are data
+//! (`data/paper/lgh97.toml`, read by [`data`]); each kind of case is one function here.
+
+pub mod data;
 
 use crate::check::check;
+use crate::compare::{force_travel_chart, row as table_row, SmaActuator};
 use crate::config::Config;
 use crate::curves::{curves, extensions, Family};
+use crate::design::{transient, Speed};
 use crate::error::{Error, Result};
 use crate::examples::example;
+use crate::model::actuator::ActuatorSpec;
+use crate::model::comparison::{Comparable, McKibben, Solenoid};
 use crate::model::geometry::Geometry;
+use crate::model::material::Material;
+use crate::model::thermal::{Cooling, Fluid};
 use crate::plot::{Chart, Style};
 use crate::scenario::Scenario;
-use crate::sim::simulate;
+use crate::sim::{simulate, Outcome, Sample};
+use data::*;
 use rayon::prelude::*;
+use std::collections::HashMap;
 
-/// How the paper states a figure.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize)]
-#[serde(rename_all = "snake_case")]
-pub enum Relation {
-    /// "about", "≈": compared by relative difference.
-    About,
-    /// "greater than": met when the tool's value is at least the paper's.
-    AtLeast,
-    /// "less than": met when the tool's value is at most the paper's.
-    AtMost,
-}
+pub use data::Relation;
 
 /// One line of the paper-against-tool table.
 #[derive(Debug, Clone, serde::Serialize)]
@@ -36,33 +37,32 @@ pub struct Row {
     pub tool: f64,
     /// (tool − paper) / paper.
     pub relative_difference: f64,
-    /// For bounds, whether the tool meets it; for "about", |difference| ≤ 20 %.
+    /// For bounds, whether the tool meets it; for "about", |difference| ≤ the file's `about_within`.
     pub agrees: bool,
 }
 
 impl Row {
-    fn new(
+    /// The row the file gives for `figure` and `case`, with the tool's value.
+    fn new<T>(
+        paper: &Paper,
         figure: &'static str,
         case: &'static str,
-        quantity: &'static str,
-        unit: &'static str,
-        relation: Relation,
-        paper: f64,
+        spec: &'static RowSpec<T>,
         tool: f64,
     ) -> Self {
-        let rel = (tool - paper) / paper;
-        let agrees = match relation {
-            Relation::About => rel.abs() <= 0.2,
-            Relation::AtLeast => tool >= paper,
-            Relation::AtMost => tool <= paper,
+        let rel = (tool - spec.paper) / spec.paper;
+        let agrees = match spec.relation {
+            Relation::About => rel.abs() <= paper.about_within,
+            Relation::AtLeast => tool >= spec.paper,
+            Relation::AtMost => tool <= spec.paper,
         };
         Row {
             figure,
             case,
-            quantity,
-            unit,
-            relation,
-            paper,
+            quantity: &spec.quantity,
+            unit: &spec.unit,
+            relation: spec.relation,
+            paper: spec.paper,
             tool,
             relative_difference: rel,
             agrees,
@@ -115,7 +115,7 @@ pub struct ComparisonTable {
 }
 
 /// Everything `reproduce` computed.
-#[derive(Debug, Clone)]
+#[derive(Debug, Clone, Default)]
 pub struct Reproduction {
     pub rows: Vec<Row>,
     pub figures: Vec<Figure>,
@@ -150,366 +150,380 @@ fn with(cfg: &Config, sets: &[String]) -> Result<Scenario> {
 }
 
 /// A series of (time in s, value) from a run.
-fn series_of(out: &crate::sim::Outcome, f: impl Fn(&crate::sim::Sample) -> f64) -> Vec<(f64, f64)> {
+fn series_of(out: &Outcome, f: impl Fn(&Sample) -> f64) -> Vec<(f64, f64)> {
     out.samples.iter().map(|s| (s.time, f(s))).collect()
 }
 
 /// Runs every case of the paper and gathers the table and the figures.
 pub fn reproduce(progress: &(dyn Fn(&str) + Sync)) -> Result<Reproduction> {
-    let mut rows = Vec::new();
-    let mut figures = Vec::new();
-    let mut simulations = 0usize;
-    let mut warnings = Vec::new();
-
-    // Fig. 2: a 100 µm fibre, 50 ms pulses 0.6 … 1.1 A
-    progress("Fig. 2: pulse family on one fibre");
-    let fib = example_config("fig2-fibre")?;
-    let amps: Vec<f64> = (0..6).map(|k| 0.6 + 0.1 * k as f64).collect();
-    let runs: Vec<Result<(f64, crate::sim::Outcome, f64)>> = amps
-        .par_iter()
-        .map(|&i| {
-            let sc = with(&fib, &[format!("drive.current={i}")])?;
-            let out = simulate(&sc)?;
-            let dry = with(
-                &fib,
-                &[
-                    format!("drive.current={i}"),
-                    "material.latent_heat=0".into(),
-                ],
-            )?;
-            let rise =
-                simulate(&dry)?.summary.peak_temperature_C - (dry.environment.ambient - 273.15);
-            Ok((i, out, rise))
-        })
-        .collect();
-    let mut chart = Chart::new(
-        "LGH97 Fig. 2: 100 µm fibre, 50 ms pulses",
-        "time (s)",
-        "temperature (°C)",
-    );
-    let mut rises = Vec::new();
-    for r in runs {
-        let (i, out, rise) = r?;
-        simulations += 2;
-        chart = chart.series(
-            format!("{i:.1} A"),
-            series_of(&out, |s| s.temperature - 273.15),
-            Style::Line,
-        );
-        rises.push((i, rise));
+    let paper = data::paper()?;
+    let mut rep = Reproduction::default();
+    progress(&paper.thermal.progress);
+    for case in &paper.thermal.cases {
+        thermal(paper, case, &mut rep)?;
     }
-    figures.push(Figure {
-        stem: "fig2-pulse-family".into(),
-        label: "Fig. 2".into(),
+    let fd = &paper.force_displacement;
+    progress(&fd.progress);
+    for case in &fd.cases {
+        force_displacement(paper, fd, case, &mut rep)?;
+    }
+    progress(&paper.open_loop.progress);
+    for case in &paper.open_loop.cases {
+        open_loop(case, &mut rep)?;
+    }
+    progress(&paper.comparisons.progress);
+    comparisons(paper, &mut rep)?;
+    for case in &paper.design_curves {
+        design_curves(paper, case, &mut rep)?;
+    }
+    Ok(rep)
+}
+
+impl Pulses {
+    /// The runs of the family: each one's series label and `--set` settings (the varied one first).
+    fn members(&self) -> Result<Vec<(String, Vec<String>)>> {
+        let current = |i: f64| format!("drive.current={i}");
+        let width = |w: f64| format!("drive.width={w}");
+        let fixed = |v: Vec<String>, other: Option<String>| v.into_iter().chain(other).collect();
+        match (&self.current, &self.width) {
+            (Some(Values::Steps(is)), None | Some(Values::One(_))) => {
+                let w = match &self.width {
+                    Some(Values::One(w)) => Some(width(w.0)),
+                    _ => None,
+                };
+                Ok((is.values().into_iter())
+                    .map(|i| (format!("{i:.1} A"), fixed(vec![current(i)], w.clone())))
+                    .collect())
+            }
+            (None | Some(Values::One(_)), Some(Values::Steps(ws))) => {
+                let i = match &self.current {
+                    Some(Values::One(i)) => Some(current(i.0)),
+                    _ => None,
+                };
+                Ok((ws.values().into_iter())
+                    .map(|w| {
+                        (
+                            format!("{:.0} ms", w * 1e3),
+                            fixed(vec![width(w)], i.clone()),
+                        )
+                    })
+                    .collect())
+            }
+            _ => Err(Error::Input(format!(
+                "pulses of `{}`: exactly one of current and width must be a family",
+                self.example
+            ))),
+        }
+    }
+
+    /// Every run of the family: its label, the outcome, and `also(settings)` of the same settings.
+    fn run<T: Send>(
+        &self,
+        also: impl Fn(&Config, &[String]) -> Result<T> + Sync,
+    ) -> Result<Vec<(String, Outcome, T)>> {
+        let cfg = example_config(&self.example)?;
+        let runs: Vec<Result<(String, Outcome, T)>> = (self.members()?.into_par_iter())
+            .map(|(label, sets)| Ok((label, simulate(&with(&cfg, &sets)?)?, also(&cfg, &sets)?)))
+            .collect();
+        runs.into_iter().collect()
+    }
+}
+
+/// A figure from a chart the file names.
+fn figure(label: &str, stem: &str, chart: Chart) -> Figure {
+    Figure {
+        stem: stem.into(),
+        label: label.into(),
         chart,
-    });
-    let first = rises.first().expect("six amplitudes").1;
-    let last = rises.last().expect("six amplitudes").1;
-    rows.push(Row::new(
-        "Fig. 2",
-        "100 µm fibre",
-        "ΔT at 0.6 A, 50 ms (no latent heat)",
-        "K",
-        Relation::About,
-        53.0,
-        first,
-    ));
-    rows.push(Row::new(
-        "Fig. 2",
-        "100 µm fibre",
-        "ΔT at 1.1 A, 50 ms (no latent heat)",
-        "K",
-        Relation::About,
-        176.0,
-        last,
-    ));
-
-    // Figs. 7, 10, 11: force–displacement curves of the four designs
-    progress("Figs. 7, 10, 11: force–displacement curves");
-    let fractions = [0.0, 0.25, 0.5, 0.75, 1.0];
-    let designs: [(&str, &str, &'static str, &'static str); 5] = [
-        ("prototype", "fig7-prototype", "Fig. 7", "prototype"),
-        (
-            "microgripper-a",
-            "fig10-microgripper-a",
-            "Fig. 10",
-            "microgripper A",
-        ),
-        (
-            "microgripper-b",
-            "fig10-microgripper-b",
-            "Fig. 10",
-            "microgripper B",
-        ),
-        (
-            "muscle-100um",
-            "fig11-muscle-100um",
-            "Fig. 11",
-            "muscle, 100 µm",
-        ),
-        (
-            "muscle-200um",
-            "fig11-muscle-200um",
-            "Fig. 11",
-            "muscle, 200 µm",
-        ),
-    ];
-    for (name, stem, fig, case) in designs {
-        let sc = build(&example_config(name)?)?;
-        let rep = check(&sc)?;
-        let rest = rep.free_stroke_m;
-        if rep.hot_stress_Pa > crate::check::LONG_LIFE_STRESS {
-            warnings.push(format!(
-                "{case}: the hot force at the stroke means {:.0} MPa in the fibres, above the {:.0} MPa long-life figure",
-                rep.hot_stress_Pa / 1e6,
-                crate::check::LONG_LIFE_STRESS / 1e6
-            ));
-        }
-        let xs = extensions(1.5 * rest, 61, Some(rest));
-        let cs = curves(&sc, &fractions.map(Family::Fraction), &xs);
-        let mut chart = Chart::new(
-            format!("LGH97 {fig}: {case} (stroke {:.2} mm)", rest * 1e3),
-            "extension from the memorized length (mm)",
-            "force (N)",
-        );
-        for c in &cs {
-            let Family::Fraction(xi) = c.family else {
-                continue;
-            };
-            chart = chart.series(
-                format!("ξ = {xi:.2}"),
-                c.points.iter().map(|p| (p.displacement_m * 1e3, p.force_N)),
-                Style::Line,
-            );
-        }
-        chart = chart.marker(
-            rest * 1e3,
-            rep.hot_force_N,
-            format!("{:.1} N at the stroke", rep.hot_force_N),
-        );
-        figures.push(Figure {
-            stem: stem.into(),
-            label: fig.into(),
-            chart,
-        });
-        match name {
-            "prototype" => {
-                rows.push(Row::new(
-                    fig,
-                    case,
-                    "maximum pulling force",
-                    "N",
-                    Relation::About,
-                    4.0,
-                    rep.hot_force_N,
-                ));
-            }
-            "microgripper-a" => {
-                rows.push(Row::new(
-                    fig,
-                    case,
-                    "force at 0.3 mm stroke",
-                    "N",
-                    Relation::AtLeast,
-                    5.0,
-                    rep.hot_force_N,
-                ));
-                rows.push(Row::new(
-                    fig,
-                    case,
-                    "fibre strain",
-                    "%",
-                    Relation::AtMost,
-                    1.0,
-                    rep.prestrain * 100.0,
-                ));
-            }
-            "microgripper-b" => {
-                rows.push(Row::new(
-                    fig,
-                    case,
-                    "force at 0.3 mm stroke",
-                    "N",
-                    Relation::AtLeast,
-                    15.0,
-                    rep.hot_force_N,
-                ));
-                rows.push(Row::new(
-                    fig,
-                    case,
-                    "fibre strain",
-                    "%",
-                    Relation::About,
-                    1.7,
-                    rep.prestrain * 100.0,
-                ));
-            }
-            "muscle-100um" | "muscle-200um" => {
-                let paper_force = if name == "muscle-100um" { 38.0 } else { 150.0 };
-                if name == "muscle-100um" {
-                    rows.push(Row::new(
-                        fig,
-                        case,
-                        "displacement gain",
-                        "–",
-                        Relation::About,
-                        3.4,
-                        rep.gain,
-                    ));
-                    if let Geometry::Woven(w) = &sc.actuator.geometry {
-                        rows.push(Row::new(
-                            fig,
-                            case,
-                            "fibre strain at 25 mm (eq. 8, linearised)",
-                            "%",
-                            Relation::About,
-                            2.0,
-                            w.linearised_strain(rest) * 100.0,
-                        ));
-                    }
-                    rows.push(Row::new(
-                        fig,
-                        case,
-                        "fibre strain at 25 mm (exact)",
-                        "%",
-                        Relation::About,
-                        2.0,
-                        rep.prestrain * 100.0,
-                    ));
-                }
-                rows.push(Row::new(
-                    fig,
-                    case,
-                    "maximum tension",
-                    "N",
-                    Relation::About,
-                    paper_force,
-                    rep.hot_force_N,
-                ));
-            }
-            _ => {}
-        }
     }
-
-    // Figs. 8/9: the prototype's open-loop families against a cold antagonist
-    progress("Figs. 8/9: open-loop families of the prototype");
-    let proto = example_config("prototype")?;
-    let amps: Vec<f64> = (0..13).map(|k| 4.2 + 0.3 * k as f64).collect();
-    let widths: Vec<f64> = (0..10).map(|k| 0.020 + 0.005 * k as f64).collect();
-    let fam_a: Vec<Result<(f64, crate::sim::Outcome)>> = amps
-        .par_iter()
-        .map(|&i| {
-            Ok((
-                i,
-                simulate(&with(
-                    &proto,
-                    &[format!("drive.current={i}"), "drive.width=0.05".into()],
-                )?)?,
-            ))
-        })
-        .collect();
-    let fam_w: Vec<Result<(f64, crate::sim::Outcome)>> = widths
-        .par_iter()
-        .map(|&w| {
-            Ok((
-                w,
-                simulate(&with(
-                    &proto,
-                    &[format!("drive.width={w}"), "drive.current=6".into()],
-                )?)?,
-            ))
-        })
-        .collect();
-    let mut ca = Chart::new(
-        "LGH97 Figs. 8/9 (left): 50 ms pulses, 4.2–7.8 A",
-        "time (s)",
-        "stroke (mm)",
-    );
-    for r in fam_a {
-        let (i, out) = r?;
-        simulations += 1;
-        ca = ca.series(
-            format!("{i:.1} A"),
-            series_of(&out, |s| s.stroke * 1e3),
-            Style::Line,
-        );
-    }
-    let mut cw = Chart::new(
-        "LGH97 Figs. 8/9 (right): 6 A pulses, 20–65 ms",
-        "time (s)",
-        "stroke (mm)",
-    );
-    for r in fam_w {
-        let (w, out) = r?;
-        simulations += 1;
-        cw = cw.series(
-            format!("{:.0} ms", w * 1e3),
-            series_of(&out, |s| s.stroke * 1e3),
-            Style::Line,
-        );
-    }
-    figures.push(Figure {
-        stem: "fig9-amplitudes".into(),
-        label: "Figs. 8/9".into(),
-        chart: ca,
-    });
-    figures.push(Figure {
-        stem: "fig9-widths".into(),
-        label: "Figs. 8/9".into(),
-        chart: cw,
-    });
-
-    let (speeds, comparisons) = paper_comparisons(&mut rows, &mut figures, progress)?;
-    fig6(&mut figures)?;
-    Ok(Reproduction {
-        rows,
-        figures,
-        simulations,
-        warnings,
-        speeds,
-        comparisons,
-    })
 }
 
-/// The LGH97-calibrated material of the reproduction.
-fn lgh97() -> Result<crate::model::material::Material> {
-    crate::config::preset("lgh97")
+/// Fig. 2: a pulse family on one fibre; the temperatures, and each run's peak rise without latent
+/// heat (PHYSICS §8.1) for the rows.
+fn thermal(paper: &Paper, case: &'static Thermal, rep: &mut Reproduction) -> Result<()> {
+    let runs = case.pulses.run(|cfg, sets| {
+        let dry = with(cfg, &[sets, &["material.latent_heat=0".into()]].concat())?;
+        Ok(simulate(&dry)?.summary.peak_temperature_C - (dry.environment.ambient - 273.15))
+    })?;
+    let mut chart = Chart::new(&case.chart.title, "time (s)", "temperature (°C)");
+    for (label, out, _) in &runs {
+        rep.simulations += 2;
+        let temperature = series_of(out, |s| s.temperature - 273.15);
+        chart = chart.series(label, temperature, Style::Line);
+    }
+    rep.figures
+        .push(figure(&case.figure, &case.chart.stem, chart));
+    for r in &case.rows {
+        let run = match r.tool {
+            ThermalTool::RiseAtFirst => runs.first(),
+            ThermalTool::RiseAtLast => runs.last(),
+        };
+        let rise = run
+            .ok_or_else(|| Error::Input(format!("{}: no runs", case.figure)))?
+            .2;
+        rep.rows
+            .push(Row::new(paper, &case.figure, &case.case, r, rise));
+    }
+    Ok(())
+}
+
+/// Figs. 7, 10, 11: one design's force–displacement curves at fixed fractions, its rows and a
+/// warning when its hot stress exceeds the long-life figure.
+fn force_displacement(
+    paper: &Paper,
+    fd: &ForceDisplacementSection,
+    case: &'static ForceDisplacement,
+    rep: &mut Reproduction,
+) -> Result<()> {
+    let sc = build(&example_config(&case.example)?)?;
+    let chk = check(&sc)?;
+    let rest = chk.free_stroke_m;
+    if chk.hot_stress_Pa > crate::check::LONG_LIFE_STRESS {
+        rep.warnings.push(format!(
+            "{}: the hot force at the stroke means {:.0} MPa in the fibres, above the {:.0} MPa long-life figure",
+            case.case,
+            chk.hot_stress_Pa / 1e6,
+            crate::check::LONG_LIFE_STRESS / 1e6
+        ));
+    }
+    let xs = extensions(fd.extension * rest, fd.points, Some(rest));
+    let families: Vec<Family> = fd.fractions.iter().map(|&x| Family::Fraction(x)).collect();
+    let mut chart = Chart::new(
+        format!(
+            "LGH97 {}: {} (stroke {:.2} mm)",
+            case.figure,
+            case.case,
+            rest * 1e3
+        ),
+        "extension from the memorized length (mm)",
+        "force (N)",
+    );
+    for c in &curves(&sc, &families, &xs) {
+        let Family::Fraction(xi) = c.family else {
+            continue;
+        };
+        let points = c.points.iter().map(|p| (p.displacement_m * 1e3, p.force_N));
+        chart = chart.series(format!("ξ = {xi:.2}"), points, Style::Line);
+    }
+    let label = format!("{:.1} N at the stroke", chk.hot_force_N);
+    chart = chart.marker(rest * 1e3, chk.hot_force_N, label);
+    rep.figures.push(figure(&case.figure, &case.stem, chart));
+    for r in &case.rows {
+        let tool = match (r.tool, &sc.actuator.geometry) {
+            (DesignTool::HotForce, _) => chk.hot_force_N,
+            (DesignTool::Strain, _) => chk.prestrain * 100.0,
+            (DesignTool::Gain, _) => chk.gain,
+            (DesignTool::LinearisedStrain, Geometry::Woven(w)) => w.linearised_strain(rest) * 100.0,
+            (DesignTool::LinearisedStrain, _) => continue,
+        };
+        rep.rows
+            .push(Row::new(paper, &case.figure, &case.case, r, tool));
+    }
+    Ok(())
+}
+
+/// Figs. 8/9: a family of open-loop runs; the strokes.
+fn open_loop(case: &OpenLoop, rep: &mut Reproduction) -> Result<()> {
+    let runs = case.pulses.run(|_, _| Ok(()))?;
+    let mut chart = Chart::new(&case.chart.title, "time (s)", "stroke (mm)");
+    for (label, out, ()) in &runs {
+        rep.simulations += 1;
+        chart = chart.series(label, series_of(out, |s| s.stroke * 1e3), Style::Line);
+    }
+    rep.figures
+        .push(figure(&case.figure, &case.chart.stem, chart));
+    Ok(())
+}
+
+/// The material of the cases not built from an example.
+fn material(paper: &Paper) -> Result<Material> {
+    crate::config::preset(&paper.material)
         .map(|p| p.material)
-        .ok_or_else(|| Error::Input("the lgh97 preset is missing".into()))
+        .ok_or_else(|| Error::Input(format!("the {} preset is missing", paper.material)))
 }
 
-/// Fig. 6: hot pull at a 0.3 mm stroke of configuration A's class (4 notches, 90°, Ø6 mm, 100 µm)
-/// against the rest length (4 cells) with the two roots of F = 5 N, and against the number of
-/// disks at 13 mm.
-fn fig6(figures: &mut Vec<Figure>) -> Result<()> {
-    use crate::design::{force_vs_disks, force_vs_length, length_roots, Choice};
-    let m = lgh97()?;
-    let choice = Choice {
-        fiber_diameter: 100e-6,
-        disks: 5,
-        notches: 4,
-        offset_angle: 90f64.to_radians(),
-        notch_diameter: 6e-3,
-        disk_thickness: 0.0,
-    };
-    let stroke = 0.3e-3;
-    let lengths: Vec<f64> = (1..=240).map(|k| k as f64 * 0.3e-3).collect();
+/// Still air at 20 °C, where the comparisons' speeds are simulated.
+fn still_air(current_per_fiber: f64) -> Speed {
+    Speed {
+        current_per_fiber,
+        ambient: 293.15,
+        cooling: Cooling::Natural(Fluid::Air),
+    }
+}
+
+/// The actuator of an embedded example.
+fn actuator(example: &str) -> Result<ActuatorSpec> {
+    Ok(build(&example_config(example)?)?.actuator)
+}
+
+/// The default current per fibre of an actuator in still air, A.
+fn default_current(m: &Material, spec: &ActuatorSpec) -> f64 {
+    let air = still_air(1.0);
+    crate::compare::default_current(m, spec.geometry.fiber_diameter(), air.ambient, &air.cooling)
+}
+
+/// §4.3–4.4: the currents per fibre that give the paper's rise times (Brent's method on the
+/// simulated rise, bracketed by 1–40 × the default current), then each comparison.
+fn comparisons(paper: &'static Paper, rep: &mut Reproduction) -> Result<()> {
+    let m = material(paper)?;
+    let mut currents = HashMap::new();
+    for rt in &paper.comparisons.rise_times {
+        let spec = actuator(&rt.example)?;
+        let i0 = default_current(&m, &spec);
+        let i = transient::current_for_rise(&m, &spec, &still_air(1.0), rt.paper.0, i0, 40.0 * i0)?;
+        let sp = still_air(i);
+        let res = transient::speed_of(&m, &spec, &sp)?;
+        let (c, a) =
+            crate::design::speed::heating_constants(&m, spec.geometry.fiber_diameter(), &sp);
+        rep.speeds.push(SpeedRow {
+            case: &rt.case,
+            paper_rise_time_s: rt.paper.0,
+            current_per_fiber_A: i,
+            terminal_current_A: i * spec.paths as f64,
+            rise_time_s: res.rise_time,
+            cooling_time_s: res.cooling_time,
+            steady_rise_K: c * i * i / a,
+        });
+        currents.insert(rt.example.as_str(), i);
+    }
+    for case in &paper.comparisons.cases {
+        comparison(paper, &m, &currents, case, rep)?;
+    }
+    Ok(())
+}
+
+/// The other actuator of a comparison, built.
+enum OtherActuator {
+    Solenoid(Solenoid),
+    McKibben(McKibben),
+}
+
+impl OtherActuator {
+    fn new(kind: OtherKind) -> Self {
+        match kind {
+            OtherKind::Solenoid => OtherActuator::Solenoid(Solenoid::microgripper()),
+            OtherKind::Mckibben => OtherActuator::McKibben(McKibben::bridgestone()),
+        }
+    }
+
+    fn comparable(&self) -> &dyn Comparable {
+        match self {
+            OtherActuator::Solenoid(s) => s,
+            OtherActuator::McKibben(k) => k,
+        }
+    }
+
+    fn rated_max_force(&self) -> Option<f64> {
+        match self {
+            OtherActuator::Solenoid(_) => None,
+            OtherActuator::McKibben(k) => Some(k.rated_max_force()),
+        }
+    }
+}
+
+/// A comparison row's value for an actuator at the comparison's stroke, N.
+fn compare_tool(
+    tool: CompareTool,
+    a: &dyn Comparable,
+    other: Option<&OtherActuator>,
+    stroke: f64,
+) -> Result<f64> {
+    let r = table_row(a, stroke);
+    match tool {
+        CompareTool::ForceAtStroke => Ok(r.force_at_stroke_N.unwrap_or(f64::NAN)),
+        CompareTool::MaxForce => Ok(r.max_force_N.unwrap_or(f64::NAN)),
+        CompareTool::RatedMaxForce => {
+            other
+                .and_then(OtherActuator::rated_max_force)
+                .ok_or_else(|| {
+                    Error::Input("rated_max_force applies to the McKibben muscle only".into())
+                })
+        }
+    }
+}
+
+/// One comparison: the SMA actuators at their currents (the rise-time current where the paper
+/// quotes a rise, else the default) against the other actuator; the chart, rows and table.
+fn comparison(
+    paper: &Paper,
+    m: &Material,
+    currents: &HashMap<&str, f64>,
+    case: &'static Comparison,
+    rep: &mut Reproduction,
+) -> Result<()> {
+    let stroke = case.stroke.0;
+    let mut smas = Vec::new();
+    for s in &case.sma {
+        let spec = actuator(&s.example)?;
+        let i = (currents.get(s.example.as_str()).copied())
+            .unwrap_or_else(|| default_current(m, &spec));
+        let rise = transient::rise_time(m, &spec, &still_air(i))?;
+        let name = format!("{} at {:.2} A per fibre", s.name, i);
+        smas.push(SmaActuator::new(name, m, spec, s.envelope.0, rise, i));
+    }
+    let other = OtherActuator::new(case.other.kind);
+    let mut list: Vec<&dyn Comparable> = smas.iter().map(|a| a as &dyn Comparable).collect();
+    list.push(other.comparable());
+    let chart = force_travel_chart(&case.chart.title, &list);
+    rep.figures
+        .push(figure(&case.figure, &case.chart.stem, chart));
+    for r in &case.other.rows {
+        let tool = compare_tool(r.tool, other.comparable(), Some(&other), stroke)?;
+        rep.rows
+            .push(Row::new(paper, &case.figure, &case.other.case, r, tool));
+    }
+    for (s, a) in case.sma.iter().zip(&smas) {
+        for r in &s.rows {
+            let who = s.case.as_deref().ok_or_else(|| {
+                Error::Input(format!(
+                    "{}: rows about `{}` need its case",
+                    case.figure, s.example
+                ))
+            })?;
+            let tool = compare_tool(r.tool, a, None, stroke)?;
+            rep.rows.push(Row::new(paper, &case.figure, who, r, tool));
+        }
+    }
+    rep.comparisons.push(ComparisonTable {
+        title: case.title.clone(),
+        rows: list.iter().map(|x| table_row(*x, stroke)).collect(),
+        quoted: (case.quoted.iter())
+            .map(|q| (q.name.clone(), q.max_force.0))
+            .collect(),
+    });
+    Ok(())
+}
+
+/// Fig. 6: hot pull at a stroke of a design class against the rest length, with the two roots of
+/// the required force, and against the number of disks at one length.
+fn design_curves(paper: &Paper, case: &DesignCurves, rep: &mut Reproduction) -> Result<()> {
+    use crate::design::{force_vs_disks, force_vs_length, length_roots};
+    let m = material(paper)?;
+    let choice = case.choice.choice();
+    let (stroke, f_req) = (case.stroke.0, case.required_force.0);
+    let lengths = case.lengths.values();
     let curve = force_vs_length(&m, &choice, stroke, &lengths)?;
-    let roots = length_roots(&m, &choice, stroke, 5.0)?;
+    let roots = length_roots(&m, &choice, stroke, f_req)?;
+    let last = lengths.last().copied().unwrap_or(0.0);
+    let lc = &case.length_chart;
     let mut left = Chart::new(
-        "LGH97 Fig. 6 (left): force against length at a 0.3 mm stroke",
+        &lc.title,
         "actuator length (mm)",
         "hot force at the stroke (N)",
     )
     .series(
-        "4 notches, 4 cells, 90°, Ø6 mm, 100 µm",
+        &lc.series,
         curve.iter().map(|p| (p.length_m * 1e3, p.force_N)),
         Style::Line,
     )
-    .series("required 5 N", [(0.0, 5.0), (72.0, 5.0)], Style::Dashed);
+    .series(
+        format!("required {f_req} N"),
+        [(0.0, f_req), (last * 1e3, f_req)],
+        Style::Dashed,
+    );
     for (r, side) in [(roots.shorter_m, "shorter"), (roots.longer_m, "longer")] {
         if let Some(l) = r {
-            left = left.marker(l * 1e3, 5.0, format!("{side} root {:.2} mm", l * 1e3));
+            left = left.marker(l * 1e3, f_req, format!("{side} root {:.2} mm", l * 1e3));
         }
     }
     left = left.marker(
@@ -517,192 +531,17 @@ fn fig6(figures: &mut Vec<Figure>) -> Result<()> {
         roots.max_force_N,
         format!("peak {:.2} N", roots.max_force_N),
     );
-    figures.push(Figure {
-        stem: "fig6-force-length".into(),
-        label: "Fig. 6".into(),
-        chart: left,
-    });
-    let disks = force_vs_disks(&m, &choice, stroke, 13e-3, 2..=16)?;
-    let right = Chart::new(
-        "LGH97 Fig. 6 (right): force against disks, 13 mm, 0.3 mm stroke",
-        "disks",
-        "hot force at the stroke (N)",
-    )
-    .series(
-        "100 µm fibres, 4 notches, 90°",
+    rep.figures.push(figure(&case.figure, &lc.stem, left));
+    let [d0, d1] = case.disks;
+    let disks = force_vs_disks(&m, &choice, stroke, case.disks_length.0, d0..=d1)?;
+    let dc = &case.disks_chart;
+    let right = Chart::new(&dc.title, "disks", "hot force at the stroke (N)").series(
+        &dc.series,
         disks.iter().map(|p| (p.disks as f64, p.force_N)),
         Style::LinePoints,
     );
-    figures.push(Figure {
-        stem: "fig6-force-disks".into(),
-        label: "Fig. 6".into(),
-        chart: right,
-    });
+    rep.figures.push(figure(&case.figure, &dc.stem, right));
     Ok(())
-}
-
-/// §4.3–4.4: the paper's SMA actuators against the solenoid and the McKibben muscle, and the
-/// currents their quoted rise times need.
-fn paper_comparisons(
-    rows: &mut Vec<Row>,
-    figures: &mut Vec<Figure>,
-    progress: &(dyn Fn(&str) + Sync),
-) -> Result<(Vec<SpeedRow>, Vec<ComparisonTable>)> {
-    use crate::compare::{force_travel_chart, row as table_row, SmaActuator};
-    use crate::design::{transient, Speed};
-    use crate::model::comparison::{Comparable, McKibben, Solenoid};
-    use crate::model::thermal::{Cooling, Fluid};
-    progress("§4.3–4.4: comparisons and rise times");
-    let m = lgh97()?;
-    let air = Speed {
-        current_per_fiber: 1.0,
-        ambient: 293.15,
-        cooling: Cooling::Natural(Fluid::Air),
-    };
-    // rise times: microgripper B ≈ 30 ms, muscle with 200 µm fibres ≈ 60 ms, in still air
-    let mut speeds = Vec::new();
-    let actuator = |name: &str| -> Result<crate::model::actuator::ActuatorSpec> {
-        Ok(build(&example_config(name)?)?.actuator)
-    };
-    let specs = [
-        ("microgripper A", "microgripper-a", None),
-        ("microgripper B", "microgripper-b", Some(0.030)),
-        ("muscle, 100 µm", "muscle-100um", None),
-        ("muscle, 200 µm", "muscle-200um", Some(0.060)),
-    ];
-    let mut currents = std::collections::HashMap::new();
-    for (case, name, target) in specs {
-        let spec = actuator(name)?;
-        let d_f = spec.geometry.fiber_diameter();
-        let i0 = crate::compare::default_current(&m, d_f, air.ambient, &air.cooling);
-        let i = match target {
-            Some(t) => {
-                let i = transient::current_for_rise(&m, &spec, &air, t, i0, 40.0 * i0)?;
-                let sp = Speed {
-                    current_per_fiber: i,
-                    ..air.clone()
-                };
-                let res = transient::speed_of(&m, &spec, &sp)?;
-                let (c, a) = crate::design::speed::heating_constants(&m, d_f, &sp);
-                speeds.push(SpeedRow {
-                    case,
-                    paper_rise_time_s: t,
-                    current_per_fiber_A: i,
-                    terminal_current_A: i * spec.paths as f64,
-                    rise_time_s: res.rise_time,
-                    cooling_time_s: res.cooling_time,
-                    steady_rise_K: c * i * i / a,
-                });
-                i
-            }
-            None => i0,
-        };
-        currents.insert(name, (spec, i));
-    }
-    let sma = |name: &str, label: &str, envelope: f64| -> Result<SmaActuator> {
-        let (spec, i) = currents
-            .get(name)
-            .cloned()
-            .ok_or_else(|| Error::Run(format!("no case {name}")))?;
-        let sp = Speed {
-            current_per_fiber: i,
-            ..air.clone()
-        };
-        let rise = transient::rise_time(&m, &spec, &sp)?;
-        Ok(SmaActuator::new(
-            format!("{label} at {:.2} A per fibre", i),
-            &m,
-            spec,
-            envelope,
-            rise,
-            i,
-        ))
-    };
-    // §4.3 microgripper: A and B against the Ku & Salcudean solenoid
-    let a = sma("microgripper-a", "SMA configuration A", 6e-3)?;
-    let b = sma("microgripper-b", "SMA configuration B", 6e-3)?;
-    let sol = Solenoid::microgripper();
-    let list: Vec<&dyn Comparable> = vec![&a, &b, &sol];
-    figures.push(Figure {
-        stem: "compare-microgripper".into(),
-        label: "§4.3".into(),
-        chart: force_travel_chart("LGH97 §4.3: microgripper actuators in Ø6 × 13 mm", &list),
-    });
-    let sol_row = table_row(&sol, 0.3e-3);
-    rows.push(Row::new(
-        "§4.3",
-        "solenoid",
-        "force at 0.3 mm (calibrated preset)",
-        "N",
-        Relation::AtMost,
-        1.0,
-        sol_row.force_at_stroke_N.unwrap_or(f64::NAN),
-    ));
-    let mg = ComparisonTable {
-        title: "§4.3 microgripper: SMA configurations A and B against the solenoid".into(),
-        rows: list.iter().map(|x| table_row(*x, 0.3e-3)).collect(),
-        quoted: vec![],
-    };
-    // §4.4 muscle: 100 and 200 µm against the Bridgestone McKibben muscle
-    let m100 = sma("muscle-100um", "SMA muscle, 100 µm", 15e-3)?;
-    let m200 = sma("muscle-200um", "SMA muscle, 200 µm", 15e-3)?;
-    let bridgestone = McKibben::bridgestone();
-    let list: Vec<&dyn Comparable> = vec![&m100, &m200, &bridgestone];
-    figures.push(Figure {
-        stem: "compare-muscle".into(),
-        label: "§4.4".into(),
-        chart: force_travel_chart("LGH97 §4.4: muscle-size actuators in Ø15 × 147 mm", &list),
-    });
-    let b_row = table_row(&bridgestone, 25e-3);
-    rows.push(Row::new(
-        "§4.4",
-        "Bridgestone",
-        "pull at 4 bar, 25 mm (calibrated preset)",
-        "N",
-        Relation::About,
-        50.0,
-        b_row.force_at_stroke_N.unwrap_or(f64::NAN),
-    ));
-    rows.push(Row::new(
-        "§4.4",
-        "Bridgestone",
-        "maximum tension (rated pressure, calibrated)",
-        "N",
-        Relation::About,
-        260.0,
-        bridgestone.rated_max_force(),
-    ));
-    let m200_max = table_row(&m200, 25e-3).max_force_N.unwrap_or(f64::NAN);
-    rows.push(Row::new(
-        "§4.4",
-        "muscle, 200 µm",
-        "max tension vs nylon-shell McKibben",
-        "N",
-        Relation::AtLeast,
-        110.0,
-        m200_max,
-    ));
-    rows.push(Row::new(
-        "§4.4",
-        "muscle, 200 µm",
-        "max tension vs fibreglass-shell McKibben",
-        "N",
-        Relation::AtLeast,
-        56.0,
-        m200_max,
-    ));
-    let mu = ComparisonTable {
-        title: "§4.4 muscle: SMA 100 µm and 200 µm against the Bridgestone McKibben muscle".into(),
-        rows: list.iter().map(|x| table_row(*x, 25e-3)).collect(),
-        quoted: vec![
-            (
-                "McKibben, nylon shell (Chou & Hannaford, quoted)".into(),
-                110.0,
-            ),
-            ("McKibben, fibreglass shell (quoted)".into(), 56.0),
-        ],
-    };
-    Ok((speeds, vec![mg, mu]))
 }
 
 /// Escapes text for HTML.
