@@ -421,6 +421,45 @@ fn finite_runs(points: &[(f64, f64)]) -> Vec<Vec<(f64, f64)>> {
     runs
 }
 
+/// Most points drawn of one run of a series: a figure is at most a few thousand pixels wide, and
+/// a 2·10⁶-row trace drawn point by point took minutes and 77 MB of SVG.
+const MAX_DRAWN_POINTS: usize = 20_000;
+
+/// At most about `max` points of a run with the same look: the run is cut into buckets of
+/// consecutive points and each keeps, in order, its first point and those of least and greatest
+/// x and y (so that peaks, and the x excursions of a loop, survive).
+fn decimate(run: Vec<(f64, f64)>, max: usize) -> Vec<(f64, f64)> {
+    if run.len() <= max || max < 10 {
+        return run;
+    }
+    let buckets = max / 5;
+    let size = run.len().div_ceil(buckets);
+    let mut out = Vec::with_capacity(max + 1);
+    for chunk in run.chunks(size) {
+        // index of the least (sign 1) or greatest (sign -1) x (axis 0) or y (axis 1)
+        let arg = |axis: usize, sign: f64| {
+            let key = |p: &(f64, f64)| sign * if axis == 0 { p.0 } else { p.1 };
+            (0..chunk.len()).fold(0, |b, i| {
+                if key(&chunk[i]) < key(&chunk[b]) {
+                    i
+                } else {
+                    b
+                }
+            })
+        };
+        let mut keep = vec![0, arg(0, 1.0), arg(0, -1.0), arg(1, 1.0), arg(1, -1.0)];
+        keep.sort_unstable();
+        keep.dedup();
+        out.extend(keep.into_iter().map(|i| chunk[i]));
+    }
+    if let Some(&last) = run.last() {
+        if out.last() != Some(&last) {
+            out.push(last);
+        }
+    }
+    out
+}
+
 #[derive(Debug, Clone, Copy)]
 struct Bounds {
     x0: f64,
@@ -712,7 +751,12 @@ fn draw_chart_body<DB: DrawingBackend>(
     let runs: Vec<Vec<Vec<(f64, f64)>>> = chart
         .series
         .iter()
-        .map(|se| finite_runs(&se.points))
+        .map(|se| {
+            finite_runs(&se.points)
+                .into_iter()
+                .map(|r| decimate(r, MAX_DRAWN_POINTS))
+                .collect()
+        })
         .collect();
     let markers: Vec<&Marker> = chart
         .markers
@@ -1371,5 +1415,23 @@ mod tests {
         assert_eq!(pieces[1].last(), Some(&(0.7, 0.5)));
         let runs = finite_runs(&[(0.0, 1.0), (f64::NAN, 1.0), (1.0, 2.0), (2.0, 3.0)]);
         assert_eq!(runs.len(), 2);
+    }
+
+    #[test]
+    fn long_runs_are_decimated_keeping_their_extremes() {
+        let run: Vec<(f64, f64)> = (0..1_000_000)
+            .map(|i| {
+                let t = i as f64 * 1e-6;
+                (t, (t * 50.0).sin() + if i == 654_321 { 5.0 } else { 0.0 })
+            })
+            .collect();
+        let d = decimate(run.clone(), 20_000);
+        assert!(d.len() <= 20_001, "{}", d.len());
+        assert_eq!(d.first(), run.first());
+        assert_eq!(d.last(), run.last());
+        assert!(d.contains(&run[654_321]), "the spike survives");
+        assert!(d.windows(2).all(|w| w[0].0 < w[1].0), "order is kept");
+        let short = vec![(0.0, 1.0), (1.0, 2.0)];
+        assert_eq!(decimate(short.clone(), 20_000), short);
     }
 }
