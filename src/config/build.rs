@@ -79,7 +79,7 @@ const DRIVE_APPLIES: Applies = &[
 ];
 
 /// Bounds of the integer keys, by their last name (and table for `count`).
-fn integer_bounds(key: &str) -> (i64, i64) {
+pub(crate) fn integer_bounds(key: &str) -> (i64, i64) {
     let name = key.rsplit('.').next().unwrap_or(key);
     match name {
         "disks" => (2, 100_000),
@@ -142,13 +142,9 @@ fn quantity_of(raw: &Raw, d: Dimension) -> Result<Parsed, String> {
     }
 }
 
-/// A bound in words for messages: "10 mm", "1000 K".
+/// A bound in words for messages: "10 m", "1000 K (726.85 °C)".
 fn bound_text(v: f64, d: Dimension) -> String {
-    match d {
-        Dimension::Temperature => format!("{} K ({})", fmt_num(v), format_quantity(v, d)),
-        Dimension::Time => format!("{} s", fmt_num(v)),
-        _ => format_quantity(v, d),
-    }
+    super::schema::bound_text(v, d, true)
 }
 
 /// Checks a value against its key's [`super::limits`] (sign and order are checked elsewhere:

@@ -574,15 +574,32 @@ pub fn limits(key: &str) -> Option<Limits> {
     }
 }
 
+/// A bound in words: "10 m", "1 µm", "1e-9 s", "1000 K" (with °C when `celsius`).
+pub(crate) fn bound_text(v: f64, d: Dimension, celsius: bool) -> String {
+    use crate::units::fmt_num;
+    match d {
+        D::Temperature if celsius => format!("{} K ({})", fmt_num(v), format_quantity(v, d)),
+        D::Temperature => format!("{} K", fmt_num(v)),
+        D::Time => format!("{} s", fmt_num(v)),
+        D::Length if v.abs() >= 1.0 => format!("{} m", fmt_num(v)),
+        _ => format_quantity(v, d),
+    }
+}
+
 /// A key's range in words for the reference page ("1 µm – 10 mm"), "" when it has none.
 pub(crate) fn limits_text(doc: &KeyDoc) -> String {
+    if doc.kind == Integer {
+        let (lo, hi) = super::build::integer_bounds(doc.key);
+        return if hi < i64::MAX / 2 {
+            format!("{lo} – {hi}")
+        } else {
+            String::new()
+        };
+    }
     let (Some(l), Quantity(d)) = (limits(doc.key), doc.kind) else {
         return String::new();
     };
-    let f = |v: f64| match d {
-        D::Temperature => format!("{} K", crate::units::fmt_num(v)),
-        _ => format_quantity(v, d),
-    };
+    let f = |v: f64| bound_text(v, d, false);
     if l.min > 0.0 {
         format!("{} – {}", f(l.min), f(l.max))
     } else {
