@@ -604,3 +604,32 @@ fn json_outputs_never_carry_a_null_for_a_number_that_applies() {
         assert!(v[k].as_f64().is_some_and(f64::is_finite), "{k}: {}", v[k]);
     }
 }
+
+#[test]
+fn design_refuses_a_1e300_m_envelope_and_a_1e300_n_force() {
+    // gave exit 0 with a 1e300 m notch circle and a 1e-301° offset angle, or a 10^300 N message
+    let req = |force: &str, diameter: &str, stroke: &str| {
+        [
+            "design",
+            "--force",
+            force,
+            "--stroke",
+            stroke,
+            "--diameter",
+            diameter,
+            "--length",
+            "13 mm",
+            "--fiber",
+            "100 um",
+        ]
+        .map(String::from)
+    };
+    for (args, flag) in [
+        (req("5 N", "1e300 m", "0.3 mm"), "--diameter"),
+        (req("1e300 N", "6 mm", "0.3 mm"), "--force"),
+        (req("5 N", "6 mm", "1 km"), "--stroke"),
+    ] {
+        let argv: Vec<&str> = args.iter().map(String::as_str).collect();
+        expect(&argv, &[2], flag);
+    }
+}

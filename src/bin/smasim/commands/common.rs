@@ -138,6 +138,32 @@ pub fn quantity(
         .map_err(|e| smasim::Error::Input(format!("--{flag} `{text}`: {e}")))
 }
 
+/// As [`quantity`], within [lo, hi] (a 1e300 m envelope gave designs with a 1e300 m notch circle
+/// and a 1e-301° angle): the error names the flag and the range.
+pub fn quantity_in(
+    flag: &str,
+    text: &str,
+    dim: smasim::units::Dimension,
+    lo: f64,
+    hi: f64,
+) -> Result<f64, smasim::Error> {
+    let v = quantity(flag, text, dim)?;
+    if v >= lo && v <= hi {
+        return Ok(v);
+    }
+    let f = |x: f64| match dim {
+        smasim::units::Dimension::Temperature => format!("{} K", smasim::units::fmt_num(x)),
+        smasim::units::Dimension::Time => format!("{} s", smasim::units::fmt_num(x)),
+        _ => smasim::units::format_quantity(x, dim),
+    };
+    Err(smasim::Error::Input(format!(
+        "--{flag} `{text}`: expected {} from {} to {}",
+        dim.name(),
+        f(lo),
+        f(hi)
+    )))
+}
+
 /// The material preset of that name (`--material`).
 pub fn material(name: &str) -> Result<smasim::model::material::Material, smasim::Error> {
     smasim::config::preset(name)

@@ -1,7 +1,9 @@
 //! `smasim design --force F --stroke S --diameter D --length L`: woven geometries that meet force,
 //! stroke, envelope and speed requirements, ranked (LGH97 §4.1); speeds from transient simulations.
 
-use super::common::{finite_json, material, medium, out_dir, print_json, quantity, report_written};
+use super::common::{
+    finite_json, material, medium, out_dir, print_json, quantity_in, report_written,
+};
 use clap::Args;
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 use smasim::design::{search, transient, Angles, Objective, Requirement, SearchSpace, Speed};
@@ -139,31 +141,45 @@ fn angles(text: &str) -> Result<Angles, Error> {
 }
 
 pub fn exec(args: DesignArgs) -> anyhow::Result<u8> {
+    // every figure within what the search and its models accept (as `compare` checks its own)
+    let length = quantity_in("length", &args.length, Dimension::Length, 1e-4, 10.0)?;
     let mut req = Requirement::new(
-        quantity("force", &args.force, Dimension::Force)?,
-        quantity("stroke", &args.stroke, Dimension::Length)?,
-        quantity("diameter", &args.diameter, Dimension::Length)?,
-        quantity("length", &args.length, Dimension::Length)?,
+        quantity_in("force", &args.force, Dimension::Force, 0.0, 1e6)?,
+        quantity_in("stroke", &args.stroke, Dimension::Length, 1e-9, length)?,
+        quantity_in("diameter", &args.diameter, Dimension::Length, 1e-4, 1.0)?,
+        length,
     );
     if let Some(c) = &args.clearance {
-        req.clearance = quantity("clearance", c, Dimension::Length)?;
+        req.clearance = quantity_in("clearance", c, Dimension::Length, 0.0, req.diameter)?;
     }
     if let Some(s) = &args.max_strain {
-        req.max_strain = quantity("max-strain", s, Dimension::Dimensionless)?;
+        req.max_strain = quantity_in("max-strain", s, Dimension::Dimensionless, 1e-6, 0.2)?;
     }
     if let Some(s) = &args.max_stress {
-        req.max_stress = Some(quantity("max-stress", s, Dimension::Pressure)?);
+        req.max_stress = Some(quantity_in(
+            "max-stress",
+            s,
+            Dimension::Pressure,
+            1e3,
+            1e10,
+        )?);
     }
     if let Some(p) = &args.min_notch_pitch {
-        req.min_notch_pitch = Some(quantity("min-notch-pitch", p, Dimension::Length)?);
+        req.min_notch_pitch = Some(quantity_in(
+            "min-notch-pitch",
+            p,
+            Dimension::Length,
+            0.0,
+            10.0,
+        )?);
     }
     if let Some(t) = &args.max_rise_time {
-        req.max_rise_time = Some(quantity("max-rise-time", t, Dimension::Time)?);
+        req.max_rise_time = Some(quantity_in("max-rise-time", t, Dimension::Time, 1e-9, 1e6)?);
     }
     let material = material(&args.material)?;
     let cooling = medium(&args.medium)?;
     let ambient = match &args.ambient {
-        Some(a) => quantity("ambient", a, Dimension::Temperature)?,
+        Some(a) => quantity_in("ambient", a, Dimension::Temperature, 1.0, 1000.0)?,
         None => 293.15,
     };
     let mut space = SearchSpace {
@@ -174,11 +190,11 @@ pub fn exec(args: DesignArgs) -> anyhow::Result<u8> {
         space.fiber_diameters = args
             .fiber
             .iter()
-            .map(|f| quantity("fiber", f, Dimension::Length))
+            .map(|f| quantity_in("fiber", f, Dimension::Length, 1e-6, 1e-2))
             .collect::<Result<_, _>>()?;
     }
     if let Some(t) = &args.disk_thickness {
-        space.disk_thickness = quantity("disk-thickness", t, Dimension::Length)?;
+        space.disk_thickness = quantity_in("disk-thickness", t, Dimension::Length, 0.0, 10.0)?;
     }
     if let Some(n) = &args.notches {
         space.notches = Some(int_range("notches", n)?);
@@ -192,7 +208,7 @@ pub fn exec(args: DesignArgs) -> anyhow::Result<u8> {
     let objective: Objective = args.objective.parse().map_err(Error::from)?;
     // the per-fibre current: given, or the one whose steady rise C i²/a is 200 K for the thinnest fibre
     let current = match &args.current {
-        Some(c) => Some(quantity("current", c, Dimension::Current)?),
+        Some(c) => Some(quantity_in("current", c, Dimension::Current, 1e-6, 1e4)?),
         None => None,
     };
     let speed_for = |d_f: f64| -> Speed {
