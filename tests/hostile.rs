@@ -632,4 +632,9 @@ fn design_refuses_a_1e300_m_envelope_and_a_1e300_n_force() {
         let argv: Vec<&str> = args.iter().map(String::as_str).collect();
         expect(&argv, &[2], flag);
     }
+    // 10^11 designs ran without end
+    let mut args = req("5 N", "6 mm", "0.3 mm").to_vec();
+    args.extend(["--top".to_string(), "100000000000".to_string()]);
+    let argv: Vec<&str> = args.iter().map(String::as_str).collect();
+    expect(&argv, &[2], "--top 100000000000: at most 1000");
 }

@@ -140,6 +140,9 @@ fn angles(text: &str) -> Result<Angles, Error> {
     Ok(Angles::degrees(&list))
 }
 
+/// Most designs one search reports (10^11 ran without end).
+const MAX_TOP: usize = 1000;
+
 pub fn exec(args: DesignArgs) -> anyhow::Result<u8> {
     // every figure within what the search and its models accept (as `compare` checks its own)
     let length = quantity_in("length", &args.length, Dimension::Length, 1e-4, 10.0)?;
@@ -182,6 +185,13 @@ pub fn exec(args: DesignArgs) -> anyhow::Result<u8> {
         Some(a) => quantity_in("ambient", a, Dimension::Temperature, 1.0, 1000.0)?,
         None => 293.15,
     };
+    if args.top > MAX_TOP {
+        return Err(Error::Input(format!(
+            "--top {}: at most {MAX_TOP} designs are reported (each is simulated for its speed)",
+            args.top
+        ))
+        .into());
+    }
     let mut space = SearchSpace {
         top: args.top.max(1),
         ..SearchSpace::default()
