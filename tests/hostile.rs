@@ -390,6 +390,21 @@ fn curves_over_0_to_1e308_m_are_refused() {
         &[2],
         "--extension",
     );
+    expect(
+        &[
+            "curves",
+            "../good/prototype.toml",
+            "--extension=0 mm..1 mm:100000000",
+        ],
+        &[2],
+        "at most 100000",
+    );
+    let many = vec!["0.5"; 101].join(",");
+    expect(
+        &["curves", "../good/prototype.toml", "--fractions", &many],
+        &[2],
+        "at most 100",
+    );
 }
 
 #[test]

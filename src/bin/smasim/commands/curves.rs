@@ -29,6 +29,9 @@ pub struct CurvesArgs {
     pub json: bool,
 }
 
+/// Most curves of one run.
+const MAX_CURVES: usize = 100;
+
 /// Most points of one curve.
 const MAX_CURVE_POINTS: usize = 100_000;
 
@@ -102,6 +105,13 @@ pub fn exec(args: CurvesArgs) -> anyhow::Result<u8> {
             })
             .collect::<Result<_, _>>()?
     };
+    if families.len() > MAX_CURVES {
+        return Err(Error::Input(format!(
+            "{} curves asked for; at most {MAX_CURVES} are drawn (--fractions or --temperatures)",
+            families.len()
+        ))
+        .into());
+    }
     let g = &sc.actuator.geometry;
     let rest = g.rest_length() - g.memorized_length();
     let (a, b, n) = match &args.extension {
