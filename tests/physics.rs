@@ -223,7 +223,7 @@ fn adaptive_error_falls_as_tolerance_tightens() {
 
 /// A wire under a dead weight (constant stress, so u = T − σ/C is a shifted temperature) heated
 /// partly, cooled partly and heated again; returns the run, the samples at the two reversals and the
-/// largest distance of ξ from the reversal-anchored algebraic branches of PHYSICS §2.
+/// largest distance of ξ from the algebraic branches of PHYSICS §2 with return-point memory.
 fn reversal_loop(
     kind: KineticsKind,
 ) -> (
@@ -267,14 +267,30 @@ fn reversal_loop(
             .unwrap()
     };
     let (s0, r1, r2) = (out.samples[0], at(1.2), at(1.75));
+    let (u0, ur1, ur2) = (u(s0.temperature), u(r1.temperature), u(r2.temperature));
+    let (x0, xr1, xr2) = (
+        s0.martensite_fraction,
+        r1.martensite_fraction,
+        r2.martensite_fraction,
+    );
+    let (fa, fm) = (
+        |v: f64| kin.heating_branch(v),
+        |v: f64| kin.cooling_branch(v),
+    );
     let mut worst: f64 = 0.0;
     for s in &out.samples {
+        let v = u(s.temperature);
+        // return-point memory (PHYSICS §2, issue 7): the cooling heads back to the start (u0, ξ0) and
+        // the re-heat back to the first reversal (u_r1, ξ_r1), each a chord of its major branch,
+        // after which the re-heat continues on the branch the first reversal interrupted
         let expect = if s.time <= 1.2 {
-            kin.heating_from(u(s0.temperature), s0.martensite_fraction, u(s.temperature))
+            kin.heating_from(u0, x0, v)
         } else if s.time <= 1.75 {
-            kin.cooling_from(u(r1.temperature), r1.martensite_fraction, u(s.temperature))
+            x0 + (xr1 - x0) * (fm(v) - fm(u0)) / (fm(ur1) - fm(u0))
+        } else if v < ur1 {
+            xr1 + (xr2 - xr1) * (fa(v) - fa(ur1)) / (fa(ur2) - fa(ur1))
         } else {
-            kin.heating_from(u(r2.temperature), r2.martensite_fraction, u(s.temperature))
+            kin.heating_from(ur1, xr1, v)
         };
         worst = worst.max((s.martensite_fraction - expect).abs());
     }

@@ -19,7 +19,7 @@ use crate::model::constitutive::Constitutive;
 use crate::model::drive::Drive;
 use crate::model::load::{Inertia, Load};
 use crate::model::material::Material;
-use crate::model::phase::Kinetics;
+use crate::model::phase::{Kinetics, ReturnMemory};
 use crate::scenario::Scenario;
 use dopri::{integrate, OdeSystem, Stats, Tolerances};
 pub use mechanics::Equilibrium;
@@ -111,6 +111,10 @@ pub struct System {
     segment_end: f64,
     /// A mass and damper on the output (the length becomes a state).
     pub(crate) inertia: Option<Inertia>,
+    /// Return-point memory of each unit's kinetics (PHYSICS §2), updated after every accepted step.
+    pub(crate) memory: Vec<ReturnMemory>,
+    /// The state of the last evaluation and each unit's (u_A, u_M) there (K), for the memory update.
+    pub(crate) probe: ([f64; N], [(f64, f64); 2]),
 }
 
 impl System {
@@ -143,6 +147,8 @@ impl System {
             } else {
                 sc.inertia
             },
+            memory: Vec::new(),
+            probe: ([f64::NAN; N], [(f64::NAN, f64::NAN); 2]),
         })
     }
 
@@ -210,7 +216,19 @@ impl System {
         }
         self.check_unique_equilibrium(xi[0], xi[1])?;
         // the run starts at rest in the static balance, with or without a mass on the output
-        let length = self.equilibrium(xi[0], xi[1])?.length;
+        let eq = self.equilibrium(xi[0], xi[1])?;
+        let length = eq.length;
+        let (ca, cm) = (
+            self.material.stress_slope_austenite,
+            self.material.stress_slope_martensite,
+        );
+        // each unit arrived at its state on the major cooling branch: nothing remembered yet
+        self.memory = (0..self.units.len())
+            .map(|k| {
+                let s = eq.unit(k).map(|m| m.stress).unwrap_or(0.0);
+                ReturnMemory::new(&self.kinetics, amb - s / ca, amb - s / cm, xi[k])
+            })
+            .collect();
         Ok([amb, xi[0], amb, xi[1], 0.0, 0.0, length, 0.0])
     }
 
@@ -312,7 +330,25 @@ impl Unit {
 
 impl OdeSystem<N> for System {
     fn rhs(&mut self, t: f64, y: &[f64; N]) -> Result<[f64; N]> {
-        self.evaluate(t, y)
+        let dy = self.evaluate(t, y)?;
+        // fraction_rates left this state's effective temperatures in probe.1
+        self.probe.0 = *y;
+        Ok(dy)
+    }
+
+    /// Feeds the accepted state to each unit's return-point memory (PHYSICS §2).
+    fn accepted(&mut self, t: f64, y: &[f64; N], _dy: &[f64; N]) -> bool {
+        // the integrator's last evaluation is normally at this very state; otherwise evaluate it
+        if self.probe.0 != *y && self.rhs(t, y).is_err() {
+            return false;
+        }
+        let mut changed = false;
+        for k in 0..self.memory.len() {
+            let (u_a, u_m) = self.probe.1[k];
+            let xi = y[2 * k + 1].clamp(0.0, 1.0);
+            changed |= self.memory[k].observe(&self.kinetics, u_a, u_m, xi);
+        }
+        changed
     }
 }
 

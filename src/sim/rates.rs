@@ -3,7 +3,8 @@
 //! For each unit j: ξ̇_j = −p_j max(u̇_A,j, 0) − q_j min(u̇_M,j, 0), with u̇_X,j = a0_j + Σ_k K^X_jk ξ̇_k,
 //! K^X_jk = (ΔH/c_p) δ_jk − M_jk / C_X and M_jk = dσ_j/dξ_k along the force balance. The map is
 //! piecewise linear in ξ̇; it is solved by trying each active set (heating / cooling / neither per
-//! unit) and keeping the consistent one, with no lag and no extra σ–ξ iteration.
+//! unit) and keeping the consistent one, with no lag and no extra σ–ξ iteration. p_j and q_j come from
+//! each unit's return-point memory (`Kinetics::rates_with`), frozen over the evaluation.
 
 use super::{Equilibrium, System};
 use crate::model::actuator::Mechanics;
@@ -12,7 +13,7 @@ impl System {
     /// dξ/dt of each unit at the current state; `a0` is each unit's dT/dt without latent heat (K/s);
     /// `velocity` is dL/dt when the length is a state (a mass on the output), 0 otherwise.
     pub(crate) fn fraction_rates(
-        &self,
+        &mut self,
         eq: &Equilibrium,
         mech: &[Option<Mechanics>; 2],
         a0: [f64; 2],
@@ -39,9 +40,12 @@ impl System {
         for j in 0..n {
             let m = mech[j].as_ref().expect("unit mechanics");
             let sigma = m.stress;
-            let r = self
-                .kinetics
-                .rates(temp[j] - sigma / ca, temp[j] - sigma / cm, xi[j]);
+            let (u_a, u_m) = (temp[j] - sigma / ca, temp[j] - sigma / cm);
+            self.probe.1[j] = (u_a, u_m);
+            let r = match self.memory.get(j) {
+                Some(memory) => self.kinetics.rates_with(u_a, u_m, xi[j], memory),
+                None => self.kinetics.rates(u_a, u_m, xi[j]),
+            };
             p[j] = r.heating;
             q[j] = r.cooling;
             // dσ_j/dL for unit j's own length; the antagonist's length moves opposite.
@@ -60,11 +64,17 @@ impl System {
                 km[j][k] = diag - mjk / cm;
             }
         }
+        // a steering chord may have a small negative coefficient (PHYSICS §2, phase.rs); keep 1 + p K ≥ ½
+        for j in 0..n {
+            p[j] = p[j].max(-0.5 / ka[j][j].abs().max(1e-300));
+            q[j] = q[j].max(-0.5 / km[j][j].abs().max(1e-300));
+        }
         solve_active_set(n, a0a, a0m, p, q, ka, km)
     }
 }
 
-/// Solves ξ̇_j = −p_j [a^A_j + (K^A ξ̇)_j]₊ − q_j [a^M_j + (K^M ξ̇)_j]₋ for n ≤ 2 units by enumerating active sets.
+/// Solves ξ̇_j = −p_j [a^A_j + (K^A ξ̇)_j]₊ − q_j [a^M_j + (K^M ξ̇)_j]₋ for n ≤ 2 units by enumerating active sets
+/// (p, q ≥ 0 but for the small negative steering corrections of the return-point memory).
 pub(crate) fn solve_active_set(
     n: usize,
     a0a: [f64; 2],
@@ -76,13 +86,13 @@ pub(crate) fn solve_active_set(
 ) -> [f64; 2] {
     let options = |j: usize| -> Vec<(bool, bool)> {
         let mut v = vec![(false, false)];
-        if p[j] > 0.0 {
+        if p[j] != 0.0 {
             v.push((true, false));
         }
-        if q[j] > 0.0 {
+        if q[j] != 0.0 {
             v.push((false, true));
         }
-        if p[j] > 0.0 && q[j] > 0.0 {
+        if p[j] != 0.0 && q[j] != 0.0 {
             v.push((true, true));
         }
         v
@@ -130,10 +140,10 @@ pub(crate) fn solve_active_set(
                 let ua = a0a[j] + (0..n).map(|k| ka[j][k] * x[k]).sum::<f64>();
                 let um = a0m[j] + (0..n).map(|k| km[j][k] * x[k]).sum::<f64>();
                 let (ha, hm) = set[j];
-                if p[j] > 0.0 {
+                if p[j] != 0.0 {
                     violation += if ha { (-ua).max(0.0) } else { ua.max(0.0) };
                 }
-                if q[j] > 0.0 {
+                if q[j] != 0.0 {
                     violation += if hm { um.max(0.0) } else { (-um).max(0.0) };
                 }
             }
