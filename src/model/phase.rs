@@ -128,10 +128,7 @@ impl Kinetics {
     /// Major heating branch and its complement (F_A(u), 1 − F_A(u)), each to full relative precision.
     fn heating_pair(&self, u: f64) -> (f64, f64) {
         match self.kind {
-            KineticsKind::Ikuta { .. } => {
-                let x = self.k_a * (u - self.mid_a);
-                (logistic(x), logistic(-x))
-            }
+            KineticsKind::Ikuta { .. } => logistic_pair(self.k_a * (u - self.mid_a)),
             KineticsKind::Tanaka => {
                 if u <= self.a_s {
                     (1.0, 0.0)
@@ -146,10 +143,7 @@ impl Kinetics {
     /// Major cooling branch and its complement (F_M(u), 1 − F_M(u)), each to full relative precision.
     fn cooling_pair(&self, u: f64) -> (f64, f64) {
         match self.kind {
-            KineticsKind::Ikuta { .. } => {
-                let x = self.k_m * (u - self.mid_m);
-                (logistic(x), logistic(-x))
-            }
+            KineticsKind::Ikuta { .. } => logistic_pair(self.k_m * (u - self.mid_m)),
             KineticsKind::Tanaka => {
                 if u >= self.m_s {
                     (0.0, 1.0)
@@ -289,7 +283,6 @@ impl Kinetics {
     /// reversal to return to.
     pub fn rates_with(&self, u_a: f64, u_m: f64, xi: f64, memory: &ReturnMemory) -> Rates {
         let xi = xi.clamp(0.0, 1.0);
-        let free = self.rates(u_a, u_m, xi);
         let pick = |plan: &Plan, passed: &dyn Fn(f64) -> bool| match plan.first {
             None => None,
             Some((u1, before, after)) => {
@@ -300,19 +293,27 @@ impl Kinetics {
                 }
             }
         };
-        let lambda = pick(&memory.plan[0], &|u1| u_a >= u1);
-        let mu = pick(&memory.plan[1], &|u1| u_m <= u1);
+        let lambda = pick(&memory.plan[0], &|u1| u_a > u1);
+        let mu = pick(&memory.plan[1], &|u1| u_m < u1);
+        let free = |heating: bool| {
+            let r = self.rates(u_a, u_m, xi);
+            if heating {
+                r.heating
+            } else {
+                r.cooling
+            }
+        };
         // the end states bound ξ: no heating at ξ = 0, no cooling at ξ = 1
         Rates {
             heating: match lambda {
                 Some(l) if xi > 0.0 => l * self.heating_slope(u_a),
                 Some(_) => 0.0,
-                None => free.heating,
+                None => free(true),
             },
             cooling: match mu {
                 Some(m) if xi < 1.0 => m * self.cooling_slope(u_m),
                 Some(_) => 0.0,
-                None => free.cooling,
+                None => free(false),
             },
         }
     }
@@ -605,6 +606,18 @@ impl ReturnMemory {
     }
 }
 
+/// The logistic and its complement (1/(1 + eˣ), eˣ/(1 + eˣ)) from one exponential, each to full precision.
+#[inline]
+fn logistic_pair(x: f64) -> (f64, f64) {
+    let e = (-x.abs()).exp();
+    let (small, large) = (e / (1.0 + e), 1.0 / (1.0 + e));
+    if x >= 0.0 {
+        (small, large)
+    } else {
+        (large, small)
+    }
+}
+
 /// Logistic 1/(1 + eˣ), evaluated without overflow.
 #[inline]
 pub fn logistic(x: f64) -> f64 {
@@ -613,5 +626,248 @@ pub fn logistic(x: f64) -> f64 {
         e / (1.0 + e)
     } else {
         1.0 / (1.0 + x.exp())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    const C0: f64 = 273.15;
+
+    fn lt() -> Material {
+        crate::config::preset("flexinol-lt").unwrap().material
+    }
+
+    fn laws() -> [KineticsKind; 2] {
+        [
+            KineticsKind::Ikuta { kappa: IKUTA_KAPPA },
+            KineticsKind::Tanaka,
+        ]
+    }
+
+    /// Drives a memory at zero stress (u_A = u_M = u) along `path` in steps of at most `du`,
+    /// integrating dξ/du = −p (u rising) or −q (u falling) with RK4 on each step and observing the
+    /// memory at its end, as the simulator does after an accepted step. Returns ξ at every node of the
+    /// path. `memoryless` integrates the old rate form instead.
+    fn drive(kin: &Kinetics, path: &[f64], du: f64, memoryless: bool) -> (Vec<f64>, ReturnMemory) {
+        let xi0 = kin.cooling_branch(path[0]);
+        let mut mem = ReturnMemory::new(kin, path[0], path[0], xi0);
+        let mut xi = xi0;
+        let mut out = vec![xi];
+        // Tanaka's branches have corners at A_s and M_s: make them step ends, and read the rates at a
+        // step's ends from inside the step, as a step-size-controlled run resolves them
+        let corners = [kin.a_s, kin.m_s];
+        let mut nodes = vec![path[0]];
+        for w in path.windows(2) {
+            let (lo, hi) = (w[0].min(w[1]), w[0].max(w[1]));
+            let mut inner: Vec<f64> = corners.into_iter().filter(|c| *c > lo && *c < hi).collect();
+            inner.sort_by(|a, b| a.total_cmp(b));
+            if w[1] < w[0] {
+                inner.reverse();
+            }
+            nodes.extend(inner);
+            nodes.push(w[1]);
+        }
+        let marks: Vec<usize> = {
+            let mut m = vec![0];
+            let mut j = 0;
+            for &p in &path[1..] {
+                while nodes[j] != p || j <= *m.last().unwrap() {
+                    j += 1;
+                }
+                m.push(j);
+            }
+            m
+        };
+        let mut at = vec![xi];
+        for w in nodes.windows(2) {
+            let n = ((w[1] - w[0]).abs() / du).ceil().max(1.0) as usize;
+            let h = (w[1] - w[0]) / n as f64;
+            let up = h > 0.0;
+            for k in 0..n {
+                let u = w[0] + k as f64 * h;
+                let f = |u: f64, x: f64| {
+                    let r = if memoryless {
+                        kin.rates(u, u, x)
+                    } else {
+                        kin.rates_with(u, u, x, &mem)
+                    };
+                    -if up { r.heating } else { r.cooling }
+                };
+                let inside = 1e-9 * h;
+                let k1 = f(u + inside, xi);
+                let k2 = f(u + h / 2.0, xi + h / 2.0 * k1);
+                let k3 = f(u + h / 2.0, xi + h / 2.0 * k2);
+                let k4 = f(u + h - inside, xi + h * k3);
+                xi += h / 6.0 * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
+                // within [0, 1] up to the overshoot of one RK step (the simulator clamps ξ when read)
+                assert!(
+                    xi.is_finite() && (-1e-4..=1.0 + 1e-4).contains(&xi),
+                    "ξ = {xi}"
+                );
+                mem.observe(kin, u + h, u + h, xi);
+            }
+            at.push(xi);
+        }
+        out.extend(marks[1..].iter().map(|&j| at[j]));
+        (out, mem)
+    }
+
+    /// A loop for each law: heat into the heating band, cool into the cooling band, heat back past
+    /// the first reversal (K, zero stress).
+    fn loop_temperatures(kind: KineticsKind) -> (f64, f64, f64, f64) {
+        match kind {
+            KineticsKind::Ikuta { .. } => (20.0 + C0, 73.0 + C0, 48.0 + C0, 78.0 + C0),
+            KineticsKind::Tanaka => (20.0 + C0, 71.0 + C0, 48.0 + C0, 76.0 + C0),
+        }
+    }
+
+    #[test]
+    fn with_nothing_remembered_the_rates_are_the_memoryless_ones() {
+        for kind in laws() {
+            let kin = Kinetics::new(kind, &lt());
+            let mem = ReturnMemory::new(&kin, 300.0, 300.0, 1.0);
+            for (u, xi) in [(300.0, 1.0), (343.0, 0.7), (330.0, 0.2), (360.0, 0.01)] {
+                assert_eq!(kin.rates_with(u, u, xi, &mem), kin.rates(u, u, xi));
+            }
+        }
+    }
+
+    #[test]
+    fn the_law_returns_to_the_reversal_point_and_continues_on_the_interrupted_branch() {
+        // the operator alone, ξ = its own fraction: hand values from the major branches F_A, F_M
+        for kind in laws() {
+            let kin = Kinetics::new(kind, &lt());
+            let (fa, fm) = (|u| kin.heating_branch(u), |u| kin.cooling_branch(u));
+            let (u0, ur, uc, u_end) = loop_temperatures(kind);
+            let mut mem = ReturnMemory::new(&kin, u0, u0, fm(u0));
+            let x0 = fm(u0);
+            let go = |from: f64, to: f64, mem: &mut ReturnMemory| {
+                let n = 2000;
+                for k in 1..=n {
+                    let u = from + (to - from) * k as f64 / n as f64;
+                    let x = mem.fraction();
+                    mem.observe(&kin, u, u, x);
+                }
+            };
+            go(u0, ur, &mut mem);
+            // heating from the start: Madill's scaled major branch ξ0 F_A(u)/F_A(u0)
+            let xr = x0 * fa(ur) / fa(u0);
+            assert!((mem.fraction() - xr).abs() < 1e-12, "{kind:?}");
+            assert!(xr > 0.2 && xr < 0.9, "{kind:?}: ξ_r = {xr}");
+            go(ur, uc, &mut mem);
+            // cooling heads back to the start: ξ = ξ0 + (ξ_r − ξ0)(F_M(u) − F_M(u0))/(F_M(u_r) − F_M(u0))
+            let xc = x0 + (xr - x0) * (fm(uc) - fm(u0)) / (fm(ur) - fm(u0));
+            assert!((mem.fraction() - xc).abs() < 1e-12, "{kind:?}");
+            assert!(xc > xr + 0.1, "{kind:?}: the cooling formed martensite");
+            let um = 0.5 * (uc + ur);
+            go(uc, um, &mut mem);
+            // re-heat: the chord of F_A to the reversal, ξ = ξ_r + (ξ_c − ξ_r)(F_A(u) − F_A(u_r))/(F_A(u_c) − F_A(u_r))
+            let chord = xr + (xc - xr) * (fa(um) - fa(ur)) / (fa(uc) - fa(ur));
+            assert!((mem.fraction() - chord).abs() < 1e-12, "{kind:?}");
+            go(um, ur, &mut mem);
+            assert!((mem.fraction() - xr).abs() < 1e-12, "{kind:?}: back at ξ_r");
+            go(ur, u_end, &mut mem);
+            // the loop is wiped and the first branch continues
+            assert!((mem.fraction() - x0 * fa(u_end) / fa(u0)).abs() < 1e-12);
+            assert_eq!(mem.reversals().len(), 1, "only the start remains");
+        }
+    }
+
+    #[test]
+    fn the_integrated_rate_form_returns_to_the_reversal_point() {
+        for kind in laws() {
+            let kin = Kinetics::new(kind, &lt());
+            let (u0, ur, uc, _) = loop_temperatures(kind);
+            let (with, _) = drive(&kin, &[u0, ur, uc, ur], 0.01, false);
+            let (without, _) = drive(&kin, &[u0, ur, uc, ur], 0.01, true);
+            assert!(
+                (with[3] - with[1]).abs() < 1e-6,
+                "{kind:?}: re-heated to u_r, ξ = {} vs ξ_r = {}",
+                with[3],
+                with[1]
+            );
+            // the memoryless form transforms more on the re-heat than the cooling had undone
+            assert!(
+                without[3] < without[1] - 0.02,
+                "{kind:?}: the old form re-heats to {} from ξ_r = {}",
+                without[3],
+                without[1]
+            );
+        }
+    }
+
+    #[test]
+    fn a_small_ripple_transforms_only_past_the_previous_maximum() {
+        // 400 cycles of ±0.05 K ripple around a mean that rises 2 K: ξ ends where the scaled major
+        // branch puts the largest u, whatever the number of cycles; the old form transforms on every re-heat
+        for kind in laws() {
+            let kin = Kinetics::new(kind, &lt());
+            let u0 = 20.0 + C0;
+            let base = match kind {
+                KineticsKind::Ikuta { .. } => 70.0 + C0,
+                KineticsKind::Tanaka => 69.0 + C0,
+            };
+            let mut path = vec![u0, base];
+            for k in 0..400 {
+                let m = base + 2.0 * k as f64 / 400.0;
+                path.push(m + 0.05);
+                path.push(m - 0.05);
+            }
+            let u_max = base + 2.0 * 399.0 / 400.0 + 0.05;
+            let expect =
+                kin.cooling_branch(u0) * kin.heating_branch(u_max) / kin.heating_branch(u0);
+            let (with, mem) = drive(&kin, &path, 0.005, false);
+            let (without, _) = drive(&kin, &path, 0.005, true);
+            let end = *with.last().unwrap();
+            // after the last maximum the cooling by 0.1 K adds at most the cooling branch's change
+            assert!(
+                (end - expect).abs() < 1e-4,
+                "{kind:?}: ξ = {end} vs branch at the largest u {expect}"
+            );
+            // the integrated ξ is within one step's transformation of the law's, p·Δu ≤ (κ/4)/(A_f − A_s)·Δu
+            assert!(
+                (mem.fraction() - end).abs() < 0.5 * 0.005,
+                "{kind:?}: law {} vs integrated {end}",
+                mem.fraction()
+            );
+            let old = *without.last().unwrap();
+            assert!(
+                old < 0.5 * expect,
+                "{kind:?}: the old form ends at {old}, not {expect}"
+            );
+            assert!(
+                mem.reversals().len() <= 3,
+                "{kind:?}: {:?}",
+                mem.reversals()
+            );
+        }
+    }
+
+    #[test]
+    fn a_random_walk_keeps_the_fraction_in_bounds() {
+        // deterministic pseudo-random excursions over both bands, nested and crossing loops
+        for kind in laws() {
+            let kin = Kinetics::new(kind, &lt());
+            let mut state: u64 = 0x9e37_79b9_7f4a_7c15;
+            let mut path = vec![20.0 + C0];
+            for _ in 0..300 {
+                state = state
+                    .wrapping_mul(6_364_136_223_846_793_005)
+                    .wrapping_add(1_442_695_040_888_963_407);
+                let r = (state >> 11) as f64 / (1u64 << 53) as f64;
+                path.push(C0 + 30.0 + 70.0 * r);
+            }
+            let (xs, mem) = drive(&kin, &path, 0.05, false);
+            assert!(mem.reversals().len() <= MEMORY_DEPTH);
+            // the integrated ξ stays within one step's transformation of the law's (|dξ/du| < 0.5/K)
+            let end = *xs.last().unwrap();
+            assert!(
+                (end - mem.fraction()).abs() < 0.5 * 0.05,
+                "{kind:?}: {end} vs {}",
+                mem.fraction()
+            );
+        }
     }
 }
