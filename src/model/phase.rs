@@ -639,8 +639,32 @@ mod tests {
 
     const C0: f64 = 273.15;
 
+    /// Flexinol LT (data/materials/flexinol-lt.toml); the kinetics read only the four temperatures.
     fn lt() -> Material {
-        crate::config::preset("flexinol-lt").unwrap().material
+        Material {
+            name: "flexinol-lt".into(),
+            density: 6450.0,
+            specific_heat: 837.0,
+            latent_heat: 24.2e3,
+            resistivity_martensite: 80e-8,
+            resistivity_austenite: 100e-8,
+            resistivity_temperature_coefficient: 0.0,
+            resistivity_reference_temperature: 20.0 + C0,
+            austenite_start: 68.0 + C0,
+            austenite_finish: 78.0 + C0,
+            martensite_start: 52.0 + C0,
+            martensite_finish: 42.0 + C0,
+            stress_slope_austenite: 10.3e6,
+            stress_slope_martensite: 10.3e6,
+            austenite_modulus: 35.9e9,
+            martensite_modulus: 20.5e9,
+            detwinning_stress: 50e6,
+            plateau_modulus: 0.83e9,
+            transformation_strain: 0.04,
+            detwinned_modulus: 16.8e9,
+            emissivity: 0.4,
+            thermal_conductivity: 18.0,
+        }
     }
 
     fn laws() -> [KineticsKind; 2] {
