@@ -95,7 +95,7 @@ pub struct Simulation {
     y: [f64; N],
     y0: [f64; N],
     l0: f64,
-    /// Drive breakpoints after `t`, sorted, ending with the duration.
+    /// Drive breakpoints after `t` and the duration, latest first (the next one is popped).
     breakpoints: Vec<f64>,
     samples: Vec<Sample>,
     probe: Probe,
@@ -153,7 +153,7 @@ impl Simulation {
 
     /// The first trace row, written when the run first moves, with the input then in force.
     fn start(&mut self) -> Result<()> {
-        self.sys.segment = (0.0, self.breakpoints[0]);
+        self.sys.segment = (0.0, self.next_breakpoint());
         let (y0, l0) = (self.y0, self.l0);
         let (first, r) = self.sys.probe_point(0.0, &y0, l0)?;
         self.probe.point_without_step(&first);
@@ -179,7 +179,7 @@ impl Simulation {
 
     /// The sample at the present instant, with the input that applies from now on.
     pub fn sample(&mut self) -> Result<Sample> {
-        self.sys.segment = (self.t, self.breakpoints[0]);
+        self.sys.segment = (self.t, self.next_breakpoint());
         let (t, y, l0) = (self.t, self.y, self.l0);
         self.sys.sample(t, &y, l0)
     }
@@ -227,9 +227,14 @@ impl Simulation {
         }
         bps.retain(|&b| b > self.t);
         bps.push(self.duration);
-        bps.sort_by(f64::total_cmp);
+        bps.sort_by(|a, b| b.total_cmp(a));
         bps.dedup();
         self.breakpoints = bps;
+    }
+
+    /// The next breakpoint after now (the duration at the latest).
+    fn next_breakpoint(&self) -> f64 {
+        self.breakpoints.last().copied().unwrap_or(self.duration)
     }
 
     /// Advances to `t_target` (at most the duration) through the drive's breakpoints; returns the
@@ -243,10 +248,10 @@ impl Simulation {
             self.start()?;
         }
         while self.t < target {
-            let b = self.breakpoints[0].min(target);
+            let b = self.next_breakpoint().min(target);
             self.segment(b)?;
-            if b >= self.breakpoints[0] && self.breakpoints.len() > 1 {
-                self.breakpoints.remove(0);
+            if b >= self.next_breakpoint() && self.breakpoints.len() > 1 {
+                self.breakpoints.pop();
             }
         }
         Ok(self.t)

@@ -54,10 +54,14 @@ struct Records {
     rising: bool,
     fraction: f64,
     best: f64,
-    prev: Option<(f64, f64, Option<DenseStep<N>>)>,
+    /// The point before the present one (its step is never needed: a crossing is solved in the
+    /// step of the point that reaches the level, which holds the bracket).
+    prev: Option<(f64, f64)>,
     points: Vec<(f64, f64, Option<Box<DenseStep<N>>>)>,
     /// Index of the first point that still keeps its step.
     oldest_kept: usize,
+    /// Length at which the points are next pruned (doubling, so pruning costs O(1) per point).
+    prune_at: usize,
     done: bool,
 }
 
@@ -75,6 +79,7 @@ impl Records {
             prev: None,
             points: Vec::new(),
             oldest_kept: 0,
+            prune_at: 2 * MAX_KEPT_STEPS,
             done: false,
         }
     }
@@ -89,11 +94,10 @@ impl Records {
         } else {
             v < self.best
         };
-        let here = (t, v, step.copied());
         if record {
             if let Some(p) = self.prev {
                 if self.points.last().is_none_or(|q| q.0 < p.0) {
-                    self.points.push((p.0, p.1, p.2.map(Box::new)));
+                    self.points.push((p.0, p.1, None));
                 }
             }
             self.points.push((t, v, step.map(|s| Box::new(*s))));
@@ -101,12 +105,13 @@ impl Records {
             if self.rising {
                 // the final level is at least fraction × max: points below it are no crossing
                 // (keep the one before the first that is not, its bracket); pruned in batches
-                if self.points.len() >= 2 * MAX_KEPT_STEPS {
+                if self.points.len() >= self.prune_at {
                     let j = self.points.iter().position(|p| p.1 >= self.fraction * max);
-                    if let Some(j) = j.filter(|&j| j > self.points.len() / 2) {
+                    if let Some(j) = j.filter(|&j| j > 1) {
                         self.points.drain(..j - 1);
                         self.oldest_kept = self.oldest_kept.saturating_sub(j - 1);
                     }
+                    self.prune_at = (2 * self.points.len()).max(2 * MAX_KEPT_STEPS);
                 }
             } else if v < self.fraction * max {
                 // below any final level: no later point can be the first crossing
@@ -118,7 +123,7 @@ impl Records {
                 self.oldest_kept += 1;
             }
         }
-        self.prev = Some(here);
+        self.prev = Some((t, v));
     }
 
     /// First time at which the value reaches `level` (from below when rising, else from above):
