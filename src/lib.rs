@@ -12,6 +12,7 @@
 pub mod check;
 pub mod compare;
 pub mod config;
+pub mod control;
 pub mod curves;
 pub mod design;
 pub mod error;

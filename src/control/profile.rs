@@ -1,0 +1,196 @@
+//! Set-point profiles r(t), in the units of the measured quantity (m, N, K, Ω, or m for a
+//! self-sensed stroke), s for times.
+
+use crate::error::{Error, Result};
+
+/// A set-point profile r(t).
+#[derive(Debug, Clone, PartialEq)]
+pub enum Profile {
+    /// r = initial for t < at, value for t ≥ at.
+    Step { initial: f64, value: f64, at: f64 },
+    /// r = from before start, from + (to − from)(t − start)/duration during it, to after.
+    Ramp {
+        from: f64,
+        to: f64,
+        start: f64,
+        duration: f64,
+    },
+    /// r = offset + amplitude sin(2π frequency t + phase) (frequency in Hz, phase in rad).
+    Sine {
+        offset: f64,
+        amplitude: f64,
+        frequency: f64,
+        phase: f64,
+    },
+    /// r = high during the first duty·period of each period, low for the rest (period in s, duty in [0, 1]).
+    Square {
+        low: f64,
+        high: f64,
+        period: f64,
+        duty: f64,
+    },
+    /// Piecewise-linear through (t, r) points with strictly increasing t, held at the end values
+    /// (the CLI reads a CSV file into one).
+    Table { points: Vec<(f64, f64)> },
+}
+
+impl Profile {
+    /// The set-point at time t.
+    pub fn value(&self, t: f64) -> f64 {
+        match self {
+            Profile::Step { initial, value, at } => {
+                if t < *at {
+                    *initial
+                } else {
+                    *value
+                }
+            }
+            Profile::Ramp {
+                from,
+                to,
+                start,
+                duration,
+            } => {
+                if t <= *start {
+                    *from
+                } else if t >= start + duration {
+                    *to
+                } else {
+                    from + (to - from) * (t - start) / duration
+                }
+            }
+            Profile::Sine {
+                offset,
+                amplitude,
+                frequency,
+                phase,
+            } => offset + amplitude * (2.0 * std::f64::consts::PI * frequency * t + phase).sin(),
+            Profile::Square {
+                low,
+                high,
+                period,
+                duty,
+            } => {
+                let phase = t / period - (t / period).floor();
+                if phase < *duty {
+                    *high
+                } else {
+                    *low
+                }
+            }
+            Profile::Table { points } => {
+                let (first, last) = (points[0], points[points.len() - 1]);
+                if t <= first.0 {
+                    return first.1;
+                }
+                if t >= last.0 {
+                    return last.1;
+                }
+                let k = points.partition_point(|p| p.0 <= t);
+                let ((t0, r0), (t1, r1)) = (points[k - 1], points[k]);
+                r0 + (r1 - r0) * (t - t0) / (t1 - t0)
+            }
+        }
+    }
+
+    /// The instant after which the set-point no longer changes (the step's time, the ramp's end,
+    /// the table's last knot), from which settling is measured; None for a periodic profile.
+    pub fn settles_from(&self) -> Option<f64> {
+        match self {
+            Profile::Step { at, .. } => Some(at.max(0.0)),
+            Profile::Ramp {
+                start, duration, ..
+            } => Some((start + duration).max(0.0)),
+            Profile::Table { points } => Some(points[points.len() - 1].0.max(0.0)),
+            Profile::Sine { amplitude, .. } if *amplitude == 0.0 => Some(0.0),
+            Profile::Sine { .. } | Profile::Square { .. } => None,
+        }
+    }
+
+    /// Refuses non-finite values, a non-positive duration, period or frequency, a duty outside
+    /// [0, 1] and a table that is empty or not strictly increasing in time; `field` names the key.
+    pub fn validate(&self, field: &str) -> Result<()> {
+        let bad = |what: String| Err(Error::Input(format!("{field}: {what}")));
+        let finite = |name: &str, v: f64| -> Result<()> {
+            if v.is_finite() {
+                Ok(())
+            } else {
+                Err(Error::Input(format!(
+                    "{field}.{name} must be finite, found {v}"
+                )))
+            }
+        };
+        match self {
+            Profile::Step { initial, value, at } => {
+                finite("initial", *initial)?;
+                finite("value", *value)?;
+                finite("at", *at)
+            }
+            Profile::Ramp {
+                from,
+                to,
+                start,
+                duration,
+            } => {
+                finite("from", *from)?;
+                finite("to", *to)?;
+                finite("start", *start)?;
+                finite("duration", *duration)?;
+                if *duration <= 0.0 {
+                    return bad(format!("duration must be > 0 s, found {duration}"));
+                }
+                Ok(())
+            }
+            Profile::Sine {
+                offset,
+                amplitude,
+                frequency,
+                phase,
+            } => {
+                finite("offset", *offset)?;
+                finite("amplitude", *amplitude)?;
+                finite("frequency", *frequency)?;
+                finite("phase", *phase)?;
+                if *frequency <= 0.0 {
+                    return bad(format!("frequency must be > 0 Hz, found {frequency}"));
+                }
+                Ok(())
+            }
+            Profile::Square {
+                low,
+                high,
+                period,
+                duty,
+            } => {
+                finite("low", *low)?;
+                finite("high", *high)?;
+                finite("period", *period)?;
+                if *period <= 0.0 {
+                    return bad(format!("period must be > 0 s, found {period}"));
+                }
+                if !(0.0..=1.0).contains(duty) {
+                    return bad(format!("duty must be in [0, 1], found {duty}"));
+                }
+                Ok(())
+            }
+            Profile::Table { points } => {
+                if points.is_empty() {
+                    return bad("the table has no points".into());
+                }
+                for (j, p) in points.iter().enumerate() {
+                    if !(p.0.is_finite() && p.1.is_finite()) {
+                        return bad(format!("point {j} ({}, {}) is not finite", p.0, p.1));
+                    }
+                    if j > 0 && p.0 <= points[j - 1].0 {
+                        return bad(format!(
+                            "times must increase strictly: point {j} at {} s follows {} s",
+                            p.0,
+                            points[j - 1].0
+                        ));
+                    }
+                }
+                Ok(())
+            }
+        }
+    }
+}
