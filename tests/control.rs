@@ -7,6 +7,8 @@ use smasim::control::{
     run, tick_temperature_rise, Calibration, ControlSpec, Law, Measure, Noise, Output, Pid, Profile,
 };
 use smasim::scenario::Scenario;
+use smasim::Error;
+use std::f64::consts::PI;
 
 const C0: f64 = 273.15;
 
@@ -192,7 +194,10 @@ fn anti_windup_stops_the_overshoot_after_a_long_saturation() {
     };
     let with = run(&sc, &temperature_spec(pi(true), step.clone(), 0.15)).expect("runs");
     let without = run(&sc, &temperature_spec(pi(false), step, 0.15)).expect("runs");
-    let (o1, o2) = (with.summary.overshoot, without.summary.overshoot);
+    let (o1, o2) = (
+        with.summary.overshoot.expect("a step"),
+        without.summary.overshoot.expect("a step"),
+    );
     println!(
         "overshoot with anti-windup {o1:.4}, without {o2:.4}; ceiling {:.4}",
         (ceiling - 50.0) / 50.0
@@ -249,4 +254,422 @@ fn on_off_holds_the_temperature_in_the_band_widened_by_one_tick() {
     }
     assert!(switches > 10, "the relay cycles: {switches} switches");
     assert!(out.summary.peak_temperature_C <= hi - C0 + 1e-9);
+}
+
+fn prototype(sets: &[&str]) -> Scenario {
+    let mut cfg = smasim::reproduce::example_config("prototype").expect("embedded");
+    for s in sets {
+        cfg.set(s).expect("valid --set");
+    }
+    cfg.build().expect("builds").scenario
+}
+
+fn vsc_pair(boundary_layer: f64, setpoint: Profile) -> ControlSpec {
+    let mut spec = ControlSpec::new(
+        Law::Vsc {
+            lambda: 0.0,
+            boundary_layer,
+        },
+        Measure::Stroke,
+        setpoint,
+        1000.0,
+        Output::Current,
+    );
+    spec.max_current = 6.0;
+    spec.max_temperature = 120.0 + C0;
+    spec.antagonistic = true;
+    spec
+}
+
+/// A 250 µm × 100 mm Flexinol LT wire lifting 5 N (102 MPa) in still air.
+const FLEXINOL: &str = r#"
+[material]
+preset = "flexinol-lt"
+[actuator]
+kind = "wire"
+diameter = "250 um"
+length = "100 mm"
+count = 1
+prestrain = "3 %"
+[environment]
+ambient = "20 degC"
+[load]
+kind = "force"
+force = "5 N"
+[drive]
+kind = "table"
+points = [["0 s", "0 A"], ["40 s", "0.8 A"]]
+[simulation]
+duration = "40 s"
+output_interval = "10 ms"
+sublayers = "series"
+"#;
+
+#[test]
+fn the_vsc_law_holds_the_prototype_pair_within_its_boundary_layer_below_the_cut_off() {
+    // LGH97's prototype against its identical antagonist, 6 A on either side (the paper's pulse
+    // level), a 1 kHz tick, Φ = 20 µm: stroke 1.0 mm for 2 s, then 0.3 mm. Inside the boundary layer
+    // the law is linear (u = 6 A · e/Φ); outside it one side is heated at full current, which moves
+    // the output towards the set-point, so a held position has |e| < Φ. The step down needs the
+    // antagonist heated (u < 0). Cut-off 120 °C; one tick's rise by hand, lgh97's ρ_e = 1.0e-6 Ω m,
+    // ρ c_p = 6450 · 837, s = π (50 µm)², i_f = 6 A / 7 paths:
+    // ΔT = ρ_e (1.1)² / (ρ c_p s²) · i_f² / 1 kHz = 2.669 K.
+    let sc = prototype(&["simulation.duration=4 s"]);
+    let phi = 20e-6;
+    let spec = vsc_pair(
+        phi,
+        Profile::Square {
+            low: 0.3e-3,
+            high: 1.0e-3,
+            period: 4.0,
+            duty: 0.5,
+        },
+    );
+    let s = PI * 50e-6 * 50e-6;
+    let rise = 1.0e-6 * 1.21 / (6450.0 * 837.0 * s * s) * (6.0f64 / 7.0).powi(2) / 1000.0;
+    assert!((rise - 2.669).abs() < 1e-3, "hand rise {rise} K");
+    assert!((tick_temperature_rise(&sc, &spec) - rise).abs() < 1e-9 * rise);
+    let out = run(&sc, &spec).expect("runs");
+    let held = |r: &&smasim::control::Record| (1.0..2.0).contains(&r.time) || r.time >= 3.0;
+    let worst = out
+        .records
+        .iter()
+        .filter(held)
+        .map(|r| (r.setpoint - r.truth).abs())
+        .fold(0.0, f64::max);
+    println!("pair: held error ≤ {worst:.3e} m, {:?}", out.summary);
+    assert!(worst < phi, "held error {worst} m, boundary layer {phi} m");
+    let antagonist_ticks = out
+        .records
+        .iter()
+        .filter(|r| (2.0..3.0).contains(&r.time) && r.command < 0.0)
+        .count();
+    assert!(antagonist_ticks > 0, "the step down heats the antagonist");
+    let bound = 120.0 + rise;
+    assert!(
+        out.summary.peak_temperature_C <= bound,
+        "{}",
+        out.summary.peak_temperature_C
+    );
+    for smp in &out.outcome.samples {
+        let t2 = smp.antagonist.expect("a pair").0 - C0;
+        assert!(
+            smp.temperature - C0 <= bound && t2 <= bound,
+            "{} / {t2} °C",
+            smp.temperature - C0
+        );
+    }
+    // a cut-off that binds: pure switching (Φ = 0) and 70 °C, below the stress-shifted A_f, so
+    // neither side can finish its stroke; neither ever passes 70 °C + 2.669 K
+    let mut tight = vsc_pair(
+        0.0,
+        Profile::Step {
+            initial: 0.0,
+            value: 1.5e-3,
+            at: 0.0,
+        },
+    );
+    tight.max_temperature = 70.0 + C0;
+    let out = run(&prototype(&["simulation.duration=1 s"]), &tight).expect("runs");
+    let peak = out.summary.peak_temperature_C;
+    println!("pair at a 70 °C cut-off: peak {peak:.3} °C");
+    assert!(peak > 70.0 && peak <= 70.0 + rise, "peak {peak} °C");
+}
+
+/// An open-loop heating ramp of the Flexinol wire, its calibrations and the error of a calibration
+/// over the open-loop samples whose stroke lies within 25 % of x (an independent measure: it uses
+/// the run's own true stroke, not the loop).
+fn self_sensing(sets: &[&str], rising: bool) {
+    let sc = scenario(FLEXINOL, sets);
+    let open = smasim::sim::simulate(&sc).expect("open loop");
+    let first = open.samples[0];
+    let peak = open.samples.iter().map(|s| s.stroke).fold(0.0, f64::max);
+    let at_peak = open.samples.iter().find(|s| s.stroke == peak).unwrap();
+    assert_eq!(
+        at_peak.resistance > first.resistance,
+        rising,
+        "sign of dR/dx"
+    );
+    let target = 0.5 * peak;
+    let local_error = |c: &Calibration| {
+        open.samples
+            .iter()
+            .filter(|s| (s.stroke - target).abs() < 0.25 * target)
+            .map(|s| (c.stroke(s.resistance) - s.stroke).abs())
+            .fold(0.0, f64::max)
+    };
+    let closed_sets: Vec<&str> = sets
+        .iter()
+        .copied()
+        .chain(["simulation.duration=20 s"])
+        .collect();
+    let closed = scenario(FLEXINOL, &closed_sets);
+    for cal in [
+        Calibration::table_from_run(&open.samples, 200).expect("table"),
+        Calibration::fit_line(&open.samples).expect("line"),
+    ] {
+        let bound = local_error(&cal);
+        let mut spec = ControlSpec::new(
+            Law::Pid(Pid {
+                kp: 400.0,
+                ki: 200.0,
+                kd: 0.0,
+                anti_windup: true,
+            }),
+            Measure::Resistance,
+            Profile::Step {
+                initial: 0.0,
+                value: target,
+                at: 0.0,
+            },
+            100.0,
+            Output::Current,
+        );
+        spec.max_current = 0.8;
+        spec.calibration = Some(cal.clone());
+        let out = run(&closed, &spec).expect("runs");
+        let last = out.records.last().unwrap();
+        let estimate_error = last.setpoint - last.measured;
+        let true_error = out.summary.steady_state_error;
+        println!(
+            "{} dR/dx, {}: calibration error near the set-point {bound:.3e} m, loop: estimate {estimate_error:.2e} m, true {true_error:.3e} m ({:.3} % of {target:.3e} m), settled in {:?} s",
+            if rising { "rising" } else { "falling" },
+            if matches!(cal, Calibration::Line { .. }) { "line" } else { "table" },
+            100.0 * true_error.abs() / target,
+            out.summary.settling_time_s
+        );
+        // the integral drives the estimate to the set-point; what is left is the calibration's error
+        assert!(
+            estimate_error.abs() < 1e-6,
+            "estimate off by {estimate_error} m"
+        );
+        assert!(
+            true_error.abs() <= bound + 1e-6,
+            "true error {true_error} m, calibration error {bound} m"
+        );
+    }
+}
+
+#[test]
+fn a_resistance_feedback_loop_tracks_the_true_stroke_to_its_calibration_error() {
+    // 250 µm Flexinol LT lifting 5 N, series sublayers: R rises by 15 % as the wire contracts
+    // (ρ_A > ρ_M outweighs the shorter, thicker wire)
+    self_sensing(&[], true);
+    // ρ_A = 70 µΩ cm < ρ_M: R falls as it contracts; the same code calibrates it
+    self_sensing(&["material.resistivity_austenite=70 uohm cm"], false);
+}
+
+#[test]
+fn duty_and_voltage_outputs_hold_their_closed_form_steady_states() {
+    let sc = scenario(LUMPED, &[]);
+    let setpoint = Profile::Step {
+        initial: 60.0 + C0,
+        value: 60.0 + C0,
+        at: 0.0,
+    };
+    // duty d = kp e of a 0.3 A train at 10 kHz: mean C I² d = a (ΔT − e), so
+    // e = a ΔT / (C I² kp + a) = 1.14 · 40 / (270 · 0.05 + 1.14) = 3.1148 K; the tick reads the start
+    // of an on-phase, the ripple's low point, ≈ C I² d (1 − d) / (2 f_c) = 1e-3 K below the mean
+    let mut duty = ControlSpec::new(
+        p_law(0.05),
+        Measure::Temperature,
+        setpoint.clone(),
+        1000.0,
+        Output::Duty { carrier: 10e3 },
+    );
+    duty.max_current = 0.3;
+    let e_hand = A * 40.0 / (C * 0.09 * 0.05 + A);
+    assert!((e_hand - 3.1148).abs() < 1e-4);
+    let out = run(&sc, &duty).expect("runs");
+    let last = out.records.last().unwrap();
+    let e = last.setpoint - last.measured;
+    assert!(
+        (e - e_hand).abs() < 3e-3,
+        "duty loop: e = {e} K, closed form {e_hand} K"
+    );
+    // voltage V = kp e on the constant R = C m c_p: i = V/R, and C (kp e/R)² = a (ΔT − e)
+    let (rho, cp, s, l_a) = (6450.0, 837.0, PI * 125e-6 * 125e-6, 0.1 / 1.03);
+    let r = C * rho * s * l_a * cp;
+    assert!(
+        (out.outcome.samples[1].resistance - r).abs() < 1e-9 * r,
+        "R = C m c_p = {r} Ω"
+    );
+    let kv = 0.05 * r; // V/K, the current loop's 0.05 A/K
+    let mut volt = ControlSpec::new(
+        p_law(kv),
+        Measure::Temperature,
+        setpoint,
+        1000.0,
+        Output::Voltage,
+    );
+    volt.max_voltage = 1.0 * r;
+    let q = C * 0.05 * 0.05;
+    let e_hand = (-A + (A * A + 4.0 * q * A * 40.0).sqrt()) / (2.0 * q);
+    let out = run(&sc, &volt).expect("runs");
+    let last = out.records.last().unwrap();
+    let e = last.setpoint - last.measured;
+    assert!(
+        (e - e_hand).abs() < 1e-4,
+        "voltage loop: e = {e} K, closed form {e_hand} K"
+    );
+}
+
+#[test]
+fn sensor_noise_is_seeded_and_quantised() {
+    // σ = 0.1 K and a 0.05 K step: the measurement's rms error is √(σ² + q²/12) = 0.1010 K (to the
+    // ≈ 1.3 % sampling error of 3000 ticks); the same seed gives the same run
+    let sc = scenario(LUMPED, &[]);
+    let mut spec = temperature_spec(
+        p_law(0.05),
+        Profile::Step {
+            initial: 60.0 + C0,
+            value: 60.0 + C0,
+            at: 0.0,
+        },
+        1.0,
+    );
+    spec.noise = Some(Noise {
+        std_dev: 0.1,
+        seed: 7,
+    });
+    spec.quantisation = 0.05;
+    let a = run(&sc, &spec).expect("runs");
+    let b = run(&sc, &spec).expect("runs");
+    assert_eq!(a.records, b.records);
+    for r in &a.records {
+        let steps = r.measured / 0.05;
+        assert!(
+            (steps - steps.round()).abs() < 1e-6,
+            "{} K is not on the 0.05 K grid",
+            r.measured
+        );
+    }
+    let hand = (0.01f64 + 0.05 * 0.05 / 12.0).sqrt();
+    let rms = a.summary.sensing_rms_error;
+    assert!(
+        (rms / hand - 1.0).abs() < 0.05,
+        "rms {rms} K, hand {hand} K"
+    );
+    spec.noise = Some(Noise {
+        std_dev: 0.1,
+        seed: 8,
+    });
+    let c = run(&sc, &spec).expect("runs");
+    assert_ne!(a.records, c.records);
+}
+
+#[test]
+fn bad_specs_are_refused_naming_the_field() {
+    let sc = scenario(LUMPED, &[]);
+    let base = temperature_spec(
+        p_law(0.05),
+        Profile::Step {
+            initial: 60.0 + C0,
+            value: 60.0 + C0,
+            at: 0.0,
+        },
+        1.0,
+    );
+    type Edit = fn(&mut ControlSpec);
+    let cases: Vec<(&str, Edit)> = vec![
+        ("control.rate", |s| s.rate = 0.0),
+        ("control.rate", |s| s.rate = -5.0),
+        ("control.rate", |s| s.rate = 1e7),
+        ("control.rate", |s| s.rate = 1e5 * 10.0), // 3e6 ticks over 3 s
+        ("control.rate", |s| s.rate = 100.0),      // 3000 · 1² / 100 = 30 K a tick
+        ("control.kp", |s| s.kind = p_law(-1.0)),
+        ("control.ki", |s| {
+            s.kind = Law::Pid(Pid {
+                kp: 1.0,
+                ki: f64::NAN,
+                kd: 0.0,
+                anti_windup: true,
+            })
+        }),
+        ("control.kd", |s| {
+            s.kind = Law::Pid(Pid {
+                kp: 1.0,
+                ki: 0.0,
+                kd: -1.0,
+                anti_windup: true,
+            })
+        }),
+        ("control.kp", |s| s.kind = p_law(0.0)),
+        ("control.hysteresis", |s| {
+            s.kind = Law::OnOff { hysteresis: -1.0 }
+        }),
+        ("control.boundary_layer", |s| {
+            s.kind = Law::Vsc {
+                lambda: 0.0,
+                boundary_layer: -1e-6,
+            }
+        }),
+        ("control.lambda", |s| {
+            s.kind = Law::Vsc {
+                lambda: -1.0,
+                boundary_layer: 1e-6,
+            }
+        }),
+        ("control.max_current", |s| s.max_current = 0.0),
+        ("control.max_current", |s| s.max_current = f64::INFINITY),
+        ("control.max_voltage", |s| s.output = Output::Voltage),
+        ("control.carrier", |s| {
+            s.output = Output::Duty { carrier: 0.0 }
+        }),
+        ("control.max_temperature", |s| s.max_temperature = f64::NAN),
+        ("control.max_temperature", |s| {
+            s.max_temperature = 600.0 + C0
+        }),
+        ("control.noise", |s| {
+            s.noise = Some(Noise {
+                std_dev: -0.1,
+                seed: 1,
+            })
+        }),
+        ("control.quantisation", |s| s.quantisation = -1.0),
+        ("control.calibration", |s| {
+            s.calibration = Some(Calibration::Line {
+                slope: 1.0,
+                intercept: 0.0,
+            })
+        }),
+        ("control.calibration", |s| {
+            s.measure = Measure::Resistance;
+            s.calibration = Some(Calibration::Table {
+                points: vec![(1.0, 0.0), (1.0, 1e-3)],
+            })
+        }),
+        ("control.antagonistic", |s| s.antagonistic = true),
+        ("control.setpoint", |s| {
+            s.setpoint = Profile::Ramp {
+                from: 0.0,
+                to: 1.0,
+                start: 0.0,
+                duration: 0.0,
+            }
+        }),
+        ("control.setpoint", |s| {
+            s.setpoint = Profile::Table {
+                points: vec![(0.0, 300.0), (0.0, 310.0)],
+            }
+        }),
+        ("control.setpoint", |s| {
+            s.setpoint = Profile::Square {
+                low: 0.0,
+                high: 1.0,
+                period: 1.0,
+                duty: 1.5,
+            }
+        }),
+    ];
+    for (field, edit) in cases {
+        let mut spec = base.clone();
+        edit(&mut spec);
+        match run(&sc, &spec) {
+            Err(Error::Input(m)) => assert!(m.contains(field), "expected {field} in: {m}"),
+            Err(e) => panic!("{field}: not an input error: {e}"),
+            Ok(_) => panic!("{field}: accepted {spec:?}"),
+        }
+    }
+    run(&sc, &base).expect("the base spec runs");
 }

@@ -365,8 +365,8 @@ pub struct ControlSummary {
     pub tracking_max_error: f64,
     /// max(0, max_{t ≥ t_s} d (y − r_end)) / |r_end − y₀| with d = sign(r_end − y₀): the overshoot
     /// past the final set-point as a fraction of the step (0 for no step), t_s = the profile's
-    /// `settles_from` (0 for a periodic profile).
-    pub overshoot: f64,
+    /// `settles_from` (None for a periodic profile, which has no final set-point).
+    pub overshoot: Option<f64>,
     /// From t_s to the first tick after which |y − r_end| ≤ 2 % |r_end − y₀| for good, s (None: not
     /// settled by the end, or a periodic profile).
     pub settling_time_s: Option<f64>,
@@ -554,15 +554,17 @@ pub fn summarize(
     let d = (r_end - first.truth).signum();
     let ts = settles_from.unwrap_or(0.0);
     let after: Vec<&Record> = records.iter().filter(|r| r.time >= ts).collect();
-    let overshoot = if span > 0.0 {
-        after
-            .iter()
-            .map(|r| d * (r.truth - r_end))
-            .fold(0.0, f64::max)
-            / span
-    } else {
-        0.0
-    };
+    let overshoot = settles_from.map(|_| {
+        if span > 0.0 {
+            after
+                .iter()
+                .map(|r| d * (r.truth - r_end))
+                .fold(0.0, f64::max)
+                / span
+        } else {
+            0.0
+        }
+    });
     let settling_time_s = settles_from.and_then(|ts| {
         let band = 0.02 * span;
         match after.iter().rposition(|r| (r.truth - r_end).abs() > band) {

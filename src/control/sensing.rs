@@ -50,7 +50,7 @@ impl Calibration {
             srr += (s.resistance - rm).powi(2);
             srx += (s.resistance - rm) * (s.stroke - xm);
         }
-        if !(srr > 1e-30 * rm * rm * n) {
+        if srr.is_nan() || srr <= 1e-30 * rm * rm * n {
             return Err(Error::Input(
                 "the calibration run's resistance does not vary: it cannot tell the stroke".into(),
             ));
@@ -63,13 +63,14 @@ impl Calibration {
     }
 
     /// A table from the heating branch of an open-loop run (the samples up to the largest stroke):
-    /// the resistance range split into `bins` equal intervals, each point the mean (R, stroke) of the
-    /// samples in one interval (empty intervals skipped). Works for a resistance that rises or falls
-    /// with the stroke, provided it is monotonic along the branch.
-    pub fn table_from_run(samples: &[Sample], bins: usize) -> Result<Calibration> {
-        if bins < 2 {
+    /// the samples at which the resistance passes its previous extreme in the branch's overall
+    /// direction (a monotonic subsequence, whichever the sign of dR/dstroke), thinned evenly to at
+    /// most `max_points` (the first and last kept), sorted by resistance. The map interpolates
+    /// between real samples of the run.
+    pub fn table_from_run(samples: &[Sample], max_points: usize) -> Result<Calibration> {
+        if max_points < 2 {
             return Err(Error::Input(
-                "a calibration table needs at least 2 bins".into(),
+                "a calibration table needs at least 2 points".into(),
             ));
         }
         let peak = samples
@@ -79,32 +80,28 @@ impl Calibration {
             .map(|(j, _)| j)
             .ok_or_else(|| Error::Input("the calibration run has no samples".into()))?;
         let branch = &samples[..=peak];
-        let lo = branch
-            .iter()
-            .map(|s| s.resistance)
-            .fold(f64::INFINITY, f64::min);
-        let hi = branch
-            .iter()
-            .map(|s| s.resistance)
-            .fold(f64::NEG_INFINITY, f64::max);
-        if !(hi > lo) {
+        let d = (branch[peak].resistance - branch[0].resistance).signum();
+        if d == 0.0 {
             return Err(Error::Input(
-                "the calibration run's resistance does not vary: it cannot tell the stroke".into(),
+                "the calibration run's resistance does not change over its heating branch: it cannot tell the stroke".into(),
             ));
         }
-        let mut sums = vec![(0.0, 0.0, 0usize); bins];
-        for s in branch {
-            let j = (((s.resistance - lo) / (hi - lo)) * bins as f64).floor() as usize;
-            let b = &mut sums[j.min(bins - 1)];
-            b.0 += s.resistance;
-            b.1 += s.stroke;
-            b.2 += 1;
+        let mut kept: Vec<(f64, f64)> = vec![(branch[0].resistance, branch[0].stroke)];
+        for s in &branch[1..] {
+            if d * (s.resistance - kept[kept.len() - 1].0) > 0.0 {
+                kept.push((s.resistance, s.stroke));
+            }
         }
-        let points: Vec<(f64, f64)> = sums
-            .into_iter()
-            .filter(|b| b.2 > 0)
-            .map(|b| (b.0 / b.2 as f64, b.1 / b.2 as f64))
-            .collect();
+        let n = kept.len();
+        let mut points: Vec<(f64, f64)> = if n > max_points {
+            (0..max_points)
+                .map(|j| kept[(j * (n - 1)) / (max_points - 1)])
+                .collect()
+        } else {
+            kept
+        };
+        points.sort_by(|a, b| a.0.total_cmp(&b.0));
+        points.dedup_by(|a, b| a.0 == b.0);
         Calibration::table(points)
     }
 

@@ -1,0 +1,63 @@
+//! Cost of closed-loop control (issue 10): 10 s of the variable-structure law at a 1 kHz tick on the
+//! prototype's antagonistic pair (a 0.3/1.0 mm square set-point, 4 s period, Φ = 20 µm, 6 A either
+//! side), against the open-loop run of the same 10 s scenario (its 6 A, 50 ms pulse and cooling).
+//! Every tick is an integrator breakpoint, so the difference is the price of 10 000 restarts.
+
+use criterion::{criterion_group, criterion_main, Criterion};
+use smasim::control::{run, ControlSpec, Law, Measure, Output, Profile};
+use smasim::reproduce::example_config;
+use std::hint::black_box;
+use std::time::Instant;
+
+fn closed_loop(c: &mut Criterion) {
+    let mut cfg = example_config("prototype").expect("embedded");
+    cfg.set("simulation.duration=10 s").expect("valid");
+    let sc = cfg.build().expect("builds").scenario;
+    let mut spec = ControlSpec::new(
+        Law::Vsc {
+            lambda: 0.0,
+            boundary_layer: 20e-6,
+        },
+        Measure::Stroke,
+        Profile::Square {
+            low: 0.3e-3,
+            high: 1.0e-3,
+            period: 4.0,
+            duty: 0.5,
+        },
+        1000.0,
+        Output::Current,
+    );
+    spec.max_current = 6.0;
+    spec.max_temperature = 393.15;
+    spec.antagonistic = true;
+    let t = Instant::now();
+    let out = run(&sc, &spec).expect("runs");
+    let closed_s = t.elapsed().as_secs_f64();
+    let t = Instant::now();
+    let open = smasim::sim::simulate(&sc).expect("simulates");
+    let open_s = t.elapsed().as_secs_f64();
+    eprintln!(
+        "closed loop: {} ticks, {} steps ({} rejected), {:.3} s wall ({:.1} ms per simulated s); open loop: {} steps, {:.3} s wall ({:.1} ms per simulated s)",
+        out.records.len(),
+        out.outcome.stats.steps,
+        out.outcome.stats.rejected,
+        closed_s,
+        closed_s * 100.0,
+        open.stats.steps,
+        open_s,
+        open_s * 100.0,
+    );
+    let mut g = c.benchmark_group("control");
+    g.sample_size(10);
+    g.bench_function("prototype pair, vsc at 1 kHz, 10 s", |b| {
+        b.iter(|| run(black_box(&sc), black_box(&spec)).expect("runs"))
+    });
+    g.bench_function("prototype pair, open loop (6 A 50 ms pulse), 10 s", |b| {
+        b.iter(|| smasim::sim::simulate(black_box(&sc)).expect("simulates"))
+    });
+    g.finish();
+}
+
+criterion_group!(benches, closed_loop);
+criterion_main!(benches);
