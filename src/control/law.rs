@@ -159,3 +159,69 @@ impl Controller {
         }
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn pid_integrates_by_the_rectangle_rule_and_holds_while_saturated() {
+        let law = |anti_windup| {
+            Law::Pid(Pid {
+                kp: 2.0,
+                ki: 10.0,
+                kd: 0.0,
+                anti_windup,
+            })
+        };
+        // unsaturated: u = kp e + ki Δt Σe = 2 · 1 + 10 · 0.01 · 1 = 2.1, then 2 + 0.2 = 2.2
+        let mut c = Controller::new(law(true), 0.01);
+        assert!((c.command(1.0, 0.0, 0.0, 10.0) - 2.1).abs() < 1e-12);
+        assert!((c.command(1.0, 0.0, 0.0, 10.0) - 2.2).abs() < 1e-12);
+        // saturated at 1 with e > 0: the integral holds with anti-windup, grows without
+        let mut held = Controller::new(law(true), 0.01);
+        let mut wound = Controller::new(law(false), 0.01);
+        for _ in 0..100 {
+            assert_eq!(held.command(1.0, 0.0, 0.0, 1.0), 1.0);
+            wound.command(1.0, 0.0, 0.0, 1.0);
+        }
+        assert_eq!(held.integral(), 0.0);
+        assert!((wound.integral() - 10.0).abs() < 1e-9);
+    }
+
+    #[test]
+    fn the_derivative_acts_on_the_measurement() {
+        // y rises by 0.1 in 0.01 s: −kd dy/dt = −0.5 · 10 = −5 on top of kp e = 10
+        let mut c = Controller::new(
+            Law::Pid(Pid {
+                kp: 10.0,
+                ki: 0.0,
+                kd: 0.5,
+                anti_windup: true,
+            }),
+            0.01,
+        );
+        c.command(1.0, 0.0, -100.0, 100.0);
+        assert!((c.command(1.0, 0.1, -100.0, 100.0) - 5.0).abs() < 1e-12);
+    }
+
+    #[test]
+    fn vsc_is_linear_in_its_boundary_layer_and_switches_outside() {
+        let mut c = Controller::new(
+            Law::Vsc {
+                lambda: 0.0,
+                boundary_layer: 2.0,
+            },
+            0.01,
+        );
+        assert_eq!(c.command(1.0, 0.0, -6.0, 6.0), 3.0);
+        assert_eq!(c.command(-5.0, 0.0, -6.0, 6.0), -6.0);
+        // a single actuator cannot push: the negative side is cut at 0
+        assert_eq!(c.command(-1.0, 0.0, 0.0, 6.0), 0.0);
+        let mut relay = Controller::new(Law::OnOff { hysteresis: 2.0 }, 0.01);
+        assert_eq!(relay.command(0.5, 0.0, 0.0, 1.0), 1.0);
+        assert_eq!(relay.command(-0.5, 0.0, 0.0, 1.0), 1.0);
+        assert_eq!(relay.command(-1.5, 0.0, 0.0, 1.0), 0.0);
+        assert_eq!(relay.command(0.5, 0.0, 0.0, 1.0), 0.0);
+    }
+}

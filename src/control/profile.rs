@@ -194,3 +194,48 @@ impl Profile {
         }
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn profiles_take_their_defined_values() {
+        let ramp = Profile::Ramp {
+            from: 1.0,
+            to: 3.0,
+            start: 1.0,
+            duration: 2.0,
+        };
+        assert_eq!(
+            [ramp.value(0.0), ramp.value(2.0), ramp.value(5.0)],
+            [1.0, 2.0, 3.0]
+        );
+        let sq = Profile::Square {
+            low: 0.0,
+            high: 1.0,
+            period: 2.0,
+            duty: 0.25,
+        };
+        assert_eq!(
+            [sq.value(0.1), sq.value(0.6), sq.value(4.2)],
+            [1.0, 0.0, 1.0]
+        );
+        let sine = Profile::Sine {
+            offset: 1.0,
+            amplitude: 2.0,
+            frequency: 0.25,
+            phase: 0.0,
+        };
+        assert!((sine.value(1.0) - 3.0).abs() < 1e-12);
+        let table = Profile::Table {
+            points: vec![(0.0, 0.0), (1.0, 10.0)],
+        };
+        assert_eq!(
+            [table.value(-1.0), table.value(0.25), table.value(9.0)],
+            [0.0, 2.5, 10.0]
+        );
+        assert_eq!(table.settles_from(), Some(1.0));
+        assert_eq!(sq.settles_from(), None);
+    }
+}

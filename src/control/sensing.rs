@@ -146,3 +146,47 @@ impl Calibration {
         }
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn sample(r: f64, x: f64) -> Sample {
+        Sample {
+            time: 0.0,
+            current: 0.0,
+            voltage: 0.0,
+            power: 0.0,
+            temperature: 300.0,
+            martensite_fraction: 1.0,
+            stress: 0.0,
+            strain: 0.0,
+            force: 0.0,
+            length: 0.1,
+            stroke: x,
+            resistance: r,
+            energy_in: 0.0,
+            heat_lost: 0.0,
+            antagonist: None,
+        }
+    }
+
+    #[test]
+    fn calibrations_invert_either_sign_of_dr_dx() {
+        for sign in [1.0, -1.0] {
+            // R = 2 + sign · 50 x (x in m up to 4 mm)
+            let run: Vec<Sample> = (0..=40)
+                .map(|j| {
+                    let x = j as f64 * 1e-4;
+                    sample(2.0 + sign * 50.0 * x, x)
+                })
+                .collect();
+            let line = Calibration::fit_line(&run).unwrap();
+            let table = Calibration::table_from_run(&run, 10).unwrap();
+            for c in [line, table] {
+                let x = c.stroke(2.0 + sign * 50.0 * 2.5e-3);
+                assert!((x - 2.5e-3).abs() < 1e-12, "{c:?}: {x}");
+            }
+        }
+    }
+}
