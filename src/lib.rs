@@ -12,7 +12,9 @@
 //! assert!(out.summary.max_stroke_m > 0.0);
 //! ```
 pub use smasim_config::{config, examples, sweep};
-pub use smasim_core::{check, compare, curves, design, error, model, scenario, sim, trace, units};
+pub use smasim_core::{
+    check, compare, control, curves, design, error, model, scenario, sim, trace, units,
+};
 pub use smasim_core::{Error, Result};
 pub use smasim_paper::reproduce;
 pub use smasim_plot::{output, plot};
