@@ -13,6 +13,7 @@ pub mod dopri;
 mod mechanics;
 mod rates;
 mod run;
+pub mod state;
 mod summary;
 
 use crate::error::{Error, Result};
@@ -28,8 +29,8 @@ pub use mechanics::Equilibrium;
 pub use run::{simulate, simulate_with, Outcome, Simulation};
 pub use summary::{run_warnings, Summary};
 
-/// Dimension of the integrated state.
-pub const N: usize = 8;
+pub use state::N;
+use state::{frac, temp, ENERGY_IN, HEAT_LOST, LENGTH, VELOCITY};
 
 /// Most output rows one run may write (≈ 300 MB of samples; issue 7: 1e7 rows needed 12 GB).
 pub const MAX_SAMPLES: usize = 2_000_000;
@@ -241,14 +242,14 @@ impl System {
                 ReturnMemory::new(&self.kinetics, amb - s / ca, amb - s / cm, xi[k])
             })
             .collect();
-        Ok([amb, xi[0], amb, xi[1], 0.0, 0.0, length, 0.0])
+        Ok(state::initial(amb, xi, length))
     }
 
     /// The balance (quasi-static) or the mechanics at the state's length (with a mass on the output).
     fn state_mechanics(&mut self, y: &[f64; N]) -> Result<Equilibrium> {
-        let (xi1, xi2) = (y[1].clamp(0.0, 1.0), y[3].clamp(0.0, 1.0));
+        let (xi1, xi2) = (y[frac(0)].clamp(0.0, 1.0), y[frac(1)].clamp(0.0, 1.0));
         if self.inertia.is_some() {
-            self.mechanics_at(y[6], xi1, xi2)
+            self.mechanics_at(y[LENGTH], xi1, xi2)
         } else {
             self.equilibrium(xi1, xi2)
         }
@@ -257,33 +258,37 @@ impl System {
     /// Right-hand side at (t, y): force balance, heat and the exact rate coupling.
     pub(crate) fn evaluate(&mut self, t: f64, y: &[f64; N]) -> Result<[f64; N]> {
         self.now = t;
-        let xi = [y[1].clamp(0.0, 1.0), y[3].clamp(0.0, 1.0)];
+        let xi = [y[frac(0)].clamp(0.0, 1.0), y[frac(1)].clamp(0.0, 1.0)];
         let eq = self.state_mechanics(y)?;
-        let velocity = if self.inertia.is_some() { y[7] } else { 0.0 };
+        let velocity = if self.inertia.is_some() {
+            y[VELOCITY]
+        } else {
+            0.0
+        };
         let n = self.units.len();
         let mut heat = [Heat::default(); 2];
         let mut a0 = [0.0; 2];
         let mut mech: [Option<Mechanics>; 2] = [None, None];
         for k in 0..n {
             let m = *eq.unit(k).expect("unit solved");
-            heat[k] = self.heat(k, t, y[2 * k], xi[k], m.kin.strain);
+            heat[k] = self.heat(k, t, y[temp(k)], xi[k], m.kin.strain);
             let mcp = self.units[k].segment_mass * self.material.specific_heat;
             a0[k] = (heat[k].joule - heat[k].loss) / mcp;
             mech[k] = Some(m);
         }
-        let dxi = self.fraction_rates(&eq, &mech, a0, xi, [y[0], y[2]], velocity);
+        let dxi = self.fraction_rates(&eq, &mech, a0, xi, [y[temp(0)], y[temp(1)]], velocity);
         let b0 = self.material.latent_heat / self.material.specific_heat;
         let mut dy = [0.0; N];
         for k in 0..n {
-            dy[2 * k] = a0[k] + b0 * dxi[k];
-            dy[2 * k + 1] = dxi[k];
-            dy[4] += self.units[k].fibers * heat[k].joule;
-            dy[5] += self.units[k].fibers * heat[k].loss;
+            dy[temp(k)] = a0[k] + b0 * dxi[k];
+            dy[frac(k)] = dxi[k];
+            dy[ENERGY_IN] += self.units[k].fibers * heat[k].joule;
+            dy[HEAT_LOST] += self.units[k].fibers * heat[k].loss;
         }
         if let Some(inertia) = self.inertia {
             // M dV/dt = F_load − F_actuator − c V, where the residual G = F₁ − F_load [PHYSICS §5]
-            dy[6] = y[7];
-            dy[7] = (-eq.residual - inertia.damping * y[7]) / inertia.mass;
+            dy[LENGTH] = y[VELOCITY];
+            dy[VELOCITY] = (-eq.residual - inertia.damping * y[VELOCITY]) / inertia.mass;
         }
         Ok(dy)
     }
@@ -293,7 +298,7 @@ impl System {
         let eq = self.state_mechanics(y)?;
         let u = &self.units[k];
         let strain = eq.unit(k).map(|m| m.kin.strain).unwrap_or(0.0);
-        let fiber_r = self.fiber_r(k, y[2 * k + 1].clamp(0.0, 1.0), y[2 * k], strain);
+        let fiber_r = self.fiber_r(k, y[frac(k)].clamp(0.0, 1.0), y[temp(k)], strain);
         Ok(u.spec.terminal_resistance(fiber_r))
     }
 
@@ -303,7 +308,7 @@ impl System {
         let eq = self.state_mechanics(y)?;
         let u = &self.units[0];
         let m = eq.unit(0).expect("unit 0");
-        let fiber_r = self.fiber_r(0, y[1].clamp(0.0, 1.0), y[0], m.kin.strain);
+        let fiber_r = self.fiber_r(0, y[frac(0)].clamp(0.0, 1.0), y[temp(0)], m.kin.strain);
         let resistance = u.spec.terminal_resistance(fiber_r);
         let current = self.terminal_current(0, t, resistance);
         let voltage = current * resistance;
@@ -316,17 +321,19 @@ impl System {
             current,
             voltage,
             power: current * voltage,
-            temperature: y[0],
-            martensite_fraction: y[1].clamp(0.0, 1.0),
+            temperature: y[temp(0)],
+            martensite_fraction: y[frac(0)].clamp(0.0, 1.0),
             stress: m.stress,
             strain: m.kin.strain,
             force,
             length: eq.length,
             stroke: l0 - eq.length,
             resistance,
-            energy_in: y[4],
-            heat_lost: y[5],
-            antagonist: eq.unit(1).map(|m2| (y[2], y[3].clamp(0.0, 1.0), m2.stress)),
+            energy_in: y[ENERGY_IN],
+            heat_lost: y[HEAT_LOST],
+            antagonist: eq
+                .unit(1)
+                .map(|m2| (y[temp(1)], y[frac(1)].clamp(0.0, 1.0), m2.stress)),
         })
     }
 }
@@ -361,7 +368,7 @@ impl OdeSystem<N> for System {
         let mut changed = false;
         for k in 0..self.memory.len() {
             let (u_a, u_m) = self.probe.1[k];
-            let xi = y[2 * k + 1].clamp(0.0, 1.0);
+            let xi = y[frac(k)].clamp(0.0, 1.0);
             changed |= self.memory[k].observe(&self.kinetics, u_a, u_m, xi);
         }
         changed
@@ -372,8 +379,8 @@ impl OdeSystem<N> for System {
     /// positive length when the length is a state.
     fn admissible(&self, y: &[f64; N]) -> bool {
         y.iter().all(|v| v.is_finite())
-            && (0..self.units.len()).all(|k| y[2 * k] > 0.0 && (-0.5..=1.5).contains(&y[2 * k + 1]))
-            && (self.inertia.is_none() || y[6] > 0.0)
+            && (0..self.units.len()).all(|k| y[temp(k)] > 0.0 && (-0.5..=1.5).contains(&y[frac(k)]))
+            && (self.inertia.is_none() || y[LENGTH] > 0.0)
     }
 
     /// Rest: no moving mass, a drive that does not change in this segment, fractions that do not
@@ -399,40 +406,41 @@ impl OdeSystem<N> for System {
         }
         let n = self.units.len();
         for k in 0..n {
-            if dy[2 * k + 1].abs() * (b - t) > tol.atol[2 * k + 1] {
+            if dy[frac(k)].abs() * (b - t) > tol.atol[frac(k)] {
                 return None;
             }
             let delta = 1e-3;
             let mut yp = *y;
-            yp[2 * k] += delta;
+            yp[temp(k)] += delta;
             let dp = self.evaluate(t, &yp).ok()?;
-            let decay = -(dp[2 * k] - dy[2 * k]) / delta;
-            if decay.is_nan() || decay <= 0.0 || dy[2 * k].abs() / decay > 0.1 * tol.atol[2 * k] {
+            let decay = -(dp[temp(k)] - dy[temp(k)]) / delta;
+            if decay.is_nan() || decay <= 0.0 || dy[temp(k)].abs() / decay > 0.1 * tol.atol[temp(k)]
+            {
                 return None;
             }
         }
         // at the steady state every joule that comes in is lost (the deviation's heat stays stored)
         let mut rates = [0.0; N];
-        rates[4] = dy[4];
-        rates[5] = dy[4];
+        rates[ENERGY_IN] = dy[ENERGY_IN];
+        rates[HEAT_LOST] = dy[ENERGY_IN];
         Some(rates)
     }
 
     fn describe(&self, y: &[f64; N]) -> String {
         let mut s = format!(
             "T = {:.6} °C, ξ = {:.6}",
-            y[0] - crate::model::thermal::ZERO_CELSIUS,
-            y[1]
+            y[temp(0)] - crate::model::thermal::ZERO_CELSIUS,
+            y[frac(0)]
         );
         if self.has_antagonist() {
             s += &format!(
                 "; antagonist T = {:.6} °C, ξ = {:.6}",
-                y[2] - crate::model::thermal::ZERO_CELSIUS,
-                y[3]
+                y[temp(1)] - crate::model::thermal::ZERO_CELSIUS,
+                y[frac(1)]
             );
         }
         if self.inertia.is_some() {
-            s += &format!("; L = {:.6e} m, V = {:.6e} m/s", y[6], y[7]);
+            s += &format!("; L = {:.6e} m, V = {:.6e} m/s", y[LENGTH], y[VELOCITY]);
         }
         s
     }

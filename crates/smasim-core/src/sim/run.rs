@@ -4,6 +4,7 @@
 //! on the output interval.
 
 use super::dopri::{integrate, Stats, Tolerances};
+use super::state::{frac, temp, ENERGY_IN, HEAT_LOST, LENGTH, UNITS, VELOCITY};
 use super::summary::{self, Probe};
 use super::{Sample, System, MAX_SAMPLES, N};
 use crate::error::{Error, Result};
@@ -25,22 +26,25 @@ fn tolerances(sc: &Scenario, energy_scale: f64) -> Tolerances<N> {
     let at = s.atol_temperature;
     let ax = at / 100.0;
     // length to 1e-12 m and velocity to 1e-9 m/s at least (the relative part dominates)
+    let mut atol = [0.0; N];
+    let mut integral = [false; N];
+    for k in 0..UNITS {
+        atol[temp(k)] = at;
+        atol[frac(k)] = ax;
+    }
+    for i in [ENERGY_IN, HEAT_LOST] {
+        atol[i] = energy_scale * ax;
+        integral[i] = true;
+    }
+    atol[LENGTH] = 1e-12;
+    atol[VELOCITY] = 1e-9;
     Tolerances {
         rtol: s.rtol,
-        atol: [
-            at,
-            ax,
-            at,
-            ax,
-            energy_scale * ax,
-            energy_scale * ax,
-            1e-12,
-            1e-9,
-        ],
+        atol,
         max_step: s.max_step,
         fixed_step: None,
         max_steps: s.max_steps,
-        integral: [false, false, false, false, true, true, false, false],
+        integral,
     }
 }
 
@@ -51,7 +55,7 @@ pub fn simulate(sc: &Scenario) -> Result<Outcome> {
 
 /// The run-stopping error of a fibre of unit k above `simulation.max_temperature`.
 fn overheated(sys: &mut System, t: f64, y: &[f64; N], k: usize, limit: f64) -> Error {
-    let temp = y[2 * k];
+    let temp = y[temp(k)];
     let r = sys.terminal_resistance_at(k, y).unwrap_or(f64::NAN);
     let i = sys.terminal_current(k, t, r);
     let u = &sys.units[k];
@@ -127,7 +131,7 @@ impl Simulation {
                 "the trace would have {rows:.3e} rows (simulation.duration / simulation.output_interval); at most {MAX_SAMPLES:.0e}: raise simulation.output_interval"
             )));
         }
-        let l0 = sys.equilibrium(y0[1], y0[3])?.length;
+        let l0 = sys.equilibrium(y0[frac(0)], y0[frac(1)])?.length;
         let probe = Probe::new(sc, &sys, duration);
         let mut run = Simulation {
             tol,
@@ -290,7 +294,7 @@ impl Simulation {
                     let yj = step.eval(tj);
                     probe.state(&yj);
                     for k in 0..sys.units.len() {
-                        if yj[2 * k] > max_temperature {
+                        if yj[temp(k)] > max_temperature {
                             return Err(overheated(sys, tj, &yj, k, max_temperature));
                         }
                     }

@@ -2,6 +2,7 @@
 //! extension, not only the written rows): peaks, rise and fall times, energy and two energy checks.
 
 use super::dopri::{DenseStep, Stats};
+use super::state::{frac, temp, ENERGY_IN, HEAT_LOST};
 use super::{Sample, System, N};
 use crate::error::Result;
 use crate::model::load::Load;
@@ -215,8 +216,8 @@ impl Probe {
 
     /// A state of the solution (no force balance): the peak temperature and the least fraction.
     pub(crate) fn state(&mut self, y: &[f64; N]) {
-        self.peak_temperature = self.peak_temperature.max(y[0]);
-        self.min_fraction = self.min_fraction.min(y[1].clamp(0.0, 1.0));
+        self.peak_temperature = self.peak_temperature.max(y[temp(0)]);
+        self.min_fraction = self.min_fraction.min(y[frac(0)].clamp(0.0, 1.0));
     }
 
     /// A full sample of the solution at a step's start (no continuous extension to refine on).
@@ -277,10 +278,10 @@ impl Probe {
         let mut stored = 0.0;
         for (k, u) in sys.units.iter().enumerate() {
             let mass = u.fibers * u.segment_mass;
-            stored += mass * mat.specific_heat * (y_end[2 * k] - y0[2 * k])
-                - mass * mat.latent_heat * (y_end[2 * k + 1] - y0[2 * k + 1]);
+            stored += mass * mat.specific_heat * (y_end[temp(k)] - y0[temp(k)])
+                - mass * mat.latent_heat * (y_end[frac(k)] - y0[frac(k)]);
         }
-        let e_in = y_end[4];
+        let e_in = y_end[ENERGY_IN];
         let relative = |x: f64| if e_in > 0.0 { x.abs() / e_in } else { 0.0 };
         Ok(Summary {
             peak_temperature_C: self.peak_temperature - ZERO_CELSIUS,
@@ -291,8 +292,8 @@ impl Probe {
             peak_stress_Pa: self.peak_stress,
             min_martensite_fraction: self.min_fraction,
             energy_J: e_in,
-            heat_lost_J: y_end[5],
-            energy_balance_error: relative(e_in - stored - y_end[5]),
+            heat_lost_J: y_end[HEAT_LOST],
+            energy_balance_error: relative(e_in - stored - y_end[HEAT_LOST]),
             electrical_energy_J: self.energy,
             electrical_energy_error: relative(self.energy - e_in),
             steps: stats.steps,
