@@ -1,5 +1,6 @@
 //! Derived quantities of a scenario (what `smasim check` prints) and its physical warnings.
 
+use crate::constants::HOT_WARNING_TEMPERATURE;
 use crate::error::Result;
 use crate::model::actuator::ActuatorSpec;
 use crate::model::constitutive::Constitutive;
@@ -9,12 +10,7 @@ use crate::model::thermal::ZERO_CELSIUS;
 use crate::scenario::Scenario;
 use crate::sim::System;
 
-/// Long-life design stress of NiTi fibres (Dynalloy "maximum safe stress"), Pa.
-pub const LONG_LIFE_STRESS: f64 = 172e6;
-/// Strain above which fatigue life drops sharply, –.
-pub const LONG_LIFE_STRAIN: f64 = 0.04;
-/// Surface temperature at which `thermal_a` and the time constant are quoted, K (PHYSICS §1).
-pub const THERMAL_REFERENCE_TEMPERATURE: f64 = 90.0 + ZERO_CELSIUS;
+pub use crate::constants::{LONG_LIFE_STRAIN, LONG_LIFE_STRESS, THERMAL_REFERENCE_TEMPERATURE};
 
 /// Recommended current through one Flexinol wire in still air at room temperature, by diameter
 /// (m, A): Dynalloy, "Technical Characteristics of Flexinol Actuator Wires", F1140 Rev I.2,
@@ -250,7 +246,7 @@ pub fn check(sc: &Scenario) -> Result<CheckReport> {
             ));
         }
         let t_reach = sc.environment.ambient + reachable - ZERO_CELSIUS;
-        if t_reach > 200.0 {
+        if t_reach > HOT_WARNING_TEMPERATURE - ZERO_CELSIUS {
             warnings.push(format!(
                 "the drive ({i_peak:.3} A) can heat the fibres to ≈ {t_reach:.0} °C before latent heat and stress (above 200 °C)"
             ));

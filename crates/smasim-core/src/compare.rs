@@ -204,7 +204,7 @@ pub fn default_current(
         cooling: cooling.clone(),
     };
     let (c, a) = design::speed::heating_constants(material, fiber_diameter, &probe);
-    (200.0 * a / c).sqrt()
+    (crate::constants::NOMINAL_STEADY_RISE * a / c).sqrt()
 }
 
 /// The strongest SMA designs (largest margin over a nominal 0.1 N) for each fibre, the solenoid

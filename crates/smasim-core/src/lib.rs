@@ -8,6 +8,7 @@
 //! [`compare`]) → [`sim::Outcome`] and reports.
 pub mod check;
 pub mod compare;
+pub mod constants;
 pub mod control;
 pub mod curves;
 pub mod design;

@@ -38,13 +38,7 @@ pub struct Antagonist {
     pub supply: Supply,
 }
 
-/// Default `simulation.max_temperature`: 500 °C, NiTi's shape-setting (annealing) temperature; above
-/// it the trained shape and the transformation temperatures change within minutes (and oxide and
-/// insulation fail), so a run that gets there describes a destroyed actuator. K.
-pub const DEFAULT_MAX_TEMPERATURE: f64 = 773.15;
-
-/// Default `simulation.max_steps`: ten million steps, about a minute of work.
-pub const DEFAULT_MAX_STEPS: u64 = 10_000_000;
+pub use crate::constants::{DEFAULT_MAX_STEPS, DEFAULT_MAX_TEMPERATURE};
 
 /// Integrator settings.
 #[derive(Debug, Clone, PartialEq)]

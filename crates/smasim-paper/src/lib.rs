@@ -3,7 +3,7 @@
 #[allow(unused_imports)]
 use smasim_config::{config, examples, sweep};
 #[allow(unused_imports)]
-use smasim_core::{check, compare, curves, design, error, model, scenario, sim, units};
+use smasim_core::{check, compare, constants, curves, design, error, model, scenario, sim, units};
 #[allow(unused_imports)]
 use smasim_core::{Error, Result};
 #[allow(unused_imports)]

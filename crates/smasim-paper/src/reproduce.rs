@@ -15,7 +15,7 @@ use crate::model::actuator::ActuatorSpec;
 use crate::model::comparison::{Comparable, McKibben, Solenoid};
 use crate::model::geometry::Geometry;
 use crate::model::material::Material;
-use crate::model::thermal::{Cooling, Fluid};
+use crate::model::thermal::{Cooling, Fluid, ZERO_CELSIUS};
 use crate::plot::force_travel_chart;
 use crate::plot::{Chart, Style};
 use crate::scenario::Scenario;
@@ -244,12 +244,12 @@ fn figure(label: &str, stem: &str, chart: Chart) -> Figure {
 fn thermal(paper: &Paper, case: &'static Thermal, rep: &mut Reproduction) -> Result<()> {
     let runs = case.pulses.run(|cfg, sets| {
         let dry = with(cfg, &[sets, &["material.latent_heat=0".into()]].concat())?;
-        Ok(simulate(&dry)?.summary.peak_temperature_C - (dry.environment.ambient - 273.15))
+        Ok(simulate(&dry)?.summary.peak_temperature_C - (dry.environment.ambient - ZERO_CELSIUS))
     })?;
     let mut chart = Chart::new(&case.chart.title, "time (s)", "temperature (°C)");
     for (label, out, _) in &runs {
         rep.simulations += 2;
-        let temperature = series_of(out, |s| s.temperature - 273.15);
+        let temperature = series_of(out, |s| s.temperature - ZERO_CELSIUS);
         chart = chart.series(label, temperature, Style::Line);
     }
     rep.figures
@@ -347,7 +347,7 @@ fn material(paper: &Paper) -> Result<Material> {
 fn still_air(current_per_fiber: f64) -> Speed {
     Speed {
         current_per_fiber,
-        ambient: 293.15,
+        ambient: crate::constants::ROOM_TEMPERATURE,
         cooling: Cooling::Natural(Fluid::Air),
     }
 }

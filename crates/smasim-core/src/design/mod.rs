@@ -47,7 +47,7 @@ pub const CATALOGUE_DIAMETERS: [f64; 12] = [
     25e-6, 38e-6, 50e-6, 76e-6, 100e-6, 127e-6, 150e-6, 200e-6, 250e-6, 300e-6, 380e-6, 510e-6,
 ];
 /// Default fibre strain limit, –.
-pub const DEFAULT_MAX_STRAIN: f64 = 0.04;
+pub const DEFAULT_MAX_STRAIN: f64 = crate::constants::LONG_LIFE_STRAIN;
 /// Smallest default notch pitch, m (the default is the larger of this and four fibre diameters).
 pub const MIN_NOTCH_PITCH: f64 = 0.5e-3;
 /// Default notch pitch in fibre diameters.

@@ -1,12 +1,7 @@
 //! Heat transfer from a fibre: natural convection (Churchill–Chu), constant or quadratic h, radiation.
 //! Temperatures in kelvin, h in W/(m²·K), diameters in m.
 
-/// Stefan–Boltzmann constant σ_SB, W/(m²·K⁴).
-pub const STEFAN_BOLTZMANN: f64 = 5.670_374_419e-8;
-/// Standard gravity g, m/s².
-pub const GRAVITY: f64 = 9.806_65;
-/// 0 °C in kelvin.
-pub const ZERO_CELSIUS: f64 = 273.15;
+pub use crate::constants::{GRAVITY, STEFAN_BOLTZMANN, ZERO_CELSIUS};
 
 /// A still fluid around the fibre.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]

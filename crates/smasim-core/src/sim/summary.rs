@@ -309,7 +309,7 @@ impl Probe {
 pub fn run_warnings(summary: &Summary) -> Vec<String> {
     let mut w = Vec::new();
     let peak_t = summary.peak_temperature_C;
-    if peak_t > 200.0 {
+    if peak_t > crate::constants::HOT_WARNING_TEMPERATURE - ZERO_CELSIUS {
         w.push(format!(
             "the fibres reach {peak_t:.0} °C, above 200 °C (NiTi melts at ≈ 1310 °C; the model knows no such limit)"
         ));
