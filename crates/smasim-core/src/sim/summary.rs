@@ -8,6 +8,7 @@ use crate::error::Result;
 use crate::model::load::Load;
 use crate::model::thermal::ZERO_CELSIUS;
 use crate::scenario::Scenario;
+use std::sync::Arc;
 
 #[allow(non_snake_case)]
 /// What `summary.json` reports (SI; temperatures in °C where the name says so).
@@ -58,7 +59,7 @@ struct Records {
     /// The point before the present one (its step is never needed: a crossing is solved in the
     /// step of the point that reaches the level, which holds the bracket).
     prev: Option<(f64, f64)>,
-    points: Vec<(f64, f64, Option<Box<DenseStep<N>>>)>,
+    points: Vec<(f64, f64, Option<Arc<DenseStep<N>>>)>,
     /// Index of the first point that still keeps its step.
     oldest_kept: usize,
     /// Length at which the points are next pruned (doubling, so pruning costs O(1) per point).
@@ -86,7 +87,7 @@ impl Records {
     }
 
     /// Takes the next point of the solution (in time order); `max` is the largest value so far.
-    fn push(&mut self, t: f64, v: f64, step: Option<&DenseStep<N>>, max: f64) {
+    fn push(&mut self, t: f64, v: f64, step: Option<&Arc<DenseStep<N>>>, max: f64) {
         if t < self.after || self.done {
             return;
         }
@@ -101,7 +102,7 @@ impl Records {
                     self.points.push((p.0, p.1, None));
                 }
             }
-            self.points.push((t, v, step.map(|s| Box::new(*s))));
+            self.points.push((t, v, step.cloned()));
             self.best = v;
             if self.rising {
                 // the final level is at least fraction × max: points below it are no crossing
@@ -191,6 +192,8 @@ pub(crate) struct Probe {
     fall: Records,
     /// ∫ Σ I V dt by Simpson's rule on each step, from the written path, J.
     energy: f64,
+    /// The step the latest points lie in.
+    step: Option<Arc<DenseStep<N>>>,
 }
 
 impl Probe {
@@ -211,6 +214,7 @@ impl Probe {
             rise: Records::new(drive_rise, true, 0.9),
             fall: Records::new(drive_fall, false, 0.1),
             energy: 0.0,
+            step: None,
         }
     }
 
@@ -231,6 +235,18 @@ impl Probe {
     }
 
     fn take(&mut self, s: &Sample, step: Option<&DenseStep<N>>) {
+        // one shared copy of each step for the crossings, however many points it holds
+        let step = step.map(|d| {
+            if self
+                .step
+                .as_ref()
+                .is_none_or(|c| c.t0 != d.t0 || c.h != d.h)
+            {
+                self.step = Some(Arc::new(*d));
+            }
+            self.step.clone().expect("just set")
+        });
+        let step = step.as_ref();
         let f0 = *self.force0.get_or_insert(s.force);
         self.peak_temperature = self.peak_temperature.max(s.temperature);
         self.min_fraction = self.min_fraction.min(s.martensite_fraction);
