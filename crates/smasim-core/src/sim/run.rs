@@ -61,7 +61,7 @@ fn overheated(sys: &mut System, t: f64, y: &[f64; N], k: usize, limit: f64) -> E
     let u = &sys.units[k];
     let (paths, per_path) = (u.spec.paths, u.spec.fibers_per_path());
     Error::Run(format!(
-        "the {} fibres reach {:.0} °C at t = {t:.6} s, above simulation.max_temperature = {:.0} °C: {:.4} A per fibre ({:.4} A at the terminals, wired as {} parallel path{} of {} fibre{} in series); lower the current or raise the limit",
+        "the {} fibres reach {:.0} °C at t = {t:.6} s, the limit simulation.max_temperature = {:.0} °C: {:.4} A per fibre ({:.4} A at the terminals, wired as {} parallel path{} of {} fibre{} in series); lower the current or raise the limit",
         if k == 0 { "actuator's" } else { "antagonist's" },
         temp - ZERO_CELSIUS,
         limit - ZERO_CELSIUS,
@@ -295,7 +295,17 @@ impl Simulation {
                     probe.state(&yj);
                     for k in 0..sys.units.len() {
                         if yj[temp(k)] > max_temperature {
-                            return Err(overheated(sys, tj, &yj, k, max_temperature));
+                            // the crossing itself, by bisection on the continuous extension
+                            let (mut lo, mut hi) = (step.t0 + step.h * (j - 1) as f64 / 8.0, tj);
+                            for _ in 0..60 {
+                                let mid = 0.5 * (lo + hi);
+                                if step.eval(mid)[temp(k)] > max_temperature {
+                                    hi = mid;
+                                } else {
+                                    lo = mid;
+                                }
+                            }
+                            return Err(overheated(sys, hi, &step.eval(hi), k, max_temperature));
                         }
                     }
                 }
