@@ -3,50 +3,16 @@
 //! depend on the output interval, and the work budget.
 mod common;
 
-use common::{json, smasim};
-use smasim::config::Config;
+use common::{constant_r_ohm, json, scenario_from, smasim, CONSTANT_R_WIRE};
 use smasim::scenario::Scenario;
 use smasim::sim::simulate;
 use std::f64::consts::PI;
 
 fn scenario(text: &str, sets: &[String]) -> Scenario {
-    let mut cfg = Config::from_str("numerics.toml", text, None).expect("parses");
-    for s in sets {
-        cfg.set(s).expect("valid --set");
-    }
-    cfg.build().expect("builds").scenario
+    scenario_from(text, sets)
 }
 
-/// A 250 µm × 100 mm wire at 3 % prestrain, blocked, with one resistivity for both phases and no
-/// temperature coefficient: its resistance is constant whatever the phase or the temperature.
-const CONSTANT_R: &str = r#"
-[material]
-preset = "flexinol-lt"
-resistivity_martensite = "100 uohm cm"
-resistivity_austenite = "100 uohm cm"
-[actuator]
-kind = "wire"
-diameter = "250 um"
-length = "100 mm"
-count = 1
-prestrain = "3 %"
-[load]
-kind = "blocked"
-[drive]
-kind = "pwm"
-current = "0.2 A"
-period = "1 ms"
-duty = "50 %"
-[simulation]
-duration = "10 s"
-output_interval = "10 ms"
-"#;
-
-/// R = ρ l_A (1 + ε)² / s with l_A = L/(1 + ε) (PHYSICS §1, §4), by hand: 2.0983 Ω.
-fn constant_r_ohm() -> f64 {
-    let (rho, length, strain, d) = (100e-8, 0.1, 0.03, 250e-6);
-    rho * length / (1.0 + strain) * (1.0 + strain) * (1.0 + strain) / (PI * d * d / 4.0)
-}
+const CONSTANT_R: &str = CONSTANT_R_WIRE;
 
 #[test]
 fn pwm_energy_is_duty_i2_r_t_at_every_frequency() {

@@ -1,43 +1,17 @@
 //! Issue 10's supplies: a voltage behind a source resistance, a constant power, and a driver's current
 //! and voltage limits, against the closed forms of a constant-resistance wire.
+mod common;
+
+use common::{constant_r_ohm, scenario_from, CONSTANT_R_WIRE};
 use smasim::config::Config;
 use smasim::model::drive::{Drive, Source, Supply};
 use smasim::scenario::Scenario;
 use smasim::sim::simulate;
-use std::f64::consts::PI;
 
-/// A 250 µm × 100 mm wire at 3 % prestrain, blocked, one resistivity for both phases and no
-/// temperature coefficient: R = ρ L (1 + ε)/s = 2.0983 Ω whatever the phase or temperature.
+/// The constant-resistance wire of tests/common for 5 s (R = 2.0983 Ω whatever the phase).
 fn constant_r() -> (Scenario, f64) {
-    let text = r#"
-[material]
-preset = "flexinol-lt"
-resistivity_martensite = "100 uohm cm"
-resistivity_austenite = "100 uohm cm"
-[actuator]
-kind = "wire"
-diameter = "250 um"
-length = "100 mm"
-count = 1
-prestrain = "3 %"
-[load]
-kind = "blocked"
-[drive]
-kind = "pwm"
-current = "1 A"
-period = "10 ms"
-duty = "25 %"
-[simulation]
-duration = "5 s"
-output_interval = "10 ms"
-"#;
-    let sc = Config::from_str("supply.toml", text, None)
-        .unwrap()
-        .build()
-        .unwrap()
-        .scenario;
-    let r = 100e-8 * 0.1 * 1.03 / (PI * 250e-6 * 250e-6 / 4.0);
-    (sc, r)
+    let sc = scenario_from(CONSTANT_R_WIRE, &["simulation.duration=5 s"]);
+    (sc, constant_r_ohm())
 }
 
 fn with(sc: &Scenario, drive: Drive, supply: Supply) -> Scenario {

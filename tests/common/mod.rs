@@ -121,3 +121,46 @@ pub fn json(out: &std::process::Output) -> serde_json::Value {
         )
     })
 }
+
+/// A scenario from configuration text with `--set` overrides (through the configuration layer).
+pub fn scenario_from(text: &str, sets: &[impl AsRef<str>]) -> Scenario {
+    let mut cfg = smasim::config::Config::from_str("test.toml", text, None).expect("parses");
+    for s in sets {
+        cfg.set(s.as_ref()).expect("valid --set");
+    }
+    cfg.build().expect("builds").scenario
+}
+
+/// A 250 µm × 100 mm wire at 3 % prestrain, blocked, with one resistivity for both phases and no
+/// temperature coefficient: its resistance is constant whatever the phase or the temperature,
+/// R = ρ L (1 + ε)/s = 2.0983 Ω ([`constant_r_ohm`]). Driven by 0.2 A PWM at 1 ms, 50 %, for 10 s.
+pub const CONSTANT_R_WIRE: &str = r#"
+[material]
+preset = "flexinol-lt"
+resistivity_martensite = "100 uohm cm"
+resistivity_austenite = "100 uohm cm"
+[actuator]
+kind = "wire"
+diameter = "250 um"
+length = "100 mm"
+count = 1
+prestrain = "3 %"
+[load]
+kind = "blocked"
+[drive]
+kind = "pwm"
+current = "0.2 A"
+period = "1 ms"
+duty = "50 %"
+[simulation]
+duration = "10 s"
+output_interval = "10 ms"
+"#;
+
+/// The resistance of [`CONSTANT_R_WIRE`] by hand: R = ρ l_A (1 + ε)² / s with l_A = L/(1 + ε)
+/// (PHYSICS §1, §4), Ω.
+pub fn constant_r_ohm() -> f64 {
+    let (rho, length, strain, d) = (100e-8, 0.1, 0.03, 250e-6);
+    rho * length / (1.0 + strain) * (1.0 + strain) * (1.0 + strain)
+        / (std::f64::consts::PI * d * d / 4.0)
+}
