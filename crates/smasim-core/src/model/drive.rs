@@ -92,6 +92,30 @@ impl Drive {
         }
     }
 
+    /// Slope of the waveform at t inside the segment (a, b), on the piece that holds its midpoint:
+    /// a table's straight line, zero for every other waveform (piecewise constant), per second.
+    pub fn slope_in(&self, a: f64, b: f64) -> f64 {
+        let Drive::Table { points } = self else {
+            return 0.0;
+        };
+        let mid = if b.is_finite() {
+            0.5 * (a + b)
+        } else {
+            a + 1.0
+        };
+        if points.len() < 2 || mid <= points[0].0 || mid >= points[points.len() - 1].0 {
+            return 0.0;
+        }
+        let k = points.partition_point(|p| p.0 <= mid);
+        let (t0, i0) = points[k - 1];
+        let (t1, i1) = points[k];
+        if t1 > t0 {
+            (i1 - i0) / (t1 - t0)
+        } else {
+            0.0
+        }
+    }
+
     /// Instants in (0, t_end) where i(t) or its slope jumps, sorted, without duplicates.
     pub fn breakpoints(&self, t_end: f64) -> Vec<f64> {
         let mut v = Vec::new();
@@ -268,6 +292,10 @@ pub enum Source {
     Voltage { source_resistance: f64 },
     /// The waveform is the electrical power into the actuator P (W): I = √(P/R(t)).
     Power,
+    /// The waveform is the fibre temperature T(t) (K), held by an oven or a bath whatever the
+    /// transformation does (its latent heat goes to the bath): no current flows. For isobaric
+    /// cycling and oven tests.
+    Temperature,
 }
 
 /// A supply: the source kind and the limits a driver has (the actuator's current and the voltage
@@ -300,6 +328,7 @@ impl Supply {
             Source::Current => w,
             Source::Voltage { source_resistance } => w / (source_resistance + r),
             Source::Power => w.signum() * (w.abs() / r).sqrt(),
+            Source::Temperature => return 0.0,
         };
         if w == 0.0 {
             return 0.0;

@@ -19,7 +19,7 @@ mod summary;
 use crate::error::{Error, Result};
 use crate::model::actuator::{ActuatorSpec, Mechanics};
 use crate::model::constitutive::Constitutive;
-use crate::model::drive::{Drive, Supply};
+use crate::model::drive::{Drive, Source, Supply};
 use crate::model::load::{Inertia, Load};
 use crate::model::material::Material;
 use crate::model::phase::{Kinetics, ReturnMemory};
@@ -165,6 +165,20 @@ impl System {
         self.units.len() > 1
     }
 
+    /// Whether unit k's temperature is prescribed (an oven or bath) rather than integrated.
+    pub(crate) fn prescribed(&self, k: usize) -> bool {
+        matches!(self.units[k].supply.source, Source::Temperature)
+    }
+
+    /// Unit k's temperature at t = 0: the prescribed one, or the ambient, K.
+    fn start_temperature(&self, k: usize) -> f64 {
+        if self.prescribed(k) {
+            self.units[k].drive.current(0.0)
+        } else {
+            self.scenario.environment.ambient
+        }
+    }
+
     /// The drive's waveform of unit k at t, on the piece that holds the current segment (A, V or W).
     pub(crate) fn drive_value(&self, k: usize, t: f64) -> f64 {
         let (a, b) = self.segment;
@@ -214,7 +228,10 @@ impl System {
 
     /// Initial state: ambient temperature, ξ on the major cooling branch at the rest stress.
     pub fn initial_state(&mut self) -> Result<[f64; N]> {
-        let amb = self.scenario.environment.ambient;
+        let start = [
+            self.start_temperature(0),
+            self.start_temperature(1.min(self.units.len() - 1)),
+        ];
         // the balance must have exactly one solution before anything is solved (snap-through)
         self.check_unique_equilibrium(1.0, 1.0)?;
         let mut xi = [1.0, 1.0];
@@ -224,7 +241,7 @@ impl System {
                 let s = eq.unit(k).map(|m| m.stress).unwrap_or(0.0);
                 *x = self
                     .kinetics
-                    .cooling_branch(amb - s / self.material.stress_slope_martensite);
+                    .cooling_branch(start[k] - s / self.material.stress_slope_martensite);
             }
         }
         self.check_unique_equilibrium(xi[0], xi[1])?;
@@ -239,10 +256,10 @@ impl System {
         self.memory = (0..self.units.len())
             .map(|k| {
                 let s = eq.unit(k).map(|m| m.stress).unwrap_or(0.0);
-                ReturnMemory::new(&self.kinetics, amb - s / ca, amb - s / cm, xi[k])
+                ReturnMemory::new(&self.kinetics, start[k] - s / ca, start[k] - s / cm, xi[k])
             })
             .collect();
-        Ok(state::initial(amb, xi, length))
+        Ok(state::initial(start, xi, length))
     }
 
     /// The balance (quasi-static) or the mechanics at the state's length (with a mass on the output).
@@ -269,18 +286,34 @@ impl System {
         let mut heat = [Heat::default(); 2];
         let mut a0 = [0.0; 2];
         let mut mech: [Option<Mechanics>; 2] = [None, None];
+        let b0 = self.material.latent_heat / self.material.specific_heat;
+        let mut latent = [b0; 2];
         for k in 0..n {
             let m = *eq.unit(k).expect("unit solved");
-            heat[k] = self.heat(k, t, y[temp(k)], xi[k], m.kin.strain);
-            let mcp = self.units[k].segment_mass * self.material.specific_heat;
-            a0[k] = (heat[k].joule - heat[k].loss) / mcp;
+            if self.prescribed(k) {
+                // an oven: dT/dt is the waveform's, and it takes the latent heat [PHYSICS §1]
+                let (a, b) = self.segment;
+                a0[k] = self.units[k].drive.slope_in(a, b);
+                latent[k] = 0.0;
+            } else {
+                heat[k] = self.heat(k, t, y[temp(k)], xi[k], m.kin.strain);
+                let mcp = self.units[k].segment_mass * self.material.specific_heat;
+                a0[k] = (heat[k].joule - heat[k].loss) / mcp;
+            }
             mech[k] = Some(m);
         }
-        let dxi = self.fraction_rates(&eq, &mech, a0, xi, [y[temp(0)], y[temp(1)]], velocity);
-        let b0 = self.material.latent_heat / self.material.specific_heat;
+        let dxi = self.fraction_rates(
+            &eq,
+            &mech,
+            a0,
+            xi,
+            [y[temp(0)], y[temp(1)]],
+            velocity,
+            latent,
+        );
         let mut dy = [0.0; N];
         for k in 0..n {
-            dy[temp(k)] = a0[k] + b0 * dxi[k];
+            dy[temp(k)] = a0[k] + latent[k] * dxi[k];
             dy[frac(k)] = dxi[k];
             dy[ENERGY_IN] += self.units[k].fibers * heat[k].joule;
             dy[HEAT_LOST] += self.units[k].fibers * heat[k].loss;

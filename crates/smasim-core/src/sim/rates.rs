@@ -20,11 +20,11 @@ impl System {
         xi: [f64; 2],
         temp: [f64; 2],
         velocity: f64,
+        latent: [f64; 2],
     ) -> [f64; 2] {
         let n = self.units.len();
         let mat = &self.material;
         let (ca, cm) = (mat.stress_slope_austenite, mat.stress_slope_martensite);
-        let b0 = mat.latent_heat / mat.specific_heat;
         // dL/dt = Σ_k w_k ξ̇_k
         let w = if eq.stiffness > 0.0 {
             [-eq.dg_dxi[0] / eq.stiffness, -eq.dg_dxi[1] / eq.stiffness]
@@ -59,7 +59,7 @@ impl System {
                 if j == k {
                     mjk += m.dstress_dxi;
                 }
-                let diag = if j == k { b0 } else { 0.0 };
+                let diag = if j == k { latent[j] } else { 0.0 };
                 ka[j][k] = diag - mjk / ca;
                 km[j][k] = diag - mjk / cm;
             }

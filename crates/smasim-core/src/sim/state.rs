@@ -28,12 +28,12 @@ pub const fn frac(k: usize) -> usize {
     2 * k + 1
 }
 
-/// The state at rest: both units at `ambient` with fractions `xi`, no energy yet, the output at
-/// `length` and still.
-pub fn initial(ambient: f64, xi: [f64; UNITS], length: f64) -> [f64; N] {
+/// The state at rest: the units at temperatures `temps` with fractions `xi`, no energy yet, the
+/// output at `length` and still.
+pub fn initial(temps: [f64; UNITS], xi: [f64; UNITS], length: f64) -> [f64; N] {
     let mut y = [0.0; N];
     for (k, &x) in xi.iter().enumerate() {
-        y[temp(k)] = ambient;
+        y[temp(k)] = temps[k];
         y[frac(k)] = x;
     }
     y[LENGTH] = length;
@@ -55,7 +55,7 @@ mod tests {
             seen[i] = true;
         }
         assert!(seen.iter().all(|&s| s));
-        let y = initial(300.0, [1.0, 0.5], 0.03);
+        let y = initial([300.0, 300.0], [1.0, 0.5], 0.03);
         assert_eq!(
             (y[temp(1)], y[frac(1)], y[LENGTH], y[ENERGY_IN]),
             (300.0, 0.5, 0.03, 0.0)

@@ -1,0 +1,106 @@
+//! A prescribed fibre temperature (an oven or a bath, `Source::Temperature`): the isobaric cycle of
+//! a wire under a dead weight follows the kinetics' algebraic branches, with no current.
+mod common;
+
+use common::scenario_from;
+use smasim::model::drive::{Drive, Source, Supply};
+use smasim::model::phase::Kinetics;
+use smasim::sim::simulate;
+
+const WIRE: &str = r#"
+[material]
+preset = "flexinol-lt"
+[actuator]
+kind = "wire"
+diameter = "150 um"
+length = "100 mm"
+count = 1
+prestrain = "0 %"
+[load]
+kind = "force"
+force = "1.767 N"
+[drive]
+kind = "off"
+[simulation]
+duration = "200 s"
+output_interval = "0.5 s"
+rtol = 1e-9
+atol_temperature = "1e-7 K"
+"#;
+
+#[test]
+fn an_isobaric_oven_cycle_follows_the_major_heating_and_cooling_branches() {
+    let mut sc = scenario_from(WIRE, &[] as &[&str]);
+    // 20 °C → 120 °C in 100 s and back, at 100 MPa (1.767 N on 150 µm)
+    sc.drive = Drive::Table {
+        points: vec![(0.0, 293.15), (100.0, 393.15), (200.0, 293.15)],
+    };
+    sc.supply = Supply {
+        source: Source::Temperature,
+        ..Supply::default()
+    };
+    let out = simulate(&sc).expect("runs");
+    let m = &sc.material;
+    let kin = Kinetics::new(sc.simulation.kinetics, m);
+    let first = out.samples[0];
+    let sigma = first.stress;
+    let ua = |t: f64| t - sigma / m.stress_slope_austenite;
+    let um = |t: f64| t - sigma / m.stress_slope_martensite;
+    // the top of the cycle, where heating turns to cooling
+    let top = out
+        .samples
+        .iter()
+        .find(|s| (s.time - 100.0).abs() < 1e-9)
+        .expect("row at 100 s");
+    for s in &out.samples {
+        let expected_t = if s.time <= 100.0 {
+            293.15 + s.time
+        } else {
+            393.15 - (s.time - 100.0)
+        };
+        assert!(
+            (s.temperature - expected_t).abs() < 1e-9,
+            "T at {} s",
+            s.time
+        );
+        assert_eq!(s.current, 0.0);
+        // the stress of a dead weight moves only through the area change: compare at the same σ
+        let ds = (s.stress - sigma).abs() / sigma;
+        assert!(ds < 0.05, "stress {} at {} s", s.stress, s.time);
+        let expected_xi = if s.time <= 100.0 {
+            kin.heating_from(
+                ua(first.temperature),
+                first.martensite_fraction,
+                ua(s.temperature),
+            )
+        } else {
+            kin.cooling_from(
+                um(top.temperature),
+                top.martensite_fraction,
+                um(s.temperature),
+            )
+        };
+        // ξ against the algebraic branch through the same stress; the dead weight's stress is
+        // constant in the model (nominal stress), so the branch is exact
+        assert!(
+            (s.martensite_fraction - expected_xi).abs() < 1e-5,
+            "ξ at {} s: {} against the branch's {}",
+            s.time,
+            s.martensite_fraction,
+            expected_xi
+        );
+    }
+    // the cycle transforms fully and returns: austenite at the top, martensite again at the end
+    assert!(
+        top.martensite_fraction < 0.01,
+        "{}",
+        top.martensite_fraction
+    );
+    assert!(out.samples.last().unwrap().martensite_fraction > 0.95);
+    assert!(
+        out.summary.max_stroke_m > 1e-3,
+        "{}",
+        out.summary.max_stroke_m
+    );
+    assert_eq!(out.summary.energy_J, 0.0);
+}
