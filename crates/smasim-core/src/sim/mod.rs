@@ -305,11 +305,10 @@ impl System {
         let dxi = self.fraction_rates(
             &eq,
             &mech,
-            a0,
+            rates::Heating { a0, latent },
             xi,
             [y[temp(0)], y[temp(1)]],
             velocity,
-            latent,
         );
         let mut dy = [0.0; N];
         for k in 0..n {

@@ -9,6 +9,14 @@
 use super::{Equilibrium, System};
 use crate::model::actuator::Mechanics;
 
+/// Each unit's dT/dt without latent heat (K/s) and its latent coupling ΔH/c_p (K; 0 when a bath
+/// holds the temperature).
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct Heating {
+    pub a0: [f64; 2],
+    pub latent: [f64; 2],
+}
+
 impl System {
     /// dξ/dt of each unit at the current state; `a0` is each unit's dT/dt without latent heat (K/s);
     /// `velocity` is dL/dt when the length is a state (a mass on the output), 0 otherwise.
@@ -16,12 +24,12 @@ impl System {
         &mut self,
         eq: &Equilibrium,
         mech: &[Option<Mechanics>; 2],
-        a0: [f64; 2],
+        heating: Heating,
         xi: [f64; 2],
         temp: [f64; 2],
         velocity: f64,
-        latent: [f64; 2],
     ) -> [f64; 2] {
+        let Heating { a0, latent } = heating;
         let n = self.units.len();
         let mat = &self.material;
         let (ca, cm) = (mat.stress_slope_austenite, mat.stress_slope_martensite);
