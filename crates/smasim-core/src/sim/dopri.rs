@@ -112,6 +112,8 @@ pub struct DenseStep<const N: usize> {
     pub t0: f64,
     pub h: f64,
     r: [[f64; N]; 5],
+    /// The state at the end of the step, exactly as accepted.
+    pub y1: [f64; N],
 }
 
 impl<const N: usize> DenseStep<N> {
@@ -207,6 +209,7 @@ pub fn integrate<const N: usize, S: OdeSystem<N>>(
                     t0: t,
                     h: remaining,
                     r,
+                    y1: y,
                 };
                 stats.steps += 1;
                 on_step(sys, &step)?;
@@ -247,7 +250,12 @@ pub fn integrate<const N: usize, S: OdeSystem<N>>(
             }
         };
         if tol.fixed_step.is_some() || err <= 1.0 {
-            let step = DenseStep { t0: t, h, r: dense };
+            let step = DenseStep {
+                t0: t,
+                h,
+                r: dense,
+                y1: y_new,
+            };
             stats.steps += 1;
             let still = (0..N).all(|i| {
                 (y_new[i] - y[i]).abs() <= 0.1 * (tol.atol[i] + tol.rtol * y[i].abs())

@@ -82,6 +82,19 @@ impl System {
 
     /// Solves the balance at fractions (ξ₁, ξ₂), warm-started from the last solution.
     pub fn equilibrium(&mut self, xi1: f64, xi2: f64) -> Result<Equilibrium> {
+        // the balance depends on the fractions alone: the last one solved serves again as it is
+        // (the end of every accepted step is solved twice: its last stage and its probe)
+        if let Some((a, b, eq)) = self.last_balance {
+            if a.to_bits() == xi1.to_bits() && b.to_bits() == xi2.to_bits() {
+                return Ok(eq);
+            }
+        }
+        let eq = self.solve_equilibrium(xi1, xi2)?;
+        self.last_balance = Some((xi1, xi2, eq));
+        Ok(eq)
+    }
+
+    fn solve_equilibrium(&mut self, xi1: f64, xi2: f64) -> Result<Equilibrium> {
         if matches!(self.load, Load::Blocked) {
             let u1 = &self.units[0];
             let m1 = u1.spec.mechanics(&self.law, u1.rest_length, xi1);

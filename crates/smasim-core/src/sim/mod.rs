@@ -107,6 +107,8 @@ pub struct System {
     /// Segment [start, end] between consecutive drive breakpoints that the integrator is in: the drive
     /// is read strictly inside it (`Drive::current_in`).
     pub(crate) segment: (f64, f64),
+    /// The last force balance solved and the fractions it was solved at.
+    pub(crate) last_balance: Option<(f64, f64, Equilibrium)>,
     /// A mass and damper on the output (the length becomes a state).
     pub(crate) inertia: Option<Inertia>,
     /// Return-point memory of each unit's kinetics (PHYSICS §2), updated after every accepted step.
@@ -145,6 +147,7 @@ impl System {
             guess,
             now: 0.0,
             segment: (0.0, f64::INFINITY),
+            last_balance: None,
             inertia: if matches!(sc.load, Load::Blocked) {
                 None
             } else {

@@ -92,28 +92,32 @@ pub(crate) fn solve_active_set(
     ka: [[f64; 2]; 2],
     km: [[f64; 2]; 2],
 ) -> [f64; 2] {
-    let options = |j: usize| -> Vec<(bool, bool)> {
-        let mut v = vec![(false, false)];
-        if p[j] != 0.0 {
-            v.push((true, false));
+    // the active sets each unit may take, in a fixed order (no allocation on this hot path)
+    let options = |j: usize| -> ([(bool, bool); 4], usize) {
+        let mut v = [(false, false); 4];
+        let mut len = 1;
+        for (on, set) in [
+            (p[j] != 0.0, (true, false)),
+            (q[j] != 0.0, (false, true)),
+            (p[j] != 0.0 && q[j] != 0.0, (true, true)),
+        ] {
+            if on {
+                v[len] = set;
+                len += 1;
+            }
         }
-        if q[j] != 0.0 {
-            v.push((false, true));
-        }
-        if p[j] != 0.0 && q[j] != 0.0 {
-            v.push((true, true));
-        }
-        v
+        (v, len)
     };
-    let o0 = options(0);
-    let o1 = if n > 1 {
+    let (v0, n0) = options(0);
+    let (v1, n1) = if n > 1 {
         options(1)
     } else {
-        vec![(false, false)]
+        ([(false, false); 4], 1)
     };
+    let (o0, o1) = (&v0[..n0], &v1[..n1]);
     let mut best = ([0.0; 2], f64::INFINITY);
-    for s0 in &o0 {
-        for s1 in &o1 {
+    for s0 in o0 {
+        for s1 in o1 {
             let set = [*s0, *s1];
             // (I + D) x = r with D_jk = [A_j] p_j K^A_jk + [M_j] q_j K^M_jk, r_j = −([A_j] p_j + [M_j] q_j) a0_j
             let mut a = [[0.0; 2]; 2];

@@ -331,7 +331,7 @@ impl Simulation {
                 let pm = sys.power_at(tm, rm);
                 probe.point(&sm, step);
                 rows(sys, t1, probe)?;
-                let (s1, r1) = sys.probe_point(t1, &step.eval(t1), l0)?;
+                let (s1, r1) = sys.probe_point(t1, &step.y1, l0)?;
                 let p1 = sys.power_at(t1, r1);
                 probe.point(&s1, step);
                 probe.energy(step.t0, t1, p_prev, pm, p1);

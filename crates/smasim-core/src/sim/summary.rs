@@ -87,7 +87,14 @@ impl Records {
     }
 
     /// Takes the next point of the solution (in time order); `max` is the largest value so far.
-    fn push(&mut self, t: f64, v: f64, step: Option<&Arc<DenseStep<N>>>, max: f64) {
+    /// `step` gives the shared copy of the point's step, asked for only when the point is kept.
+    fn push(
+        &mut self,
+        t: f64,
+        v: f64,
+        step: &mut impl FnMut() -> Option<Arc<DenseStep<N>>>,
+        max: f64,
+    ) {
         if t < self.after || self.done {
             return;
         }
@@ -102,7 +109,7 @@ impl Records {
                     self.points.push((p.0, p.1, None));
                 }
             }
-            self.points.push((t, v, step.cloned()));
+            self.points.push((t, v, step()));
             self.best = v;
             if self.rising {
                 // the final level is at least fraction × max: points below it are no crossing
@@ -157,20 +164,42 @@ impl Records {
         let Some(step) = step.filter(|s| s.t0 <= t1) else {
             return Ok(Some(linear));
         };
-        // bisection on [t1, t2], where the value goes from not reaching the level to reaching it
-        let (mut lo, mut hi) = (t1, t2);
-        for _ in 0..48 {
-            let mid = 0.5 * (lo + hi);
-            if mid <= lo || mid >= hi {
+        // regula falsi with the Illinois modification on [t1, t2], where the value goes from not
+        // reaching the level to reaching it: superlinear, so a handful of force balances suffice
+        let (mut a, mut fa) = (t1, v1 - level);
+        let (mut b, mut fb) = (t2, v2 - level);
+        let mut side = 0i8;
+        for _ in 0..40 {
+            if (b - a).abs() <= 1e-12 * t2.abs().max(1e-300) || fa == fb {
                 break;
             }
-            if reached(value(mid, &step.eval(mid))?) {
-                hi = mid;
+            let c = b - fb * (b - a) / (fb - fa);
+            if !(c > a.min(b) && c < a.max(b)) {
+                break;
+            }
+            let fc = value(c, &step.eval(c))? - level;
+            if fc == 0.0 {
+                return Ok(Some(c));
+            }
+            if (fc > 0.0) == (fb > 0.0) {
+                // c replaces b; a stays for the second time running: halve its value
+                b = c;
+                fb = fc;
+                if side == -1 {
+                    fa *= 0.5;
+                }
+                side = -1;
             } else {
-                lo = mid;
+                a = c;
+                fa = fc;
+                if side == 1 {
+                    fb *= 0.5;
+                }
+                side = 1;
             }
         }
-        Ok(Some(0.5 * (lo + hi)))
+        // the time at which the level is first reached: the end of the bracket that reaches it
+        Ok(Some(if reached(fb + level) { b } else { a }))
     }
 }
 
@@ -235,18 +264,6 @@ impl Probe {
     }
 
     fn take(&mut self, s: &Sample, step: Option<&DenseStep<N>>) {
-        // one shared copy of each step for the crossings, however many points it holds
-        let step = step.map(|d| {
-            if self
-                .step
-                .as_ref()
-                .is_none_or(|c| c.t0 != d.t0 || c.h != d.h)
-            {
-                self.step = Some(Arc::new(*d));
-            }
-            self.step.clone().expect("just set")
-        });
-        let step = step.as_ref();
         let f0 = *self.force0.get_or_insert(s.force);
         self.peak_temperature = self.peak_temperature.max(s.temperature);
         self.min_fraction = self.min_fraction.min(s.martensite_fraction);
@@ -256,8 +273,18 @@ impl Probe {
         // the stroke, or the force for a blocked output
         let metric = if self.blocked { s.force - f0 } else { s.stroke };
         self.max_metric = self.max_metric.max(metric);
-        self.rise.push(s.time, metric, step, self.max_metric);
-        self.fall.push(s.time, metric, step, self.max_metric);
+        // one shared copy of each step for the crossings, made only when a point is kept
+        let cache = &mut self.step;
+        let mut shared = || {
+            step.map(|d| {
+                if cache.as_ref().is_none_or(|c| c.t0 != d.t0 || c.h != d.h) {
+                    *cache = Some(Arc::new(*d));
+                }
+                cache.clone().expect("just set")
+            })
+        };
+        self.rise.push(s.time, metric, &mut shared, self.max_metric);
+        self.fall.push(s.time, metric, &mut shared, self.max_metric);
     }
 
     /// Simpson's rule for the electrical power over one step [t0, t1] from its start, midpoint and end.
