@@ -203,6 +203,56 @@ pub fn write_csv_records(path: &Path, header: &[String], rows: &[Vec<String>]) -
     write_atomic(path, &bytes)
 }
 
+/// Writes rows of a `Serialize` struct as CSV through the `csv` crate's serializer: one column per
+/// field in declaration order, the header from the field names (also when there are no rows).
+/// Annotate `f64` fields with [`csv_f64`] or [`csv_opt_f64`] so that numbers are written as in the
+/// other CSV files ([`format_f64`]) and a non-finite one is refused.
+pub fn write_csv_serialized<T: serde::Serialize + Default>(path: &Path, rows: &[T]) -> Result<()> {
+    let csv_error = |e: csv::Error| Error::Run(format!("{}: {e}", path.display()));
+    let into_bytes = |w: csv::Writer<Vec<u8>>| {
+        w.into_inner()
+            .map_err(|e| Error::Run(format!("{}: {e}", path.display())))
+    };
+    let mut writer = csv::Writer::from_writer(Vec::new());
+    for row in rows {
+        writer.serialize(row).map_err(csv_error)?;
+    }
+    let mut bytes = into_bytes(writer)?;
+    if rows.is_empty() {
+        // the header alone: a default row serialized, cut after the header line
+        let mut probe = csv::Writer::from_writer(Vec::new());
+        probe.serialize(T::default()).map_err(csv_error)?;
+        bytes = into_bytes(probe)?;
+        let end = bytes
+            .iter()
+            .position(|&b| b == b'\n')
+            .map_or(bytes.len(), |i| i + 1);
+        bytes.truncate(end);
+    }
+    write_atomic(path, &bytes)
+}
+
+/// `serialize_with` for an `f64` CSV field: [`format_f64`], refusing a non-finite value.
+pub fn csv_f64<S: serde::Serializer>(v: &f64, s: S) -> std::result::Result<S::Ok, S::Error> {
+    if !v.is_finite() {
+        return Err(serde::ser::Error::custom(format!(
+            "refusing to write non-finite value {v}; nothing written"
+        )));
+    }
+    s.serialize_str(&format_f64(*v))
+}
+
+/// `serialize_with` for an `Option<f64>` CSV field: empty for `None`, else as [`csv_f64`].
+pub fn csv_opt_f64<S: serde::Serializer>(
+    v: &Option<f64>,
+    s: S,
+) -> std::result::Result<S::Ok, S::Error> {
+    match v {
+        Some(x) => csv_f64(x, s),
+        None => s.serialize_str(""),
+    }
+}
+
 fn check_width(path: &Path, header: &[String], row: usize, len: usize) -> Result<()> {
     if len != header.len() {
         return Err(Error::Run(format!(

@@ -6,12 +6,14 @@
 //! (A dead weight would not do: with equal moduli, as in the LGH97 preset, a lightly loaded fibre
 //! does not move at all, and a strong design's cold pull can exceed the requirement.)
 
-use super::{speed::heating_constants, Design, Speed};
+use super::{speed::heating_constants, Design, Requirement, SearchOutcome, Speed};
+use crate::curves::{self, CurvePoint, Family};
 use crate::error::{Error, Result};
 use crate::model::actuator::ActuatorSpec;
 use crate::model::drive::Drive;
 use crate::model::load::Load;
 use crate::model::material::Material;
+use crate::model::thermal::Cooling;
 use crate::scenario::{Environment, Scenario, SimulationSettings};
 use crate::sim::simulate;
 
@@ -167,4 +169,77 @@ pub fn current_for_rise(
             target * 1e3
         ))
     })
+}
+
+/// Drive and surroundings for the speed simulations of reported designs: one current per fibre
+/// for every design, or (`None`) for each design the current whose steady rise C i²/a is 200 K
+/// ([`crate::compare::default_current`]) for its own fibre.
+#[derive(Debug, Clone, PartialEq)]
+pub struct SpeedSettings {
+    /// Current through every fibre, A; `None`: the 200 K current of each design's fibre.
+    pub current_per_fiber: Option<f64>,
+    /// Ambient temperature T∞, K.
+    pub ambient: f64,
+    /// Heat transfer to the surroundings.
+    pub cooling: Cooling,
+}
+
+impl SpeedSettings {
+    /// The constant drive of one fibre diameter: the given current, or its 200 K current.
+    pub fn for_fiber(&self, m: &Material, fiber_diameter: f64) -> Speed {
+        let current_per_fiber = self.current_per_fiber.unwrap_or_else(|| {
+            crate::compare::default_current(m, fiber_diameter, self.ambient, &self.cooling)
+        });
+        Speed {
+            current_per_fiber,
+            ambient: self.ambient,
+            cooling: self.cooling.clone(),
+        }
+    }
+}
+
+/// The search's designs with their simulated rise and cooling times ([`speed`], one run per
+/// design, in parallel with the `parallel` feature; a design whose run fails gets neither), then
+/// [`SearchOutcome::apply_rise_times`]: designs slower than `req.max_rise_time` dropped, and
+/// re-ranked by rise time for `Objective::RiseTime`.
+pub fn with_speeds(
+    m: &Material,
+    req: &Requirement,
+    mut outcome: SearchOutcome,
+    settings: &SpeedSettings,
+) -> SearchOutcome {
+    let simulate_one = |d: &Design| {
+        speed(m, d, &settings.for_fiber(m, d.fiber_diameter_m))
+            .map(|s| (s.rise_time, s.cooling_time))
+            .unwrap_or((None, None))
+    };
+    #[cfg(feature = "parallel")]
+    let speeds: Vec<(Option<f64>, Option<f64>)> = {
+        use rayon::prelude::*;
+        outcome.designs.par_iter().map(simulate_one).collect()
+    };
+    #[cfg(not(feature = "parallel"))]
+    let speeds: Vec<(Option<f64>, Option<f64>)> =
+        outcome.designs.iter().map(simulate_one).collect();
+    for (d, (rise, cool)) in outcome.designs.iter_mut().zip(&speeds) {
+        d.rise_time_s = *rise;
+        d.cooling_time_s = *cool;
+    }
+    outcome.apply_rise_times(req, |d| d.rise_time_s);
+    outcome
+}
+
+/// Hot (ξ = 0) force against the extension from the memorized length of a design, over
+/// 0 … 1.5 `stroke` in 61 points (`stroke` itself among them), as `curves` computes it.
+pub fn hot_force_curve(
+    m: &Material,
+    d: &Design,
+    speed: &Speed,
+    stroke: f64,
+) -> Result<Vec<CurvePoint>> {
+    let spec = design_spec(d)?;
+    let sc = scenario(m, &spec, speed, Load::Blocked, Drive::Off, 1.0);
+    let xs = curves::extensions(1.5 * stroke, 61, Some(stroke));
+    let mut c = curves::curves(&sc, &[Family::Fraction(0.0)], &xs);
+    Ok(c.swap_remove(0).points)
 }

@@ -6,8 +6,10 @@ use super::common::{
 };
 use clap::Args;
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
-use smasim::design::{search, transient, Angles, Objective, Requirement, SearchSpace, Speed};
-use smasim::output::{write_csv_records, write_json};
+use smasim::design::transient::{self, SpeedSettings};
+use smasim::design::{search, Angles, Design, Objective, Requirement, SearchSpace};
+use smasim::model::material::Material;
+use smasim::output::{csv_f64, csv_opt_f64, write_csv_serialized, write_json};
 use smasim::plot::{write_chart, Chart, Style};
 use smasim::units::Dimension;
 use smasim::Error;
@@ -140,6 +142,97 @@ fn angles(text: &str) -> Result<Angles, Error> {
     Ok(Angles::degrees(&list))
 }
 
+/// One row of `designs.csv`: these columns, in this order (PRODUCT.md).
+#[allow(non_snake_case)]
+#[derive(Debug, Default, serde::Serialize)]
+struct DesignRow {
+    rank: usize,
+    disks: u32,
+    notches: u32,
+    #[serde(serialize_with = "csv_f64")]
+    offset_angle_deg: f64,
+    #[serde(serialize_with = "csv_f64")]
+    notch_diameter_m: f64,
+    #[serde(serialize_with = "csv_f64")]
+    fiber_diameter_m: f64,
+    #[serde(serialize_with = "csv_f64")]
+    gap_m: f64,
+    #[serde(serialize_with = "csv_f64")]
+    length_m: f64,
+    #[serde(serialize_with = "csv_f64")]
+    force_N: f64,
+    #[serde(serialize_with = "csv_f64")]
+    margin: f64,
+    #[serde(serialize_with = "csv_f64")]
+    fiber_strain: f64,
+    #[serde(serialize_with = "csv_f64")]
+    fiber_stress_Pa: f64,
+    #[serde(serialize_with = "csv_f64")]
+    gain: f64,
+    #[serde(serialize_with = "csv_f64")]
+    fiber_mass_kg: f64,
+    short_lived: bool,
+    #[serde(serialize_with = "csv_opt_f64")]
+    rise_time_s: Option<f64>,
+    #[serde(serialize_with = "csv_opt_f64")]
+    cooling_time_s: Option<f64>,
+}
+
+impl DesignRow {
+    fn new(rank: usize, d: &Design) -> Self {
+        DesignRow {
+            rank,
+            disks: d.disks,
+            notches: d.notches,
+            offset_angle_deg: d.offset_angle_deg,
+            notch_diameter_m: d.notch_diameter_m,
+            fiber_diameter_m: d.fiber_diameter_m,
+            gap_m: d.gap_m,
+            length_m: d.length_m,
+            force_N: d.force_N,
+            margin: d.margin,
+            fiber_strain: d.fiber_strain,
+            fiber_stress_Pa: d.fiber_stress_Pa,
+            gain: d.gain,
+            fiber_mass_kg: d.fiber_mass_kg,
+            short_lived: d.short_lived,
+            rise_time_s: d.rise_time_s,
+            cooling_time_s: d.cooling_time_s,
+        }
+    }
+}
+
+/// The hot force–extension curves of the (up to six) best designs, with the requirement marked.
+fn best_designs_chart(
+    material: &Material,
+    req: &Requirement,
+    designs: &[Design],
+    speeds: &SpeedSettings,
+) -> Result<Chart, Error> {
+    let mut chart = Chart::new(
+        "hot force against extension of the best designs",
+        "extension from the memorized length (mm)",
+        "force (N)",
+    );
+    for (k, d) in designs.iter().take(6).enumerate() {
+        let speed = speeds.for_fiber(material, d.fiber_diameter_m);
+        let points = transient::hot_force_curve(material, d, &speed, req.stroke)?;
+        chart = chart.series(
+            format!(
+                "#{} {}d {}n {:.0}° {:.0} µm",
+                k + 1,
+                d.disks,
+                d.notches,
+                d.offset_angle_deg,
+                d.fiber_diameter_m * 1e6
+            ),
+            points.iter().map(|p| (p.displacement_m * 1e3, p.force_N)),
+            Style::Line,
+        );
+    }
+    Ok(chart.marker(req.stroke * 1e3, req.force, "requirement"))
+}
+
 /// Most designs one search reports (10^11 ran without end).
 const MAX_TOP: usize = 1000;
 
@@ -216,22 +309,17 @@ pub fn exec(args: DesignArgs) -> anyhow::Result<u8> {
         space.angles = angles(a)?;
     }
     let objective: Objective = args.objective.parse().map_err(Error::from)?;
-    // the per-fibre current: given, or the one whose steady rise C i²/a is 200 K for the thinnest fibre
-    let current = match &args.current {
-        Some(c) => Some(quantity_in("current", c, Dimension::Current, 1e-6, 1e4)?),
-        None => None,
+    // the per-fibre current: given, or the one whose steady rise C i²/a is 200 K for each fibre
+    let speeds = SpeedSettings {
+        current_per_fiber: match &args.current {
+            Some(c) => Some(quantity_in("current", c, Dimension::Current, 1e-6, 1e4)?),
+            None => None,
+        },
+        ambient,
+        cooling,
     };
-    let speed_for = |d_f: f64| -> Speed {
-        let i = current
-            .unwrap_or_else(|| smasim::compare::default_current(&material, d_f, ambient, &cooling));
-        Speed {
-            current_per_fiber: i,
-            ambient,
-            cooling: cooling.clone(),
-        }
-    };
-    if current.is_some() {
-        space.speed = Some(speed_for(space.fiber_diameters[0]));
+    if speeds.current_per_fiber.is_some() {
+        space.speed = Some(speeds.for_fiber(&material, space.fiber_diameters[0]));
     }
     let total = smasim::design::candidate_count(&req, &space).map_err(Error::from)?;
     let bar = ProgressBar::with_draw_target(Some(total), ProgressDrawTarget::stderr());
@@ -241,28 +329,10 @@ pub fn exec(args: DesignArgs) -> anyhow::Result<u8> {
     );
     let started = std::time::Instant::now();
     let inc = |n: u64| bar.inc(n);
-    let mut outcome =
-        search(&material, &req, &space, objective, Some(&inc)).map_err(Error::from)?;
+    let outcome = search(&material, &req, &space, objective, Some(&inc)).map_err(Error::from)?;
     bar.finish_and_clear();
     let search_time = started.elapsed().as_secs_f64();
-    // speeds of the reported designs from transient simulations
-    let speeds: Vec<(Option<f64>, Option<f64>)> = {
-        use rayon::prelude::*;
-        outcome
-            .designs
-            .par_iter()
-            .map(|d| {
-                transient::speed(&material, d, &speed_for(d.fiber_diameter_m))
-                    .map(|s| (s.rise_time, s.cooling_time))
-                    .unwrap_or((None, None))
-            })
-            .collect()
-    };
-    for (d, (rise, cool)) in outcome.designs.iter_mut().zip(&speeds) {
-        d.rise_time_s = *rise;
-        d.cooling_time_s = *cool;
-    }
-    outcome.apply_rise_times(&req, |d| d.rise_time_s);
+    let outcome = transient::with_speeds(&material, &req, outcome, &speeds);
     // the files are written as one set: into a staging directory, then moved into place
     let set = smasim::output::OutputSet::begin(&out_dir(&args.out, "design"))?;
     let dir = set.dir().to_path_buf();
@@ -271,93 +341,17 @@ pub fn exec(args: DesignArgs) -> anyhow::Result<u8> {
     let jp = dir.join("designs.json");
     write_json(&jp, &json)?;
     written.push(jp);
-    let header: Vec<String> = [
-        "rank",
-        "disks",
-        "notches",
-        "offset_angle_deg",
-        "notch_diameter_m",
-        "fiber_diameter_m",
-        "gap_m",
-        "length_m",
-        "force_N",
-        "margin",
-        "fiber_strain",
-        "fiber_stress_Pa",
-        "gain",
-        "fiber_mass_kg",
-        "short_lived",
-        "rise_time_s",
-        "cooling_time_s",
-    ]
-    .iter()
-    .map(|s| s.to_string())
-    .collect();
-    let f = |x: f64| smasim::output::format_f64(x);
-    let o = |x: Option<f64>| x.map(smasim::output::format_f64).unwrap_or_default();
-    let rows: Vec<Vec<String>> = outcome
+    let rows: Vec<DesignRow> = outcome
         .designs
         .iter()
         .enumerate()
-        .map(|(k, d)| {
-            vec![
-                (k + 1).to_string(),
-                d.disks.to_string(),
-                d.notches.to_string(),
-                f(d.offset_angle_deg),
-                f(d.notch_diameter_m),
-                f(d.fiber_diameter_m),
-                f(d.gap_m),
-                f(d.length_m),
-                f(d.force_N),
-                f(d.margin),
-                f(d.fiber_strain),
-                f(d.fiber_stress_Pa),
-                f(d.gain),
-                f(d.fiber_mass_kg),
-                d.short_lived.to_string(),
-                o(d.rise_time_s),
-                o(d.cooling_time_s),
-            ]
-        })
+        .map(|(k, d)| DesignRow::new(k + 1, d))
         .collect();
     let cp = dir.join("designs.csv");
-    write_csv_records(&cp, &header, &rows)?;
+    write_csv_serialized(&cp, &rows)?;
     written.push(cp);
     if !outcome.designs.is_empty() {
-        let mut chart = Chart::new(
-            "hot force against extension of the best designs",
-            "extension from the memorized length (mm)",
-            "force (N)",
-        );
-        for (k, d) in outcome.designs.iter().take(6).enumerate() {
-            let spec = transient::design_spec(d)?;
-            let sc = transient::scenario(
-                &material,
-                &spec,
-                &speed_for(d.fiber_diameter_m),
-                smasim::model::load::Load::Blocked,
-                smasim::model::drive::Drive::Off,
-                1.0,
-            );
-            let xs = smasim::curves::extensions(1.5 * req.stroke, 61, Some(req.stroke));
-            let c = smasim::curves::curves(&sc, &[smasim::curves::Family::Fraction(0.0)], &xs);
-            chart = chart.series(
-                format!(
-                    "#{} {}d {}n {:.0}° {:.0} µm",
-                    k + 1,
-                    d.disks,
-                    d.notches,
-                    d.offset_angle_deg,
-                    d.fiber_diameter_m * 1e6
-                ),
-                c[0].points
-                    .iter()
-                    .map(|p| (p.displacement_m * 1e3, p.force_N)),
-                Style::Line,
-            );
-        }
-        chart = chart.marker(req.stroke * 1e3, req.force, "requirement");
+        let chart = best_designs_chart(&material, &req, &outcome.designs, &speeds)?;
         written.extend(write_chart(&chart, &dir.join("designs"))?);
     }
     if args.json {
