@@ -229,10 +229,8 @@ struct Local {
     heap: BinaryHeap<Entry>,
     stats: SearchStats,
     closest: Option<Closest>,
-    /// Per-class scratch, per fibre group: restricted classes, strain bounds (reused across classes).
-    restricted: Vec<Option<Result<Class, ClassReject>>>,
-    strain_seen: Vec<f64>,
-    strain_bound: Vec<f64>,
+    /// Per-class scratch, reused across classes.
+    scratch: Scratch,
 }
 
 impl Local {
@@ -241,9 +239,7 @@ impl Local {
             heap: BinaryHeap::new(),
             stats: SearchStats::default(),
             closest: None,
-            restricted: Vec::new(),
-            strain_seen: Vec::new(),
-            strain_bound: Vec::new(),
+            scratch: Scratch::default(),
         }
     }
 
@@ -625,190 +621,308 @@ fn default_max_disks(req: &Requirement, t: f64) -> u32 {
 /// Examines every candidate of class `ci`.
 fn examine(ctx: &Ctx, local: &mut Local, ci: usize, shared: &AtomicU64) {
     let spec = ctx.class_spec(ci);
+    local.stats.candidates += ctx.per_class();
+    let Some(base) = base_class(ctx, local, ci, &spec) else {
+        return;
+    };
+    let scan = ClassScan {
+        ci,
+        idx0: ci as u64 * ctx.per_class(),
+        ns: (spec.disks - 1) as f64,
+        pi_d: PI * spec.notch_diameter,
+        spec,
+        base,
+    };
+    let mut scratch = std::mem::take(&mut local.scratch);
+    scratch.reset(ctx.gaps.len());
+    for pair in &ctx.order {
+        examine_pair(ctx, local, &scan, &mut scratch, pair, shared);
+    }
+    local.scratch = scratch;
+}
+
+/// The class at the smallest fibre gap, or None with the whole class rejected (counted, and
+/// offered as the closest candidate by its first index).
+fn base_class(ctx: &Ctx, local: &mut Local, ci: usize, spec: &ClassSpec) -> Option<Class> {
     let per = ctx.per_class();
-    local.stats.candidates += per;
-    let n_f = ctx.fibers.len();
-    let idx0 = ci as u64 * per;
     let first = |stage, metric| Closest {
         stage,
         metric,
-        idx: idx0,
+        idx: ci as u64 * per,
         class: ci,
         notches: ctx.notches[0],
         fiber: 0,
     };
-    let base = match ctx.class(&spec) {
-        Ok(c) => c,
+    match ctx.class(spec) {
+        Ok(c) => Some(c),
         Err(ClassReject::Envelope) => {
             local.stats.rejected_length += per;
             local.near(first(
                 STAGE_LENGTH,
-                ctx.req.length - ctx.needed_length(&spec, 0),
+                ctx.req.length - ctx.needed_length(spec, 0),
             ));
-            return;
+            None
         }
         Err(ClassReject::Strain(least)) => {
             local.stats.rejected_strain += per;
             local.near(first(STAGE_STRAIN, -least));
+            None
+        }
+    }
+}
+
+/// One class being examined: its spec, the class at the smallest fibre gap, and what every
+/// candidate of it shares.
+struct ClassScan {
+    ci: usize,
+    spec: ClassSpec,
+    base: Class,
+    /// Enumeration index of the class's first candidate.
+    idx0: u64,
+    /// Cells N_s.
+    ns: f64,
+    /// π D of the notch circle, m.
+    pi_d: f64,
+}
+
+/// Per-class scratch, per fibre group (kept in `Local` and reused across classes).
+#[derive(Default)]
+struct Scratch {
+    /// The class restricted to the group's gap range, built when first needed.
+    restricted: Vec<Option<Result<Class, ClassReject>>>,
+    strain: StrainBounds,
+}
+
+/// The strain objective's lower bounds in a class. Its least strain depends on ψ_req = F/K alone
+/// and does not decrease as ψ_req grows, so (candidates visited by decreasing K) the last strain
+/// solved bounds every later candidate's of the same class and group from below.
+#[derive(Default)]
+struct StrainBounds {
+    /// Largest strain solved so far, per group.
+    seen: Vec<f64>,
+    /// The class's least strain at c_hi, per group (NaN until needed).
+    bound: Vec<f64>,
+    /// The last threshold and its stress σ(thr).
+    sigma_thr: (f64, f64),
+}
+
+impl Scratch {
+    fn reset(&mut self, n_groups: usize) {
+        self.restricted.clear();
+        self.restricted.resize(n_groups, None);
+        self.strain.seen.clear();
+        self.strain.seen.resize(n_groups, 0.0);
+        self.strain.bound.clear();
+        self.strain.bound.resize(n_groups, f64::NAN);
+        self.strain.sigma_thr = (f64::NAN, f64::INFINITY);
+    }
+}
+
+/// One (notches, fibre) candidate of a class, by its enumeration index.
+#[derive(Clone, Copy)]
+struct Slot {
+    idx: u64,
+    class: usize,
+    notches: u32,
+    fiber: usize,
+}
+
+impl Slot {
+    fn closest(&self, stage: u8, metric: f64) -> Closest {
+        Closest {
+            stage,
+            metric,
+            idx: self.idx,
+            class: self.class,
+            notches: self.notches,
+            fiber: self.fiber,
+        }
+    }
+
+    fn entry(&self, score: f64, d: f64, c: f64) -> Entry {
+        Entry {
+            score,
+            idx: self.idx,
+            class: self.class,
+            notches: self.notches,
+            fiber: self.fiber,
+            d,
+            c,
+        }
+    }
+}
+
+/// Examines one (notches, fibre) candidate of a class: the exact checks in order (pitch, force
+/// bound over the base class, the fibre group's gap range, force, rise-time bound), counting the
+/// first that fails; a feasible candidate is then scored by the objective and offered, unless a
+/// lower bound of its score cannot enter the top N.
+fn examine_pair(
+    ctx: &Ctx,
+    local: &mut Local,
+    scan: &ClassScan,
+    scratch: &mut Scratch,
+    pair: &Pair,
+    shared: &AtomicU64,
+) {
+    let slot = Slot {
+        idx: scan.idx0 + (pair.ni * ctx.fibers.len() + pair.fi) as u64,
+        class: scan.ci,
+        notches: ctx.notches[pair.ni],
+        fiber: pair.fi,
+    };
+    let (k, force, fib) = (pair.k, ctx.req.force, &ctx.fibers[pair.fi]);
+    // π D/N_n ≥ p_min, as π D ≥ N_n p_min.
+    if scan.pi_d < pair.pitch_need {
+        local.stats.rejected_pitch += 1;
+        local.near_if_none(|| slot.closest(STAGE_PITCH, scan.pi_d / pair.pitch_need));
+        return;
+    }
+    // The base class's range of gaps contains every fibre group's: its best pull bounds them all.
+    if k * scan.base.psi_max < force {
+        local.stats.rejected_force += 1;
+        local.near_if_none(|| slot.closest(STAGE_FORCE, k * scan.base.psi_max / force));
+        return;
+    }
+    let g = fib.group;
+    let class = match group_class(ctx, scan, &mut scratch.restricted, g) {
+        Ok(c) => c,
+        Err(ClassReject::Envelope) => {
+            local.stats.rejected_length += 1;
+            local.near_if_none(|| {
+                let short = ctx.req.length - ctx.needed_length(&scan.spec, g);
+                slot.closest(STAGE_LENGTH, short)
+            });
+            return;
+        }
+        Err(ClassReject::Strain(least)) => {
+            local.stats.rejected_strain += 1;
+            local.near_if_none(|| slot.closest(STAGE_STRAIN, -least));
             return;
         }
     };
-    let ns = (spec.disks - 1) as f64;
-    let force = ctx.req.force;
-    let top = ctx.space.top;
-    let hot = &ctx.hot;
-    // Fibres with a larger least memorized gap use the class restricted to their gap range.
-    let n_groups = ctx.gaps.len();
-    let mut restricted = std::mem::take(&mut local.restricted);
-    restricted.clear();
-    restricted.resize(n_groups, None);
-    // Strain objective: the least strain of a class depends on ψ_req = F/K alone and does not
-    // decrease as ψ_req grows, so (candidates visited by decreasing K) the last strain solved in
-    // a class bounds every later candidate's of the same class from below.
-    let mut strain_seen = std::mem::take(&mut local.strain_seen);
-    strain_seen.clear();
-    strain_seen.resize(n_groups, 0.0);
-    let mut strain_bound = std::mem::take(&mut local.strain_bound);
-    strain_bound.clear();
-    strain_bound.resize(n_groups, f64::NAN);
-    let mut sigma_thr = (f64::NAN, f64::INFINITY);
-    let pi_d = PI * spec.notch_diameter;
-    for pair in &ctx.order {
-        let (ni, fi, k) = (pair.ni, pair.fi, pair.k);
-        let nn = ctx.notches[ni];
-        let fib = &ctx.fibers[fi];
-        let idx = idx0 + (ni * n_f + fi) as u64;
-        let near = |stage, metric| Closest {
-            stage,
-            metric,
-            idx,
-            class: ci,
-            notches: nn,
-            fiber: fi,
-        };
-        // π D/N_n ≥ p_min, as π D ≥ N_n p_min.
-        if pi_d < pair.pitch_need {
-            local.stats.rejected_pitch += 1;
-            local.near_if_none(|| near(STAGE_PITCH, pi_d / pair.pitch_need));
-            continue;
-        }
-        // The base class's range of gaps contains every fibre group's: its best pull bounds them all.
-        if k * base.psi_max < force {
-            local.stats.rejected_force += 1;
-            local.near_if_none(|| near(STAGE_FORCE, k * base.psi_max / force));
-            continue;
-        }
-        let g = fib.group;
-        let class = if g == 0 {
-            &base
-        } else {
-            match restricted[g].get_or_insert_with(|| base.restrict(hot, base.delta + ctx.gaps[g]))
-            {
-                Ok(c) => &*c,
-                Err(ClassReject::Envelope) => {
-                    local.stats.rejected_length += 1;
-                    local.near_if_none(|| {
-                        near(STAGE_LENGTH, ctx.req.length - ctx.needed_length(&spec, g))
-                    });
-                    continue;
-                }
-                Err(ClassReject::Strain(least)) => {
-                    let least = *least;
-                    local.stats.rejected_strain += 1;
-                    local.near_if_none(|| near(STAGE_STRAIN, -least));
-                    continue;
-                }
-            }
-        };
-        let f_max = k * class.psi_max;
-        if f_max < force {
-            local.stats.rejected_force += 1;
-            local.near_if_none(|| near(STAGE_FORCE, f_max / force));
-            continue;
-        }
-        if !fib.speed_ok {
-            local.stats.rejected_rise_time += 1;
-            local.near_if_none(|| near(STAGE_RISE, -fib.t_lb));
-            continue;
-        }
-        local.stats.feasible += 1;
-        let psi_req = force / k;
-        let thr = local.threshold(shared, top);
-        let entry = |score, d, c| Entry {
-            score,
-            idx,
-            class: ci,
-            notches: nn,
-            fiber: fi,
-            d,
-            c,
-        };
-        match ctx.objective {
-            Objective::Margin => {
-                let score = -(f_max / force - 1.0);
-                if score > thr {
-                    local.stats.pruned_by_objective += 1;
-                    continue;
-                }
-                local.stats.solved += 1;
-                let d = class.d_psi_max;
-                local.offer(entry(score, d, class.chord_hat(d)), top, shared);
-            }
-            Objective::Mass => {
-                let per_la = ctx.material.density * fib.area * 2.0 * nn as f64 * ns;
-                if per_la * class.la_min > thr {
-                    local.stats.pruned_by_objective += 1;
-                    continue;
-                }
-                local.stats.solved += 1;
-                let d = class
-                    .first_feasible(hot, psi_req)
-                    .unwrap_or(class.d_psi_max);
-                let c = class.chord_hat(d);
-                let score = per_la * point(d, c, class.delta).la;
-                local.offer(entry(score, d, c), top, shared);
-            }
-            Objective::Strain => {
-                // ε ≥ σ⁻¹(ψ_req / sin α_max): compared in stress, σ(thr) cached per threshold.
-                if thr != sigma_thr.0 {
-                    sigma_thr = (thr, hot.stress(thr));
-                }
-                if strain_bound[g].is_nan() {
-                    strain_bound[g] = class.least_strain_bound();
-                }
-                if strain_bound[g].max(strain_seen[g]) > thr
-                    || psi_req > class.sin_max * sigma_thr.1
-                {
-                    local.stats.pruned_by_objective += 1;
-                    continue;
-                }
-                local.stats.solved += 1;
-                let (d, c, e) = class.least_strain(hot, psi_req).unwrap_or_else(|| {
-                    let d = class.d_psi_max;
-                    let c = class.chord_hat(d);
-                    (d, c, point(d, c, class.delta).strain)
-                });
-                strain_seen[g] = strain_seen[g].max(e);
-                local.offer(entry(e, d, c), top, shared);
-            }
-            Objective::RiseTime => {
-                local.stats.solved += 1;
-                let d = class.d_psi_max;
-                let c = class.chord_hat(d);
-                let score = match (&ctx.space.speed, fib.heat) {
-                    (Some(sp), Some(h)) => {
-                        let sin_a = point(d, c, class.delta).sin_alpha;
-                        speed::heating_time_estimate(ctx.material, h, force / (k * sin_a), sp)
-                    }
-                    _ => f64::INFINITY,
-                };
-                local.offer(entry(score, d, c), top, shared);
-            }
+    let f_max = k * class.psi_max;
+    if f_max < force {
+        local.stats.rejected_force += 1;
+        local.near_if_none(|| slot.closest(STAGE_FORCE, f_max / force));
+        return;
+    }
+    if !fib.speed_ok {
+        local.stats.rejected_rise_time += 1;
+        local.near_if_none(|| slot.closest(STAGE_RISE, -fib.t_lb));
+        return;
+    }
+    local.stats.feasible += 1;
+    let psi_req = force / k;
+    let thr = local.threshold(shared, ctx.space.top);
+    let scored = match ctx.objective {
+        Objective::Margin => margin_point(class, f_max, force, thr),
+        Objective::Mass => mass_point(ctx, class, fib, slot.notches, scan.ns, psi_req, thr),
+        Objective::Strain => strain_point(&ctx.hot, class, &mut scratch.strain, g, psi_req, thr),
+        Objective::RiseTime => Some(rise_time_point(ctx, class, fib, k)),
+    };
+    match scored {
+        None => local.stats.pruned_by_objective += 1,
+        Some((score, d, c)) => {
+            local.stats.solved += 1;
+            local.offer(slot.entry(score, d, c), ctx.space.top, shared);
         }
     }
-    local.restricted = restricted;
-    local.strain_seen = strain_seen;
-    local.strain_bound = strain_bound;
+}
+
+/// The class of fibre group `g`: the base class for group 0, else the base class restricted to
+/// the group's larger least memorized gap (built once per class and group).
+fn group_class<'a>(
+    ctx: &Ctx,
+    scan: &'a ClassScan,
+    restricted: &'a mut [Option<Result<Class, ClassReject>>],
+    g: usize,
+) -> Result<&'a Class, ClassReject> {
+    if g == 0 {
+        return Ok(&scan.base);
+    }
+    let base = &scan.base;
+    match restricted[g].get_or_insert_with(|| base.restrict(&ctx.hot, base.delta + ctx.gaps[g])) {
+        Ok(c) => Ok(c),
+        Err(e) => Err(*e),
+    }
+}
+
+/// Margin: exact from the class, at its strongest point; (score −(F_max/F − 1), gap, chord), or
+/// None when it cannot enter the top N.
+fn margin_point(class: &Class, f_max: f64, force: f64, thr: f64) -> Option<(f64, f64, f64)> {
+    let score = -(f_max / force - 1.0);
+    if score > thr {
+        return None;
+    }
+    let d = class.d_psi_max;
+    Some((score, d, class.chord_hat(d)))
+}
+
+/// Mass: the fibre mass at the shortest feasible gap; (score, gap, chord), or None when the
+/// lower bound ρ s 2 N_n N_s l_A(first admissible gap) cannot enter the top N.
+fn mass_point(
+    ctx: &Ctx,
+    class: &Class,
+    fib: &Fiber,
+    nn: u32,
+    ns: f64,
+    psi_req: f64,
+    thr: f64,
+) -> Option<(f64, f64, f64)> {
+    let per_la = ctx.material.density * fib.area * 2.0 * nn as f64 * ns;
+    if per_la * class.la_min > thr {
+        return None;
+    }
+    let d = class
+        .first_feasible(&ctx.hot, psi_req)
+        .unwrap_or(class.d_psi_max);
+    let c = class.chord_hat(d);
+    Some((per_la * point(d, c, class.delta).la, d, c))
+}
+
+/// Strain: the least fibre strain that still meets the force; (strain, gap, chord), or None when
+/// a lower bound (the class's, the last one solved in the group, σ⁻¹(ψ_req / sin α_max)) cannot
+/// enter the top N.
+fn strain_point(
+    hot: &Hot,
+    class: &Class,
+    bounds: &mut StrainBounds,
+    g: usize,
+    psi_req: f64,
+    thr: f64,
+) -> Option<(f64, f64, f64)> {
+    // ε ≥ σ⁻¹(ψ_req / sin α_max): compared in stress, σ(thr) cached per threshold.
+    if thr != bounds.sigma_thr.0 {
+        bounds.sigma_thr = (thr, hot.stress(thr));
+    }
+    if bounds.bound[g].is_nan() {
+        bounds.bound[g] = class.least_strain_bound();
+    }
+    if bounds.bound[g].max(bounds.seen[g]) > thr || psi_req > class.sin_max * bounds.sigma_thr.1 {
+        return None;
+    }
+    let (d, c, e) = class.least_strain(hot, psi_req).unwrap_or_else(|| {
+        let d = class.d_psi_max;
+        let c = class.chord_hat(d);
+        (d, c, point(d, c, class.delta).strain)
+    });
+    bounds.seen[g] = bounds.seen[g].max(e);
+    Some((e, d, c))
+}
+
+/// Rise time: the heating-time estimate at the class's strongest point (∞ without a speed);
+/// (score, gap, chord), never pruned.
+fn rise_time_point(ctx: &Ctx, class: &Class, fib: &Fiber, k: f64) -> (f64, f64, f64) {
+    let d = class.d_psi_max;
+    let c = class.chord_hat(d);
+    let score = match (&ctx.space.speed, fib.heat) {
+        (Some(sp), Some(h)) => {
+            let sin_a = point(d, c, class.delta).sin_alpha;
+            speed::heating_time_estimate(ctx.material, h, ctx.req.force / (k * sin_a), sp)
+        }
+        _ => f64::INFINITY,
+    };
+    (score, d, c)
 }
 
 /// Offset angle and notch diameter of a class at chord c (continuous: β = 2 asin(c/D)).
