@@ -748,7 +748,65 @@ fn draw_chart_body<DB: DrawingBackend>(
     chart: &Chart,
     s: f64,
 ) -> DrawResult {
-    let runs: Vec<Vec<Vec<(f64, f64)>>> = chart
+    let runs = drawable_runs(chart);
+    let markers: Vec<&Marker> = chart
+        .markers
+        .iter()
+        .filter(|m| m.x.is_finite() && m.y.is_finite())
+        .collect();
+    let (xr, yr) = chart_ranges(chart, &runs, &markers);
+    let bounds = Bounds::new(xr, yr);
+    let entries = legend_entries(chart);
+    let legend = legend_layout(area, &entries, s)?;
+    let outside = entries.len() > LEGEND_INSIDE_MAX;
+    let (w, h) = area.dim_in_pixel();
+    let (plot_area, side) = if outside {
+        let (a, b) = area.split_horizontally(w as i32 - legend.w - px(20.0, s));
+        (a, Some(b))
+    } else {
+        (area.clone(), None)
+    };
+    let mut cc = chart_axes(&plot_area, chart, (xr, yr), h, outside, s)?;
+    draw_series_clipped(&mut cc, chart, &runs, &bounds, s)?;
+
+    let pa = cc.plotting_area();
+    let base = pa.get_base_pixel();
+    let (pw, ph) = pa.dim_in_pixel();
+    let canvas = pa.strip_coord_spec();
+    let to_px = |p: (f64, f64)| {
+        let a = pa.map_coordinate(&p);
+        (a.0 - base.0, a.1 - base.1)
+    };
+    let no_data = runs.iter().all(|r| r.is_empty()) && markers.is_empty();
+    draw_frame(&canvas, (pw, ph), no_data, s)?;
+    let mut occupancy = Occupancy::new(pw as i32, ph as i32, px(6.0, s).max(2));
+    draw_markers(
+        &canvas,
+        &markers,
+        &bounds,
+        &to_px,
+        &mut occupancy,
+        pw as i32,
+        s,
+    )?;
+
+    if entries.is_empty() {
+        return Ok(());
+    }
+    if let Some(side) = side {
+        // Beside the plot, level with its top.
+        let side_base = side.get_base_pixel();
+        let oy = (base.1 - side_base.1).max(0);
+        return draw_legend(&side, (px(4.0, s), oy), &legend, &entries, s);
+    }
+    mark_data(&mut occupancy, chart, &runs, &bounds, &to_px);
+    let spot = inside_legend_spot(&occupancy, &legend, (pw as i32, ph as i32), s);
+    draw_legend(&canvas, spot, &legend, &entries, s)
+}
+
+/// Each series' finite runs (a non-finite point splits a line), each decimated for drawing.
+fn drawable_runs(chart: &Chart) -> Vec<Vec<Vec<(f64, f64)>>> {
+    chart
         .series
         .iter()
         .map(|se| {
@@ -757,12 +815,15 @@ fn draw_chart_body<DB: DrawingBackend>(
                 .map(|r| decimate(r, MAX_DRAWN_POINTS))
                 .collect()
         })
-        .collect();
-    let markers: Vec<&Marker> = chart
-        .markers
-        .iter()
-        .filter(|m| m.x.is_finite() && m.y.is_finite())
-        .collect();
+        .collect()
+}
+
+/// The x and y axis ranges: given, or fitted to the drawn points and markers with a margin.
+fn chart_ranges(
+    chart: &Chart,
+    runs: &[Vec<Vec<(f64, f64)>>],
+    markers: &[&Marker],
+) -> ((f64, f64), (f64, f64)) {
     let all_points = || runs.iter().flatten().flatten().copied();
     let xr = axis_range(
         chart.x_range,
@@ -774,9 +835,12 @@ fn draw_chart_body<DB: DrawingBackend>(
         all_points().map(|p| p.1).chain(markers.iter().map(|m| m.y)),
         0.06,
     );
-    let bounds = Bounds::new(xr, yr);
+    (xr, yr)
+}
 
-    let entries: Vec<(usize, &Series)> = if chart.series.len() > 1 {
+/// The named series with their indices; no legend for a chart of one series.
+fn legend_entries(chart: &Chart) -> Vec<(usize, &Series)> {
+    if chart.series.len() > 1 {
         chart
             .series
             .iter()
@@ -785,30 +849,31 @@ fn draw_chart_body<DB: DrawingBackend>(
             .collect()
     } else {
         Vec::new()
-    };
-    let legend = legend_layout(area, &entries, s)?;
-    let outside = entries.len() > LEGEND_INSIDE_MAX;
-    let (w, h) = area.dim_in_pixel();
-    let (plot_area, side) = if outside {
-        let (a, b) = area.split_horizontally(w as i32 - legend.w - px(20.0, s));
-        (a, Some(b))
-    } else {
-        (area.clone(), None)
-    };
-    let (pw, _) = plot_area.dim_in_pixel();
+    }
+}
 
+/// The chart's axes on `plot_area` (`h` the body's height in pixels), with grid and labels.
+fn chart_axes<'a, DB: DrawingBackend>(
+    plot_area: &'a DrawingArea<DB, Shift>,
+    chart: &Chart,
+    (xr, yr): ((f64, f64), (f64, f64)),
+    h: u32,
+    outside: bool,
+    s: f64,
+) -> DrawResult<ChartContext<'a, DB, Cartesian2d<Axis, Axis>>> {
+    let (pw, _) = plot_area.dim_in_pixel();
     let tick_style = font(TICK_SIZE, s);
     let label_style = font(LABEL_SIZE, s);
     let x_axis = Axis::new(xr, tick_target(pw, s, 110.0));
     let y_axis = Axis::new(yr, tick_target(h, s, 65.0));
     let mut y_tick_w = 0;
     for v in &y_axis.ticks.values {
-        y_tick_w = y_tick_w.max(text_width(&plot_area, &y_axis.label(*v), &tick_style)?);
+        y_tick_w = y_tick_w.max(text_width(plot_area, &y_axis.label(*v), &tick_style)?);
     }
     let y_area = y_tick_w + px(LABEL_SIZE * 1.2 + 18.0, s);
     let x_area = px(TICK_SIZE + LABEL_SIZE * 1.2 + 20.0, s);
 
-    let mut cc = ChartBuilder::on(&plot_area)
+    let mut cc = ChartBuilder::on(plot_area)
         .margin_top(px(14.0, s))
         .margin_right(px(if outside { 8.0 } else { 28.0 }, s))
         .margin_left(px(8.0, s))
@@ -817,7 +882,6 @@ fn draw_chart_body<DB: DrawingBackend>(
         .y_label_area_size(y_area)
         .build_cartesian_2d(x_axis, y_axis)
         .map_err(de)?;
-
     cc.configure_mesh()
         .x_desc(chart.x_label.as_str())
         .y_desc(chart.y_label.as_str())
@@ -829,9 +893,18 @@ fn draw_chart_body<DB: DrawingBackend>(
         .set_all_tick_mark_size(px(5.0, s))
         .draw()
         .map_err(de)?;
+    Ok(cc)
+}
 
-    // Series, clipped to the axes.
-    for (i, (se, runs)) in chart.series.iter().zip(&runs).enumerate() {
+/// The series, clipped to the axes: lines (a lone point of a line as a dot), dashes and dots.
+fn draw_series_clipped<DB: DrawingBackend>(
+    cc: &mut ChartContext<'_, DB, Cartesian2d<Axis, Axis>>,
+    chart: &Chart,
+    runs: &[Vec<Vec<(f64, f64)>>],
+    bounds: &Bounds,
+    s: f64,
+) -> DrawResult {
+    for (i, (se, runs)) in chart.series.iter().zip(runs).enumerate() {
         let color = series_colour(i);
         let line = color.stroke_width(width(2.0, s));
         if matches!(se.style, Style::Line | Style::LinePoints | Style::Dashed) {
@@ -863,25 +936,23 @@ fn draw_chart_body<DB: DrawingBackend>(
             .map_err(de)?;
         }
     }
+    Ok(())
+}
 
-    let pa = cc.plotting_area();
-    let base = pa.get_base_pixel();
-    let (pw, ph) = pa.dim_in_pixel();
-    let canvas = pa.strip_coord_spec();
-    let to_px = |p: (f64, f64)| {
-        let a = pa.map_coordinate(&p);
-        (a.0 - base.0, a.1 - base.1)
-    };
-
-    // Frame around the plotting area.
+/// The frame around the plotting area (`pw` × `ph` pixels), and a "no data" note in an empty one.
+fn draw_frame<DB: DrawingBackend>(
+    canvas: &DrawingArea<DB, Shift>,
+    (pw, ph): (u32, u32),
+    no_data: bool,
+    s: f64,
+) -> DrawResult {
     canvas
         .draw(&outline(
             [(0, 0), (pw as i32 - 1, ph as i32 - 1)],
             FRAME.stroke_width(width(1.0, s)),
         ))
         .map_err(de)?;
-
-    if runs.iter().all(|r| r.is_empty()) && markers.is_empty() {
+    if no_data {
         canvas
             .draw_text(
                 "no data",
@@ -892,11 +963,22 @@ fn draw_chart_body<DB: DrawingBackend>(
             )
             .map_err(de)?;
     }
+    Ok(())
+}
 
-    // Markers: a ringed dot and its label, on a light box, kept inside the plot.
-    let mut occupancy = Occupancy::new(pw as i32, ph as i32, px(6.0, s).max(2));
+/// Markers: a ringed dot and its label, on a light box, kept inside the plot (`pw` pixels wide);
+/// what they cover is marked in `occupancy`.
+fn draw_markers<DB: DrawingBackend>(
+    canvas: &DrawingArea<DB, Shift>,
+    markers: &[&Marker],
+    bounds: &Bounds,
+    to_px: &impl Fn((f64, f64)) -> (i32, i32),
+    occupancy: &mut Occupancy,
+    pw: i32,
+    s: f64,
+) -> DrawResult {
     let marker_style = font(NOTE_SIZE, s);
-    for m in &markers {
+    for m in markers {
         if !bounds.contains((m.x, m.y)) {
             continue;
         }
@@ -916,7 +998,7 @@ fn draw_chart_body<DB: DrawingBackend>(
             .map_err(de)?;
         let (tw, th) = (tw as i32, th as i32);
         let gap = px(8.0, s);
-        let right = x + gap + tw < pw as i32 - gap;
+        let right = x + gap + tw < pw - gap;
         let above = y - gap - th > gap;
         let tx = if right { x + gap } else { x - gap - tw };
         let ty = if above { y - gap - th } else { y + gap };
@@ -937,19 +1019,18 @@ fn draw_chart_body<DB: DrawingBackend>(
         occupancy.mark_segment((tx, ty), (tx + tw, ty + th));
         occupancy.mark_segment((tx, ty + th), (tx + tw, ty));
     }
+    Ok(())
+}
 
-    if entries.is_empty() {
-        return Ok(());
-    }
-    if let Some(side) = side {
-        // Beside the plot, level with its top.
-        let side_base = side.get_base_pixel();
-        let oy = (base.1 - side_base.1).max(0);
-        return draw_legend(&side, (px(4.0, s), oy), &legend, &entries, s);
-    }
-
-    // Inside: the candidate spot that covers the least data (ties: the usual corners first).
-    for (se, runs) in chart.series.iter().zip(&runs) {
+/// Marks the drawn data in `occupancy`: the dots, and the segments of lines.
+fn mark_data(
+    occupancy: &mut Occupancy,
+    chart: &Chart,
+    runs: &[Vec<Vec<(f64, f64)>>],
+    bounds: &Bounds,
+    to_px: &impl Fn((f64, f64)) -> (i32, i32),
+) {
+    for (se, runs) in chart.series.iter().zip(runs) {
         for run in runs {
             let pix: Vec<(i32, i32)> = run
                 .iter()
@@ -965,8 +1046,17 @@ fn draw_chart_body<DB: DrawingBackend>(
             }
         }
     }
+}
+
+/// Inside the plot (`pw` × `ph` pixels): the candidate spot that covers the least data (ties: the
+/// usual corners first).
+fn inside_legend_spot(
+    occupancy: &Occupancy,
+    legend: &LegendLayout,
+    (pw, ph): (i32, i32),
+    s: f64,
+) -> (i32, i32) {
     let inset = px(10.0, s);
-    let (pw, ph) = (pw as i32, ph as i32);
     let left = inset;
     let right = pw - inset - legend.w;
     let center = (pw - legend.w) / 2;
@@ -983,12 +1073,11 @@ fn draw_chart_body<DB: DrawingBackend>(
         (right, middle),
         (left, middle),
     ];
-    let best = candidates
+    candidates
         .iter()
         .min_by_key(|(x, y)| occupancy.count(*x, *y, x + legend.w, y + legend.h))
         .copied()
-        .unwrap_or((right, top));
-    draw_legend(&canvas, best, &legend, &entries, s)
+        .unwrap_or((right, top))
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -1085,65 +1174,175 @@ fn draw_heatmap<DB: DrawingBackend>(
     s: f64,
 ) -> DrawResult {
     let body = titled(root, &map.title, s)?;
-    let finite = || {
-        map.z
-            .iter()
-            .flatten()
-            .flatten()
-            .copied()
-            .filter(|v| v.is_finite())
-    };
-    let any_failed = map
-        .z
-        .iter()
-        .flatten()
-        .any(|v| !v.is_some_and(f64::is_finite));
-    let (z0, z1) = {
-        let r = axis_range(None, finite(), 0.0);
-        if finite().next().is_some() {
-            r
-        } else {
-            (0.0, 1.0)
-        }
-    };
-    let z_axis = Axis::new((z0, z1), 7);
-    let z_ticks = z_axis.ticks.clone();
-    let mut levels: Vec<f64> = map
-        .contours
-        .iter()
-        .copied()
-        .filter(|l| l.is_finite() && *l > z0 && *l < z1)
-        .collect();
-    let level_fmt = if finite().next().is_none() {
-        levels.clear();
-        z_ticks.fmt
-    } else if map.contours.is_empty() {
-        levels = Ticks::new(z0, z1, 7)
-            .values
-            .into_iter()
-            .filter(|l| *l > z0 && *l < z1)
-            .collect();
-        z_ticks.fmt
-    } else {
-        TickFormat::for_values(&levels)
-    };
-
-    // Colour bar width: gap, bar, ticks, label.
-    let tick_style = font(TICK_SIZE, s);
-    let label_style = font(LABEL_SIZE, s);
-    let mut z_tick_w = 0;
-    for v in &z_ticks.values {
-        z_tick_w = z_tick_w.max(text_width(&body, &z_ticks.fmt.format(*v), &tick_style)?);
-    }
-    let bar_w = px(24.0, s);
-    let bar_ticks = z_tick_w + px(14.0, s);
-    let bar_labels = bar_ticks + px(LABEL_SIZE * 0.9 + 14.0, s);
-    let bar_gap = px(20.0, s);
+    let scale = ZScale::of(map);
+    let bar = ColourBarLayout::measure(&body, &scale.axis.ticks, s)?;
     let (w, h) = body.dim_in_pixel();
-    let (main, side) = body.split_horizontally(w as i32 - (bar_gap + bar_w + bar_labels));
-
+    let (main, side) = body.split_horizontally(w as i32 - bar.width());
     let xe = cell_edges(&map.x);
     let ye = cell_edges(&map.y);
+    let cc = heatmap_axes(&main, map, (&xe, &ye), h, s)?;
+    let pa = cc.plotting_area();
+    let base = pa.get_base_pixel();
+    let (pw, ph) = pa.dim_in_pixel();
+    let canvas = pa.strip_coord_spec();
+    let to_px = |p: (f64, f64)| {
+        let a = pa.map_coordinate(&p);
+        (a.0 - base.0, a.1 - base.1)
+    };
+    let (maxx, maxy) = (pw as i32 - 1, ph as i32 - 1);
+    let overlap = px(0.5, s).max(1);
+    draw_cells(
+        &canvas,
+        map,
+        &scale,
+        (&xe, &ye),
+        &to_px,
+        (maxx, maxy),
+        overlap,
+    )?;
+    let lines = draw_contour_lines(&canvas, map, &scale, &to_px, s)?;
+    draw_contour_labels(&canvas, &lines, &scale, (maxx, maxy), s)?;
+    canvas
+        .draw(&outline(
+            [(0, 0), (maxx, maxy)],
+            FRAME.stroke_width(width(1.0, s)),
+        ))
+        .map_err(de)?;
+    // Colour bar, level with the plotting area.
+    let top = (base.1 - side.get_base_pixel().1).max(0);
+    draw_colour_bar(&side, &bar, &scale, (top, ph as i32), overlap, s)?;
+    draw_colour_bar_notes(&side, map, &bar, &scale, (top, ph as i32), s)
+}
+
+/// The colour scale of a heat map: the z range, its axis, the contour levels and how they are
+/// written.
+struct ZScale {
+    z0: f64,
+    z1: f64,
+    axis: Axis,
+    levels: Vec<f64>,
+    level_fmt: TickFormat,
+    /// Some point is missing or non-finite (drawn grey, with a swatch under the bar).
+    any_failed: bool,
+}
+
+impl ZScale {
+    /// The range of the finite values ((0, 1) if none); the given contour levels inside it, or
+    /// about six round ones when none are given (none at all without a finite value).
+    fn of(map: &HeatMap) -> ZScale {
+        let finite = || {
+            map.z
+                .iter()
+                .flatten()
+                .flatten()
+                .copied()
+                .filter(|v| v.is_finite())
+        };
+        let any_failed = map
+            .z
+            .iter()
+            .flatten()
+            .any(|v| !v.is_some_and(f64::is_finite));
+        let (z0, z1) = {
+            let r = axis_range(None, finite(), 0.0);
+            if finite().next().is_some() {
+                r
+            } else {
+                (0.0, 1.0)
+            }
+        };
+        let axis = Axis::new((z0, z1), 7);
+        let mut levels: Vec<f64> = map
+            .contours
+            .iter()
+            .copied()
+            .filter(|l| l.is_finite() && *l > z0 && *l < z1)
+            .collect();
+        let level_fmt = if finite().next().is_none() {
+            levels.clear();
+            axis.ticks.fmt
+        } else if map.contours.is_empty() {
+            levels = Ticks::new(z0, z1, 7)
+                .values
+                .into_iter()
+                .filter(|l| *l > z0 && *l < z1)
+                .collect();
+            axis.ticks.fmt
+        } else {
+            TickFormat::for_values(&levels)
+        };
+        ZScale {
+            z0,
+            z1,
+            axis,
+            levels,
+            level_fmt,
+            any_failed,
+        }
+    }
+
+    fn colour(&self, v: f64) -> RGBColor {
+        viridis((v - self.z0) / (self.z1 - self.z0))
+    }
+
+    /// A contour line runs where the map has its level's colour, so each level's line is drawn
+    /// dark or light, whichever stands out against that colour.
+    fn line_colour(&self, level: f64) -> RGBColor {
+        let c = self.colour(level);
+        let luma = 0.2126 * c.0 as f64 + 0.7152 * c.1 as f64 + 0.0722 * c.2 as f64;
+        if luma < 120.0 {
+            RGBColor(250, 250, 250)
+        } else {
+            RGBColor(20, 20, 20)
+        }
+    }
+}
+
+/// Pixel widths of the colour bar's column: gap, bar, ticks, label.
+struct ColourBarLayout {
+    gap: i32,
+    bar: i32,
+    /// From the bar's right edge to the end of its tick labels.
+    ticks: i32,
+    /// From the bar's right edge to the end of its label.
+    labels: i32,
+}
+
+impl ColourBarLayout {
+    fn measure<DB: DrawingBackend>(
+        area: &DrawingArea<DB, Shift>,
+        z_ticks: &Ticks,
+        s: f64,
+    ) -> DrawResult<ColourBarLayout> {
+        let tick_style = font(TICK_SIZE, s);
+        let mut z_tick_w = 0;
+        for v in &z_ticks.values {
+            z_tick_w = z_tick_w.max(text_width(area, &z_ticks.fmt.format(*v), &tick_style)?);
+        }
+        let ticks = z_tick_w + px(14.0, s);
+        Ok(ColourBarLayout {
+            gap: px(20.0, s),
+            bar: px(24.0, s),
+            ticks,
+            labels: ticks + px(LABEL_SIZE * 0.9 + 14.0, s),
+        })
+    }
+
+    fn width(&self) -> i32 {
+        self.gap + self.bar + self.labels
+    }
+}
+
+/// The heat map's axes over the cell edges (`edges` = x and y), with their labels; no grid.
+fn heatmap_axes<'a, DB: DrawingBackend>(
+    main: &'a DrawingArea<DB, Shift>,
+    map: &HeatMap,
+    (xe, ye): (&[f64], &[f64]),
+    h: u32,
+    s: f64,
+) -> DrawResult<ChartContext<'a, DB, Cartesian2d<Axis, Axis>>> {
+    let tick_style = font(TICK_SIZE, s);
+    let label_style = font(LABEL_SIZE, s);
     let xr = widen(xe[0].min(xe[xe.len() - 1]), xe[0].max(xe[xe.len() - 1]));
     let yr = widen(ye[0].min(ye[ye.len() - 1]), ye[0].max(ye[ye.len() - 1]));
     let (mw, _) = main.dim_in_pixel();
@@ -1151,10 +1350,9 @@ fn draw_heatmap<DB: DrawingBackend>(
     let y_axis = Axis::new(yr, tick_target(h, s, 65.0));
     let mut y_tick_w = 0;
     for v in &y_axis.ticks.values {
-        y_tick_w = y_tick_w.max(text_width(&main, &y_axis.label(*v), &tick_style)?);
+        y_tick_w = y_tick_w.max(text_width(main, &y_axis.label(*v), &tick_style)?);
     }
-
-    let mut cc = ChartBuilder::on(&main)
+    let mut cc = ChartBuilder::on(main)
         .margin_top(px(14.0, s))
         .margin_right(px(4.0, s))
         .margin_left(px(8.0, s))
@@ -1173,20 +1371,20 @@ fn draw_heatmap<DB: DrawingBackend>(
         .set_all_tick_mark_size(px(5.0, s))
         .draw()
         .map_err(de)?;
+    Ok(cc)
+}
 
-    let pa = cc.plotting_area();
-    let base = pa.get_base_pixel();
-    let (pw, ph) = pa.dim_in_pixel();
-    let canvas = pa.strip_coord_spec();
-    let to_px = |p: (f64, f64)| {
-        let a = pa.map_coordinate(&p);
-        (a.0 - base.0, a.1 - base.1)
-    };
-    let colour = |v: f64| viridis((v - z0) / (z1 - z0));
-
-    // Cells, each a little wider and taller than its share so that no seam shows between them.
-    let (maxx, maxy) = (pw as i32 - 1, ph as i32 - 1);
-    let overlap = px(0.5, s).max(1);
+/// The cells, each a little wider and taller than its share so that no seam shows between them;
+/// failed points grey.
+fn draw_cells<DB: DrawingBackend>(
+    canvas: &DrawingArea<DB, Shift>,
+    map: &HeatMap,
+    scale: &ZScale,
+    (xe, ye): (&[f64], &[f64]),
+    to_px: &impl Fn((f64, f64)) -> (i32, i32),
+    (maxx, maxy): (i32, i32),
+    overlap: i32,
+) -> DrawResult {
     for (iy, row) in map.z.iter().enumerate() {
         for (ix, v) in row.iter().enumerate() {
             let p = to_px((xe[ix], ye[iy]));
@@ -1194,7 +1392,7 @@ fn draw_heatmap<DB: DrawingBackend>(
             let (l, r) = (p.0.min(q.0).max(0), (p.0.max(q.0) + overlap).min(maxx));
             let (t, b) = (p.1.min(q.1).max(0), (p.1.max(q.1) + overlap).min(maxy));
             let fill = match v {
-                Some(v) if v.is_finite() => colour(*v),
+                Some(v) if v.is_finite() => scale.colour(*v),
                 _ => FAILED,
             };
             canvas
@@ -1202,20 +1400,20 @@ fn draw_heatmap<DB: DrawingBackend>(
                 .map_err(de)?;
         }
     }
+    Ok(())
+}
 
-    // Contours: a line runs where the map has its level's colour, so each level's line is drawn
-    // dark or light, whichever stands out against that colour.
-    let line_colour = |level: f64| {
-        let c = colour(level);
-        let luma = 0.2126 * c.0 as f64 + 0.7152 * c.1 as f64 + 0.0722 * c.2 as f64;
-        if luma < 120.0 {
-            RGBColor(250, 250, 250)
-        } else {
-            RGBColor(20, 20, 20)
-        }
-    };
+/// The contour lines of every level, each in its [`ZScale::line_colour`]; returns them in pixels
+/// for the labels.
+fn draw_contour_lines<DB: DrawingBackend>(
+    canvas: &DrawingArea<DB, Shift>,
+    map: &HeatMap,
+    scale: &ZScale,
+    to_px: &impl Fn((f64, f64)) -> (i32, i32),
+    s: f64,
+) -> DrawResult<Vec<(f64, Vec<PixelLine>)>> {
     let mut lines: Vec<(f64, Vec<PixelLine>)> = Vec::new();
-    for &level in &levels {
+    for &level in &scale.levels {
         let polylines: Vec<PixelLine> = contour_lines(&map.x, &map.y, &map.z, level)
             .iter()
             .map(|pl| pl.iter().map(|&p| to_px(p)).collect())
@@ -1224,76 +1422,103 @@ fn draw_heatmap<DB: DrawingBackend>(
             canvas
                 .draw(&PathElement::new(
                     pl.clone(),
-                    line_colour(level).stroke_width(width(1.3, s)),
+                    scale.line_colour(level).stroke_width(width(1.3, s)),
                 ))
                 .map_err(de)?;
         }
         lines.push((level, polylines));
     }
+    Ok(lines)
+}
 
-    // Contour labels: on the longest line of each level, at its middle or further along, wherever
-    // the label stays inside and clear of other labels; the line is hidden under the label by a
-    // patch of the level's own colour.
+/// Contour labels: on the longest line of each level, at its middle or further along, wherever
+/// the label stays inside and clear of other labels; the line is hidden under the label by a
+/// patch of the level's own colour.
+fn draw_contour_labels<DB: DrawingBackend>(
+    canvas: &DrawingArea<DB, Shift>,
+    lines: &[(f64, Vec<PixelLine>)],
+    scale: &ZScale,
+    (maxx, maxy): (i32, i32),
+    s: f64,
+) -> DrawResult {
     let label_style = font(NOTE_SIZE, s);
     let mut placed: Vec<(i32, i32, i32, i32)> = Vec::new();
-    for (level, polylines) in &lines {
-        let text = level_fmt.format(*level);
+    for (level, polylines) in lines {
+        let text = scale.level_fmt.format(*level);
         let (tw, th) = canvas.estimate_text_size(&text, &label_style).map_err(de)?;
-        let (hw, hh) = (tw as i32 / 2 + px(3.0, s), th as i32 / 2 + px(2.0, s));
-        let mut by_length: Vec<(f64, &Vec<(i32, i32)>)> =
-            polylines.iter().map(|pl| (pixel_length(pl), pl)).collect();
-        by_length.sort_by(|a, b| b.0.total_cmp(&a.0));
-        let spot = by_length
-            .iter()
-            .filter(|(len, _)| *len > (4 * hw) as f64)
-            .flat_map(|(_, pl)| [0.5, 0.3, 0.7, 0.15, 0.85].map(|f| point_along(pl, f)))
-            .map(|(x, y)| (x - hw, y - hh, x + hw, y + hh))
-            .find(|&(l, t, r, b)| {
-                l >= 2
-                    && t >= 2
-                    && r <= maxx - 2
-                    && b <= maxy - 2
-                    && placed
-                        .iter()
-                        .all(|&(l2, t2, r2, b2)| r < l2 || l > r2 || b < t2 || t > b2)
-            });
-        if let Some((l, t, r, b)) = spot {
-            placed.push((l, t, r, b));
-            canvas
-                .draw(&Rectangle::new([(l, t), (r, b)], colour(*level).filled()))
-                .map_err(de)?;
-            canvas
-                .draw_text(
-                    &text,
-                    &label_style
-                        .color(&line_colour(*level))
-                        .pos(Pos::new(HPos::Center, VPos::Center)),
-                    ((l + r) / 2, (t + b) / 2),
-                )
-                .map_err(de)?;
-        }
+        let half = (tw as i32 / 2 + px(3.0, s), th as i32 / 2 + px(2.0, s));
+        let Some((l, t, r, b)) = label_spot(polylines, half, &placed, (maxx, maxy)) else {
+            continue;
+        };
+        placed.push((l, t, r, b));
+        canvas
+            .draw(&Rectangle::new(
+                [(l, t), (r, b)],
+                scale.colour(*level).filled(),
+            ))
+            .map_err(de)?;
+        canvas
+            .draw_text(
+                &text,
+                &label_style
+                    .color(&scale.line_colour(*level))
+                    .pos(Pos::new(HPos::Center, VPos::Center)),
+                ((l + r) / 2, (t + b) / 2),
+            )
+            .map_err(de)?;
     }
-    canvas
-        .draw(&outline(
-            [(0, 0), (maxx, maxy)],
-            FRAME.stroke_width(width(1.0, s)),
-        ))
-        .map_err(de)?;
+    Ok(())
+}
 
-    // Colour bar, level with the plotting area.
-    let side_base = side.get_base_pixel();
+/// Where a label box of half-size `(hw, hh)` goes on a level's lines: the first of the middle,
+/// 0.3, 0.7, 0.15 and 0.85 of the way along, longest line first (lines shorter than four
+/// half-widths skipped), that stays inside and clear of the boxes already `placed`.
+fn label_spot(
+    polylines: &[PixelLine],
+    (hw, hh): (i32, i32),
+    placed: &[(i32, i32, i32, i32)],
+    (maxx, maxy): (i32, i32),
+) -> Option<(i32, i32, i32, i32)> {
+    let mut by_length: Vec<(f64, &Vec<(i32, i32)>)> =
+        polylines.iter().map(|pl| (pixel_length(pl), pl)).collect();
+    by_length.sort_by(|a, b| b.0.total_cmp(&a.0));
+    by_length
+        .iter()
+        .filter(|(len, _)| *len > (4 * hw) as f64)
+        .flat_map(|(_, pl)| [0.5, 0.3, 0.7, 0.15, 0.85].map(|f| point_along(pl, f)))
+        .map(|(x, y)| (x - hw, y - hh, x + hw, y + hh))
+        .find(|&(l, t, r, b)| {
+            l >= 2
+                && t >= 2
+                && r <= maxx - 2
+                && b <= maxy - 2
+                && placed
+                    .iter()
+                    .all(|&(l2, t2, r2, b2)| r < l2 || l > r2 || b < t2 || t > b2)
+        })
+}
+
+/// The colour bar in the side column, spanning the plotting area's rows `top .. top + ph`, with
+/// its ticks and a line at every contour level.
+fn draw_colour_bar<DB: DrawingBackend>(
+    side: &DrawingArea<DB, Shift>,
+    layout: &ColourBarLayout,
+    scale: &ZScale,
+    (top, ph): (i32, i32),
+    overlap: i32,
+    s: f64,
+) -> DrawResult {
     let (_, sh) = side.dim_in_pixel();
-    let top = (base.1 - side_base.1).max(0);
-    let bottom = (sh as i32 - top - ph as i32).max(0);
-    let bar_area = side.margin(top, bottom, bar_gap, bar_labels - bar_ticks);
+    let bottom = (sh as i32 - top - ph).max(0);
+    let bar_area = side.margin(top, bottom, layout.gap, layout.labels - layout.ticks);
     let mut bar = ChartBuilder::on(&bar_area)
-        .set_label_area_size(LabelAreaPosition::Right, bar_ticks)
-        .build_cartesian_2d(Axis::new((0.0, 1.0), 2), z_axis)
+        .set_label_area_size(LabelAreaPosition::Right, layout.ticks)
+        .build_cartesian_2d(Axis::new((0.0, 1.0), 2), scale.axis.clone())
         .map_err(de)?;
     bar.configure_mesh()
         .disable_mesh()
         .disable_x_axis()
-        .label_style(tick_style.clone())
+        .label_style(font(TICK_SIZE, s))
         .axis_style(FRAME.stroke_width(width(1.0, s)))
         .set_all_tick_mark_size(px(5.0, s))
         .draw()
@@ -1312,8 +1537,9 @@ fn draw_heatmap<DB: DrawingBackend>(
             ))
             .map_err(de)?;
     }
-    let bar_y = |v: f64| ((1.0 - (v - z0) / (z1 - z0)) * (bh - 1) as f64).round() as i32;
-    for &level in &levels {
+    let bar_y =
+        |v: f64| ((1.0 - (v - scale.z0) / (scale.z1 - scale.z0)) * (bh - 1) as f64).round() as i32;
+    for &level in &scale.levels {
         let y = bar_y(level);
         bcanvas
             .draw(&PathElement::new(
@@ -1327,9 +1553,19 @@ fn draw_heatmap<DB: DrawingBackend>(
             [(0, 0), (bw - 1, bh - 1)],
             FRAME.stroke_width(width(1.0, s)),
         ))
-        .map_err(de)?;
+        .map_err(de)
+}
 
-    // Colour bar label, read bottom to top like the y axis label, beside the tick labels.
+/// The colour bar's label, read bottom to top like the y axis label, beside the tick labels; and
+/// when some point failed, a grey swatch under the bar.
+fn draw_colour_bar_notes<DB: DrawingBackend>(
+    side: &DrawingArea<DB, Shift>,
+    map: &HeatMap,
+    layout: &ColourBarLayout,
+    scale: &ZScale,
+    (top, ph): (i32, i32),
+    s: f64,
+) -> DrawResult {
     if !map.z_label.is_empty() {
         side.draw_text(
             &map.z_label,
@@ -1337,18 +1573,16 @@ fn draw_heatmap<DB: DrawingBackend>(
                 .transform(FontTransform::Rotate270)
                 .pos(Pos::new(HPos::Center, VPos::Top)),
             (
-                bar_gap + bar_w + bar_ticks + px(6.0, s),
-                top + ph as i32 / 2,
+                layout.gap + layout.bar + layout.ticks + px(6.0, s),
+                top + ph / 2,
             ),
         )
         .map_err(de)?;
     }
-
-    if any_failed {
-        // Swatch for failed points, under the bar.
-        let x0 = bar_gap;
-        let y0 = top + ph as i32 + px(16.0, s);
-        let (sw, shh) = (bar_w, px(16.0, s));
+    if scale.any_failed {
+        let x0 = layout.gap;
+        let y0 = top + ph + px(16.0, s);
+        let (sw, shh) = (layout.bar, px(16.0, s));
         side.draw(&Rectangle::new(
             [(x0, y0), (x0 + sw, y0 + shh)],
             FAILED.filled(),
