@@ -32,6 +32,35 @@ pub struct Curve {
     pub points: Vec<CurvePoint>,
 }
 
+/// Refuses curves with a non-finite point (`Error::Run` naming the curve and the extension):
+/// nothing should be written from them.
+pub fn ensure_finite(curves: &[Curve]) -> crate::Result<()> {
+    for c in curves {
+        let finite = |p: &&CurvePoint| {
+            [
+                p.displacement_m,
+                p.force_N,
+                p.strain,
+                p.stress_Pa,
+                p.martensite_fraction,
+            ]
+            .iter()
+            .all(|x| x.is_finite())
+        };
+        if let Some(p) = c.points.iter().find(|p| !finite(p)) {
+            return Err(crate::Error::Run(format!(
+                "the curve {} is not finite at an extension of {}: nothing written",
+                match c.family {
+                    Family::Fraction(x) => format!("ξ = {x}"),
+                    Family::Temperature(t) => format!("at {:.1} °C", t - 273.15),
+                },
+                crate::units::format_quantity(p.displacement_m, crate::units::Dimension::Length)
+            )));
+        }
+    }
+    Ok(())
+}
+
 /// Extensions from 0 to `max` in `n` points with `include` (the rest extension) always among them.
 pub fn extensions(max: f64, n: usize, include: Option<f64>) -> Vec<f64> {
     extension_range(0.0, max, n, include)

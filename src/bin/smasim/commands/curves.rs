@@ -134,29 +134,7 @@ pub fn exec(args: CurvesArgs) -> anyhow::Result<u8> {
     }
     let xs = extension_range(a, b, n, Some(rest));
     let cs = curves(sc, &families, &xs);
-    for c in &cs {
-        if let Some(p) = c.points.iter().find(|p| {
-            ![
-                p.displacement_m,
-                p.force_N,
-                p.strain,
-                p.stress_Pa,
-                p.martensite_fraction,
-            ]
-            .iter()
-            .all(|x| x.is_finite())
-        }) {
-            return Err(Error::Run(format!(
-                "the curve {} is not finite at an extension of {}: nothing written",
-                match c.family {
-                    Family::Fraction(x) => format!("ξ = {x}"),
-                    Family::Temperature(t) => format!("at {:.1} °C", t - 273.15),
-                },
-                smasim::units::format_quantity(p.displacement_m, smasim::units::Dimension::Length)
-            ))
-            .into());
-        }
-    }
+    smasim::curves::ensure_finite(&cs)?;
     let label = |f: &Family| match f {
         Family::Fraction(x) => format!("ξ = {x:.2}"),
         Family::Temperature(t) => format!("{:.1} °C", t - 273.15),
