@@ -3,8 +3,8 @@
 
 use super::common::{finite_json, material, medium, out_dir, print_json, quantity, report_written};
 use clap::Args;
-use smasim::compare::{compare, Request};
-use smasim::output::{write_csv_records, write_json};
+use smasim::compare::{compare, Request, Row};
+use smasim::output::{csv_opt_f64, write_csv_serialized, write_json};
 use smasim::plot::write_chart;
 use smasim::units::Dimension;
 use std::path::PathBuf;
@@ -47,6 +47,47 @@ pub struct CompareArgs {
     /// Print the table as JSON on stdout
     #[arg(long)]
     pub json: bool,
+}
+
+/// One row of `compare.csv`: these columns, in this order (the table's, numbers as in every CSV).
+#[allow(non_snake_case)]
+#[derive(Debug, Default, serde::Serialize)]
+struct CompareRow<'a> {
+    kind: &'a str,
+    name: &'a str,
+    #[serde(serialize_with = "csv_opt_f64")]
+    force_at_stroke_N: Option<f64>,
+    #[serde(serialize_with = "csv_opt_f64")]
+    max_force_N: Option<f64>,
+    #[serde(serialize_with = "csv_opt_f64")]
+    stroke_m: Option<f64>,
+    #[serde(serialize_with = "csv_opt_f64")]
+    mass_kg: Option<f64>,
+    #[serde(serialize_with = "csv_opt_f64")]
+    rise_time_s: Option<f64>,
+    #[serde(serialize_with = "csv_opt_f64")]
+    work_J: Option<f64>,
+    #[serde(serialize_with = "csv_opt_f64")]
+    work_per_mass_J_per_kg: Option<f64>,
+    #[serde(serialize_with = "csv_opt_f64")]
+    power_W: Option<f64>,
+}
+
+impl<'a> CompareRow<'a> {
+    fn new(r: &'a Row) -> Self {
+        CompareRow {
+            kind: r.kind,
+            name: &r.name,
+            force_at_stroke_N: r.force_at_stroke_N,
+            max_force_N: r.max_force_N,
+            stroke_m: r.stroke_m,
+            mass_kg: r.mass_kg,
+            rise_time_s: r.rise_time_s,
+            work_J: r.work_J,
+            work_per_mass_J_per_kg: r.work_per_mass_J_per_kg,
+            power_W: r.power_W,
+        }
+    }
 }
 
 pub fn exec(args: CompareArgs) -> anyhow::Result<u8> {
@@ -95,42 +136,9 @@ pub fn exec(args: CompareArgs) -> anyhow::Result<u8> {
     let jp = dir.join("compare.json");
     write_json(&jp, &json)?;
     written.push(jp);
-    let o = |x: Option<f64>| x.map(smasim::output::format_f64).unwrap_or_default();
-    let header: Vec<String> = [
-        "kind",
-        "name",
-        "force_at_stroke_N",
-        "max_force_N",
-        "stroke_m",
-        "mass_kg",
-        "rise_time_s",
-        "work_J",
-        "work_per_mass_J_per_kg",
-        "power_W",
-    ]
-    .iter()
-    .map(|s| s.to_string())
-    .collect();
-    let rows: Vec<Vec<String>> = cmp
-        .rows
-        .iter()
-        .map(|r| {
-            vec![
-                r.kind.to_string(),
-                r.name.clone(),
-                o(r.force_at_stroke_N),
-                o(r.max_force_N),
-                o(r.stroke_m),
-                o(r.mass_kg),
-                o(r.rise_time_s),
-                o(r.work_J),
-                o(r.work_per_mass_J_per_kg),
-                o(r.power_W),
-            ]
-        })
-        .collect();
+    let rows: Vec<CompareRow> = cmp.rows.iter().map(CompareRow::new).collect();
     let cp = dir.join("compare.csv");
-    write_csv_records(&cp, &header, &rows)?;
+    write_csv_serialized(&cp, &rows)?;
     written.push(cp);
     if args.json {
         print_json(&json)?;
