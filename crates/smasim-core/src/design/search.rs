@@ -812,13 +812,48 @@ fn examine_pair(
         return;
     }
     local.stats.feasible += 1;
-    let psi_req = force / k;
+    let feasible = Feasible {
+        class,
+        fib,
+        group: g,
+        k,
+        f_max,
+        ns: scan.ns,
+    };
+    score_and_offer(ctx, local, &mut scratch.strain, &feasible, slot, shared);
+}
+
+/// A feasible candidate: what its objective needs.
+struct Feasible<'a> {
+    class: &'a Class,
+    fib: &'a Fiber,
+    group: usize,
+    /// Force factor 2 N_n s, m².
+    k: f64,
+    /// Its best pull over its gap range, N.
+    f_max: f64,
+    /// Cells N_s.
+    ns: f64,
+}
+
+/// Scores a feasible candidate by the objective and offers it to the top N, or counts it as pruned
+/// when a lower bound of its score cannot enter.
+fn score_and_offer(
+    ctx: &Ctx,
+    local: &mut Local,
+    strain: &mut StrainBounds,
+    f: &Feasible,
+    slot: Slot,
+    shared: &AtomicU64,
+) {
+    let force = ctx.req.force;
+    let psi_req = force / f.k;
     let thr = local.threshold(shared, ctx.space.top);
     let scored = match ctx.objective {
-        Objective::Margin => margin_point(class, f_max, force, thr),
-        Objective::Mass => mass_point(ctx, class, fib, slot.notches, scan.ns, psi_req, thr),
-        Objective::Strain => strain_point(&ctx.hot, class, &mut scratch.strain, g, psi_req, thr),
-        Objective::RiseTime => Some(rise_time_point(ctx, class, fib, k)),
+        Objective::Margin => margin_point(f.class, f.f_max, force, thr),
+        Objective::Mass => mass_point(ctx, f.class, f.fib, slot.notches, f.ns, psi_req, thr),
+        Objective::Strain => strain_point(&ctx.hot, f.class, strain, f.group, psi_req, thr),
+        Objective::RiseTime => Some(rise_time_point(ctx, f.class, f.fib, f.k)),
     };
     match scored {
         None => local.stats.pruned_by_objective += 1,

@@ -7,7 +7,7 @@ use super::common::{
 use clap::Args;
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 use smasim::design::transient::{self, SpeedSettings};
-use smasim::design::{search, Angles, Design, Objective, Requirement, SearchSpace};
+use smasim::design::{search, Angles, Design, Objective, Requirement, SearchOutcome, SearchSpace};
 use smasim::model::material::Material;
 use smasim::output::{csv_f64, csv_opt_f64, write_csv_serialized, write_json};
 use smasim::plot::{write_chart, Chart, Style};
@@ -236,8 +236,9 @@ fn best_designs_chart(
 /// Most designs one search reports (10^11 ran without end).
 const MAX_TOP: usize = 1000;
 
-pub fn exec(args: DesignArgs) -> anyhow::Result<u8> {
-    // every figure within what the search and its models accept (as `compare` checks its own)
+/// The requirement from the arguments: every figure within what the search and its models accept
+/// (as `compare` checks its own).
+fn requirement(args: &DesignArgs) -> Result<Requirement, Error> {
     let length = quantity_in("length", &args.length, Dimension::Length, 1e-4, 10.0)?;
     let mut req = Requirement::new(
         quantity_in("force", &args.force, Dimension::Force, 0.0, 1e6)?,
@@ -272,19 +273,11 @@ pub fn exec(args: DesignArgs) -> anyhow::Result<u8> {
     if let Some(t) = &args.max_rise_time {
         req.max_rise_time = Some(quantity_in("max-rise-time", t, Dimension::Time, 1e-9, 1e6)?);
     }
-    let material = material(&args.material)?;
-    let cooling = medium(&args.medium)?;
-    let ambient = match &args.ambient {
-        Some(a) => quantity_in("ambient", a, Dimension::Temperature, 1.0, 1000.0)?,
-        None => 293.15,
-    };
-    if args.top > MAX_TOP {
-        return Err(Error::Input(format!(
-            "--top {}: at most {MAX_TOP} designs are reported (each is simulated for its speed)",
-            args.top
-        ))
-        .into());
-    }
+    Ok(req)
+}
+
+/// The search space from the arguments (the speed is set by the caller).
+fn search_space(args: &DesignArgs) -> Result<SearchSpace, Error> {
     let mut space = SearchSpace {
         top: args.top.max(1),
         ..SearchSpace::default()
@@ -308,6 +301,52 @@ pub fn exec(args: DesignArgs) -> anyhow::Result<u8> {
     if let Some(a) = &args.angles {
         space.angles = angles(a)?;
     }
+    Ok(space)
+}
+
+/// The table of designs on stdout.
+fn print_designs(outcome: &SearchOutcome, search_time: f64) {
+    println!(
+        "{} candidates in {:.1} ms ({} feasible); objective {}",
+        outcome.evaluated,
+        search_time * 1e3,
+        outcome.stats.feasible,
+        outcome.objective
+    );
+    if !outcome.designs.is_empty() {
+        println!(
+            "{:>3} {:>5} {:>7} {:>7} {:>8} {:>7} {:>8} {:>8} {:>9} {:>7} {:>8} {:>6} {:>9} {:>9} {:>9}",
+            "#", "disks", "notches", "angle°", "D (mm)", "fibre", "gap(mm)", "L (mm)", "force (N)", "margin", "strain", "gain", "mass (mg)", "rise (ms)", "cool (ms)"
+        );
+        for (k, d) in outcome.designs.iter().enumerate() {
+            let ms = |x: Option<f64>| x.map_or("—".to_string(), |v| format!("{:.1}", v * 1e3));
+            println!(
+                "{:>3} {:>5} {:>7} {:>7.1} {:>8.3} {:>5.0}µm {:>8.3} {:>8.3} {:>9.3} {:>7.3} {:>7.3}% {:>6.3} {:>9.3} {:>9} {:>9}{}",
+                k + 1, d.disks, d.notches, d.offset_angle_deg, d.notch_diameter_m * 1e3, d.fiber_diameter_m * 1e6,
+                d.gap_m * 1e3, d.length_m * 1e3, d.force_N, d.margin, d.fiber_strain * 100.0, d.gain,
+                d.fiber_mass_kg * 1e6, ms(d.rise_time_s), ms(d.cooling_time_s),
+                if d.short_lived { "  short-lived (> 172 MPa)" } else { "" }
+            );
+        }
+    }
+}
+
+pub fn exec(args: DesignArgs) -> anyhow::Result<u8> {
+    let req = requirement(&args)?;
+    let material = material(&args.material)?;
+    let cooling = medium(&args.medium)?;
+    let ambient = match &args.ambient {
+        Some(a) => quantity_in("ambient", a, Dimension::Temperature, 1.0, 1000.0)?,
+        None => 293.15,
+    };
+    if args.top > MAX_TOP {
+        return Err(Error::Input(format!(
+            "--top {}: at most {MAX_TOP} designs are reported (each is simulated for its speed)",
+            args.top
+        ))
+        .into());
+    }
+    let mut space = search_space(&args)?;
     let objective: Objective = args.objective.parse().map_err(Error::from)?;
     // the per-fibre current: given, or the one whose steady rise C i²/a is 200 K for each fibre
     let speeds = SpeedSettings {
@@ -357,30 +396,7 @@ pub fn exec(args: DesignArgs) -> anyhow::Result<u8> {
     if args.json {
         print_json(&json)?;
     } else {
-        println!(
-            "{} candidates in {:.1} ms ({} feasible); objective {}",
-            outcome.evaluated,
-            search_time * 1e3,
-            outcome.stats.feasible,
-            outcome.objective
-        );
-        if !outcome.designs.is_empty() {
-            println!(
-                "{:>3} {:>5} {:>7} {:>7} {:>8} {:>7} {:>8} {:>8} {:>9} {:>7} {:>8} {:>6} {:>9} {:>9} {:>9}",
-                "#", "disks", "notches", "angle°", "D (mm)", "fibre", "gap(mm)", "L (mm)", "force (N)", "margin", "strain", "gain", "mass (mg)", "rise (ms)", "cool (ms)"
-            );
-            for (k, d) in outcome.designs.iter().enumerate() {
-                let ms =
-                    |x: Option<f64>| x.map_or("—".to_string(), |v| format!("{:.1}", v * 1e3));
-                println!(
-                    "{:>3} {:>5} {:>7} {:>7.1} {:>8.3} {:>5.0}µm {:>8.3} {:>8.3} {:>9.3} {:>7.3} {:>7.3}% {:>6.3} {:>9.3} {:>9} {:>9}{}",
-                    k + 1, d.disks, d.notches, d.offset_angle_deg, d.notch_diameter_m * 1e3, d.fiber_diameter_m * 1e6,
-                    d.gap_m * 1e3, d.length_m * 1e3, d.force_N, d.margin, d.fiber_strain * 100.0, d.gain,
-                    d.fiber_mass_kg * 1e6, ms(d.rise_time_s), ms(d.cooling_time_s),
-                    if d.short_lived { "  short-lived (> 172 MPa)" } else { "" }
-                );
-            }
-        }
+        print_designs(&outcome, search_time);
     }
     let written = set.commit(&written)?;
     report_written(&written);
