@@ -874,4 +874,53 @@ mod tests {
             "{e}"
         );
     }
+
+    #[test]
+    fn serialized_rows_are_written_with_their_header_even_when_empty() {
+        #[allow(non_snake_case)]
+        #[derive(Default, serde::Serialize)]
+        struct Row {
+            rank: usize,
+            #[serde(serialize_with = "super::csv_f64")]
+            force_N: f64,
+            #[serde(serialize_with = "super::csv_opt_f64")]
+            rise_s: Option<f64>,
+            ok: bool,
+        }
+        let dir = std::env::temp_dir().join(format!("smasim-csv-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        let path = dir.join("rows.csv");
+        let rows = [
+            Row {
+                rank: 1,
+                force_N: 5.0,
+                rise_s: Some(1.5e-9),
+                ok: true,
+            },
+            Row {
+                rank: 2,
+                force_N: 0.02,
+                rise_s: None,
+                ok: false,
+            },
+        ];
+        super::write_csv_serialized(&path, &rows).unwrap();
+        let text = std::fs::read_to_string(&path).unwrap();
+        assert_eq!(
+            text,
+            "rank,force_N,rise_s,ok\n1,5,1.5e-9,true\n2,0.02,,false\n"
+        );
+        super::write_csv_serialized::<Row>(&path, &[]).unwrap();
+        assert_eq!(
+            std::fs::read_to_string(&path).unwrap(),
+            "rank,force_N,rise_s,ok\n"
+        );
+        let bad = [Row {
+            force_N: f64::NAN,
+            ..Row::default()
+        }];
+        let e = super::write_csv_serialized(&path, &bad).unwrap_err();
+        assert!(e.to_string().contains("non-finite"), "{e}");
+        std::fs::remove_dir_all(&dir).unwrap();
+    }
 }
