@@ -194,7 +194,33 @@ fn missing_file_is_named() {
 fn config_errors_are_input_errors() {
     let e: smasim::Error = build_str("").unwrap_err().into();
     assert_eq!(e.exit_code(), 2);
-    assert!(matches!(&e, smasim::Error::Input(m) if m.contains("empty")));
+    assert!(matches!(&e, smasim::Error::Invalid { message, .. } if message.contains("empty")));
+}
+
+#[test]
+fn config_errors_keep_file_line_and_key_in_the_library_error() {
+    let text = "[material]\naustenite_start = \"80 degC\"\naustenite_finish = \"70 degC\"\n";
+    let e: smasim::Error = build_str(text).unwrap_err().into();
+    assert_eq!(e.exit_code(), 2);
+    let smasim::Error::Invalid {
+        file,
+        line,
+        key,
+        message,
+    } = &e
+    else {
+        panic!("not structured: {e:?}");
+    };
+    assert_eq!(line, &Some(3), "{e}");
+    assert_eq!(key.as_deref(), Some("material.austenite_finish"));
+    assert!(
+        message.contains("must be above austenite_start"),
+        "{message}"
+    );
+    assert_eq!(
+        e.to_string(),
+        format!("{file}:3: key `material.austenite_finish`: {message}")
+    );
 }
 
 #[test]
@@ -725,4 +751,67 @@ fn reference_page_is_in_sync_with_the_schema() {
     for doc in config::schema() {
         assert!(generated.contains(&format!("`{}`", doc.key)), "{}", doc.key);
     }
+}
+
+#[test]
+fn a_material_built_in_code_with_af_below_as_is_refused_by_scenario_validate() {
+    let mut s = good("prototype");
+    assert_eq!(s.validate(), Ok(()));
+    s.material.austenite_finish = s.material.austenite_start - 1.0;
+    let e = s.validate().unwrap_err();
+    assert_eq!((e.part, e.field), ("material", "austenite_finish"));
+    assert!(e.message.contains("must be above austenite_start"), "{e}");
+    let e: smasim::Error = e.into();
+    assert_eq!(e.exit_code(), 2);
+    assert!(
+        e.to_string()
+            .starts_with("key `material.austenite_finish`: "),
+        "{e}"
+    );
+}
+
+#[test]
+fn model_types_built_in_code_are_validated() {
+    use smasim::model::drive::Drive;
+    let base = good("prototype");
+    let refused = |f: &dyn Fn(&mut smasim::scenario::Scenario)| {
+        let mut s = base.clone();
+        f(&mut s);
+        s.validate().unwrap_err().path()
+    };
+    assert_eq!(
+        refused(&|s| s.material.emissivity = 1.5),
+        "material.emissivity"
+    );
+    assert_eq!(refused(&|s| s.material.density = -1.0), "material.density");
+    assert_eq!(
+        refused(&|s| s.material.martensite_finish = s.material.martensite_start),
+        "material.martensite_start"
+    );
+    assert_eq!(
+        refused(&|s| s.material.austenite_modulus = f64::NAN),
+        "material.austenite_modulus"
+    );
+    assert_eq!(
+        refused(&|s| s.environment.ambient = 0.0),
+        "environment.ambient"
+    );
+    assert_eq!(
+        refused(&|s| s.drive = Drive::Pulse {
+            current: 1.0,
+            width: -1.0,
+            start: 0.0
+        }),
+        "drive.width"
+    );
+    assert_eq!(refused(&|s| s.actuator.paths = 5), "actuator.paths");
+    assert_eq!(refused(&|s| s.simulation.rtol = 0.5), "simulation.rtol");
+    assert_eq!(
+        refused(&|s| s.simulation.max_temperature = s.environment.ambient),
+        "simulation.max_temperature"
+    );
+    assert_eq!(
+        refused(&|s| s.supply.max_current = 0.0),
+        "supply.max_current"
+    );
 }

@@ -1,12 +1,14 @@
 //! A validated, typed simulation scenario in SI units: what the configuration layer produces and
 //! what the simulator, `check`, `curves`, sweeps and design consume. No file-format knowledge here.
 
+use crate::error::{check, Invalid};
 use crate::model::actuator::ActuatorSpec;
 use crate::model::drive::{Drive, Supply};
 use crate::model::load::{Inertia, Load};
 use crate::model::material::Material;
 use crate::model::phase::KineticsKind;
 use crate::model::thermal::Cooling;
+use crate::units::{format_quantity, Dimension};
 
 /// Thermal constants entered directly in the paper's form dT/dt = C i² − a (T − T∞) [LGH97 eq. 2–4].
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -104,4 +106,162 @@ pub struct Scenario {
     /// What the drive's waveform prescribes (a current by default).
     pub supply: Supply,
     pub simulation: SimulationSettings,
+}
+
+impl Environment {
+    /// Checks the surroundings (fields named as in the `[environment]` table): a positive, finite
+    /// ambient; positive h (h2 ≥ 0) when given; positive lumped C and a.
+    pub fn validate(&self) -> Result<(), Invalid> {
+        const P: &str = "environment";
+        use Dimension as D;
+        check::positive(P, "ambient", self.ambient, D::Temperature)?;
+        check::finite(P, "ambient", self.ambient, D::Temperature)?;
+        match self.cooling {
+            Cooling::Natural(_) => {}
+            Cooling::Constant(h) => {
+                check::positive(P, "heat_transfer", h, D::HeatTransfer)?;
+                check::finite(P, "heat_transfer", h, D::HeatTransfer)?;
+            }
+            Cooling::Quadratic { h0, h2 } => {
+                check::positive(P, "heat_transfer", h0, D::HeatTransfer)?;
+                check::finite(P, "heat_transfer", h0, D::HeatTransfer)?;
+                check::non_negative(P, "heat_transfer_quadratic", h2, D::HeatTransferQuadratic)?;
+                check::finite(P, "heat_transfer_quadratic", h2, D::HeatTransferQuadratic)?;
+            }
+        }
+        if let Some(l) = self.lumped {
+            check::positive(P, "thermal_C", l.c, D::ThermalC)?;
+            check::finite(P, "thermal_C", l.c, D::ThermalC)?;
+            check::positive(P, "thermal_a", l.a, D::Rate)?;
+            check::finite(P, "thermal_a", l.a, D::Rate)?;
+        }
+        Ok(())
+    }
+}
+
+impl SimulationSettings {
+    /// Checks the integrator settings (fields named as in the `[simulation]` table): positive
+    /// duration, output interval (not above the duration), tolerances (rtol in (0, 0.1)), largest
+    /// step and κ; a positive maximum temperature and step budget.
+    pub fn validate(&self) -> Result<(), Invalid> {
+        const P: &str = "simulation";
+        use Dimension as D;
+        check::positive(P, "duration", self.duration, D::Time)?;
+        check::finite(P, "duration", self.duration, D::Time)?;
+        check::positive(P, "output_interval", self.output_interval, D::Time)?;
+        if self.output_interval > self.duration {
+            return Err(Invalid::message(
+                P,
+                "output_interval",
+                None,
+                self.output_interval,
+                format!(
+                    "{} must not exceed simulation.duration ({})",
+                    format_quantity(self.output_interval, D::Time),
+                    format_quantity(self.duration, D::Time)
+                ),
+            ));
+        }
+        if !(self.rtol > 0.0 && self.rtol < 0.1) {
+            return Err(Invalid::expected(
+                P,
+                "rtol",
+                self.rtol,
+                D::Dimensionless,
+                "a tolerance in (0, 0.1)",
+            ));
+        }
+        check::positive(
+            P,
+            "atol_temperature",
+            self.atol_temperature,
+            D::TemperatureDifference,
+        )?;
+        check::finite(
+            P,
+            "atol_temperature",
+            self.atol_temperature,
+            D::TemperatureDifference,
+        )?;
+        check::positive(P, "max_step", self.max_step, D::Time)?;
+        check::positive(P, "max_temperature", self.max_temperature, D::Temperature)?;
+        check::finite(P, "max_temperature", self.max_temperature, D::Temperature)?;
+        if self.max_steps == 0 {
+            return Err(Invalid::expected(
+                P,
+                "max_steps",
+                0.0,
+                D::Dimensionless,
+                "an integer >= 1",
+            ));
+        }
+        if let KineticsKind::Ikuta { kappa } = self.kinetics {
+            check::positive(P, "kappa", kappa, D::Dimensionless)?;
+            check::finite(P, "kappa", kappa, D::Dimensionless)?;
+        }
+        Ok(())
+    }
+}
+
+impl Scenario {
+    /// Checks the whole scenario, part by part (material, actuator, environment, load and its
+    /// dynamics, the antagonist, drive, supply, settings), and across parts: an antagonist exactly
+    /// with `Load::Antagonist`, and a maximum temperature above the ambient. Whatever built the
+    /// scenario (a file, code, an optimiser), this is the physical check.
+    pub fn validate(&self) -> Result<(), Invalid> {
+        self.material.validate()?;
+        self.actuator.validate()?;
+        self.environment.validate()?;
+        self.load.validate()?;
+        if let Some(i) = &self.inertia {
+            i.validate()?;
+        }
+        match (&self.load, &self.antagonist) {
+            (Load::Antagonist, Some(a)) => {
+                a.actuator.validate().map_err(|e| e.in_part("antagonist"))?;
+                a.drive
+                    .validate()
+                    .map_err(|e| e.in_part("antagonist_drive"))?;
+                a.supply
+                    .validate()
+                    .map_err(|e| e.in_part("antagonist_supply"))?;
+            }
+            (Load::Antagonist, None) => {
+                return Err(Invalid::message(
+                    "load",
+                    "kind",
+                    None,
+                    f64::NAN,
+                    "load.kind = \"antagonist\" needs an antagonist",
+                ))
+            }
+            (_, Some(_)) => {
+                return Err(Invalid::message(
+                    "antagonist",
+                    "kind",
+                    None,
+                    f64::NAN,
+                    "an antagonist is only allowed with load.kind = \"antagonist\"",
+                ))
+            }
+            (_, None) => {}
+        }
+        self.drive.validate()?;
+        self.supply.validate()?;
+        self.simulation.validate()?;
+        if self.simulation.max_temperature <= self.environment.ambient {
+            return Err(Invalid::message(
+                "simulation",
+                "max_temperature",
+                None,
+                self.simulation.max_temperature,
+                format!(
+                    "expected a temperature above the ambient ({}), found {}",
+                    format_quantity(self.environment.ambient, Dimension::Temperature),
+                    format_quantity(self.simulation.max_temperature, Dimension::Temperature)
+                ),
+            ));
+        }
+        Ok(())
+    }
 }

@@ -1,16 +1,15 @@
 //! From a [`Config`] (values as written) to a validated, SI [`Scenario`].
 
-use super::presets::{preset, set_field};
-use super::schema::{
-    KeyDoc, KeyKind, MATERIAL_FIELDS, MAX_DRIVE_EDGES, MAX_DRIVE_POINTS, MAX_FORCED_STEPS,
-};
+use super::presets::preset;
+use super::schema::{KeyDoc, KeyKind, MAX_DRIVE_EDGES, MAX_DRIVE_POINTS, MAX_FORCED_STEPS};
 use super::{key_doc, suggest, Config, ConfigError, Raw};
+use crate::error::Invalid;
 use crate::model::actuator::ActuatorSpec;
 use crate::model::constitutive::Sublayers;
 use crate::model::drive::Drive;
 use crate::model::geometry::{Geometry, GeometryError, Memory, Wire, Woven};
 use crate::model::load::{CellSprings, Inertia, Load};
-use crate::model::material::Material;
+use crate::model::material::{self, Material};
 use crate::model::phase::{KineticsKind, IKUTA_KAPPA};
 use crate::model::thermal::{Cooling, Fluid, ZERO_CELSIUS};
 use crate::scenario::{Antagonist, Environment, LumpedThermal, Scenario, SimulationSettings};
@@ -436,44 +435,61 @@ pub(crate) fn build(cfg: &Config) -> Result<Built, ConfigError> {
         None
     };
     let simulation = b.simulation()?;
-    if simulation.max_temperature <= environment.ambient {
-        return Err(b.err(
-            "simulation.max_temperature",
-            format!(
-                "expected a temperature above the ambient ({}), found {}",
-                format_quantity(environment.ambient, Dimension::Temperature),
-                format_quantity(simulation.max_temperature, Dimension::Temperature)
-            ),
-        ));
-    }
-    b.drive_edges("drive", &drive, simulation.duration)?;
-    if let Some(a) = &antagonist {
-        b.drive_edges("antagonist_drive", &a.drive, simulation.duration)?;
-    }
-    b.lumped_check(&environment, &actuator, &drive);
     let name = Path::new(cfg.name())
         .file_stem()
         .map(|s| s.to_string_lossy().into_owned())
         .filter(|s| !s.is_empty())
         .unwrap_or_else(|| cfg.name().to_string());
+    let scenario = Scenario {
+        name,
+        material,
+        actuator,
+        environment,
+        load,
+        inertia,
+        antagonist,
+        drive,
+        supply: Default::default(),
+        simulation,
+    };
+    // every part was checked where it was built; this adds the checks across parts
+    scenario.validate().map_err(|e| {
+        b.located(&e, |f| match (e.part, f) {
+            ("actuator", "paths") => "electrical.paths".to_string(),
+            (part, f) => format!("{part}.{f}"),
+        })
+    })?;
+    let duration = scenario.simulation.duration;
+    b.drive_edges("drive", &scenario.drive, duration)?;
+    if let Some(a) = &scenario.antagonist {
+        b.drive_edges("antagonist_drive", &a.drive, duration)?;
+    }
+    b.lumped_check(&scenario.environment, &scenario.actuator, &scenario.drive);
     Ok(Built {
-        scenario: Scenario {
-            name,
-            material,
-            actuator,
-            environment,
-            load,
-            inertia,
-            antagonist,
-            drive,
-            supply: Default::default(),
-            simulation,
-        },
+        scenario,
         warnings: b.warnings,
     })
 }
 
 impl B<'_> {
+    /// The configuration error for a model type's refusal: at the key `key_of(field)` (or of the
+    /// related field, when the user wrote that one and not this), quoting the value as written.
+    fn located(&self, e: &Invalid, key_of: impl Fn(&str) -> String) -> ConfigError {
+        let mut key = key_of(e.field);
+        if let Some(r) = e.related {
+            if !self.is_set(&key) {
+                key = key_of(r);
+            }
+        }
+        match &e.expected {
+            Some(x) => self.err(
+                &key,
+                format!("expected {x}, found {}", self.found(&key, e.value)),
+            ),
+            None => self.err(&key, e.message.clone()),
+        }
+    }
+
     fn err(&self, key: &str, msg: impl Into<String>) -> ConfigError {
         self.cfg.error_at(key, msg)
     }
@@ -704,85 +720,17 @@ impl B<'_> {
         let mut m = preset(name)
             .ok_or_else(|| self.err("material.preset", format!("no preset \"{name}\"")))?
             .material;
-        for (field, _) in MATERIAL_FIELDS {
+        for (field, _) in material::FIELDS {
             let key = format!("material.{field}");
             if let Some(v) = self.q(&key)? {
-                set_field(&mut m, field, v);
+                if let Some(f) = m.field_mut(field) {
+                    *f = v;
+                }
             }
         }
         let k = |f: &str| format!("material.{f}");
-        for f in [
-            "density",
-            "specific_heat",
-            "resistivity_martensite",
-            "resistivity_austenite",
-            "resistivity_reference_temperature",
-            "austenite_start",
-            "austenite_finish",
-            "martensite_start",
-            "martensite_finish",
-            "stress_slope_austenite",
-            "stress_slope_martensite",
-            "austenite_modulus",
-            "martensite_modulus",
-            "detwinning_stress",
-            "detwinned_modulus",
-            "thermal_conductivity",
-        ] {
-            let v = super::presets::get_field(&m, f).unwrap_or(f64::NAN);
-            self.positive(&k(f), v)?;
-        }
-        self.non_negative(&k("latent_heat"), m.latent_heat)?;
-        self.non_negative(&k("plateau_modulus"), m.plateau_modulus)?;
-        if !(0.0..=1.0).contains(&m.emissivity) {
-            return Err(self.err(
-                &k("emissivity"),
-                format!(
-                    "expected an emissivity in [0, 1], found {}",
-                    self.found(&k("emissivity"), m.emissivity)
-                ),
-            ));
-        }
-        if !(m.transformation_strain > 0.0 && m.transformation_strain < 0.2) {
-            return Err(self.err(
-                &k("transformation_strain"),
-                format!(
-                    "expected a strain in (0, 20 %), found {}",
-                    self.found(&k("transformation_strain"), m.transformation_strain)
-                ),
-            ));
-        }
+        m.validate().map_err(|e| self.located(&e, k))?;
         let c = |t: f64| format_quantity(t, Dimension::Temperature);
-        if m.austenite_finish <= m.austenite_start {
-            let key = if self.is_set(&k("austenite_finish")) {
-                k("austenite_finish")
-            } else {
-                k("austenite_start")
-            };
-            return Err(self.err(
-                &key,
-                format!(
-                    "austenite_finish (A_f = {}) must be above austenite_start (A_s = {})",
-                    c(m.austenite_finish),
-                    c(m.austenite_start)
-                ),
-            ));
-        }
-        if m.martensite_start <= m.martensite_finish {
-            let key = if self.is_set(&k("martensite_start")) {
-                k("martensite_start")
-            } else {
-                k("martensite_finish")
-            };
-            return Err(self.err(
-                &key,
-                format!(
-                    "martensite_start (M_s = {}) must be above martensite_finish (M_f = {})",
-                    c(m.martensite_start),
-                    c(m.martensite_finish)
-                ),
-            ));
-        }
         if m.martensite_modulus > m.austenite_modulus {
             let key = if self.is_set(&k("martensite_modulus")) {
                 k("martensite_modulus")
@@ -804,7 +752,7 @@ impl B<'_> {
             "martensite_start",
             "martensite_finish",
         ] {
-            let v = super::presets::get_field(&m, f).unwrap_or(0.0);
+            let v = m.field(f).unwrap_or(0.0);
             if v > ZERO_CELSIUS + 200.0 && self.is_set(&k(f)) {
                 self.warn(&k(f), format!("{} is above 200 °C", c(v)));
             }
@@ -991,20 +939,12 @@ impl B<'_> {
         }
         // cell springs (woven only; check_applies has rejected them on wires)
         let springs = if kind == "woven" {
-            let sk = src("spring_stiffness");
-            let pk2 = src("spring_preload");
-            let k = self.q(&sk)?;
-            let p = self.q(&pk2)?;
-            if k.is_some() || p.is_some() {
-                let k = self.non_negative(&sk, k.unwrap_or(0.0))?;
-                let p = self.non_negative(&pk2, p.unwrap_or(0.0))?;
-                Some(CellSprings {
-                    stiffness: k,
-                    preload: p,
-                })
-            } else {
-                None
-            }
+            let k = self.q(&src("spring_stiffness"))?;
+            let p = self.q(&src("spring_preload"))?;
+            (k.is_some() || p.is_some()).then(|| CellSprings {
+                stiffness: k.unwrap_or(0.0),
+                preload: p.unwrap_or(0.0),
+            })
         } else {
             None
         };
@@ -1017,32 +957,19 @@ impl B<'_> {
             Side::Antagonist => "antagonist.paths".to_string(),
         };
         let paths = self.int(&paths_key)?.unwrap_or(1) as u32;
-        let n = geometry.fiber_count();
-        if !n.is_multiple_of(paths) {
-            let detail = match &geometry {
-                Geometry::Woven(w) => format!(
-                    "2 × {} notches × {} cells = {n} fibres",
-                    w.notches,
-                    w.cells()
-                ),
-                Geometry::Wire(w) => format!("{} wires", w.count),
-            };
-            let divisors = divisors(n);
-            let shown: Vec<String> = divisors.iter().take(16).map(|d| d.to_string()).collect();
-            let more = if divisors.len() > 16 { ", ..." } else { "" };
-            return Err(self.err(
-                &paths_key,
-                format!(
-                    "{paths} parallel paths do not divide the fibres evenly ({detail}); choose a divisor of {n}: {}{more}",
-                    shown.join(", ")
-                ),
-            ));
-        }
-        Ok(ActuatorSpec {
+        let spec = ActuatorSpec {
             geometry,
             paths,
             springs,
-        })
+        };
+        spec.validate().map_err(|e| {
+            self.located(&e, |f| match f {
+                "paths" => paths_key.clone(),
+                "prestrain" => pk.clone(),
+                _ => src(f),
+            })
+        })?;
+        Ok(spec)
     }
 
     /// The memorized length: exactly one of prestrain (in (-50 %, 50 %)) and free stroke.
@@ -1093,7 +1020,6 @@ impl B<'_> {
     fn environment(&mut self) -> Result<Environment, ConfigError> {
         let ak = "environment.ambient";
         let ambient = self.q_or(ak, ZERO_CELSIUS + 20.0)?;
-        let ambient = self.positive(ak, ambient)?;
         if ambient > ZERO_CELSIUS + 200.0 {
             self.warn(
                 ak,
@@ -1110,14 +1036,8 @@ impl B<'_> {
         };
         let hk = "environment.heat_transfer";
         let h2k = "environment.heat_transfer_quadratic";
-        let h = match self.q(hk)? {
-            Some(h) => Some(self.positive(hk, h)?),
-            None => None,
-        };
-        let h2 = match self.q(h2k)? {
-            Some(v) => Some(self.non_negative(h2k, v)?),
-            None => None,
-        };
+        let h = self.q(hk)?;
+        let h2 = self.q(h2k)?;
         let cooling = match (h, h2) {
             (Some(h0), Some(h2)) => Cooling::Quadratic { h0, h2 },
             (Some(h), None) => Cooling::Constant(h),
@@ -1138,10 +1058,7 @@ impl B<'_> {
         let ck = "environment.thermal_C";
         let ak2 = "environment.thermal_a";
         let lumped = match (self.q(ck)?, self.q(ak2)?) {
-            (Some(c), Some(a)) => Some(LumpedThermal {
-                c: self.positive(ck, c)?,
-                a: self.positive(ak2, a)?,
-            }),
+            (Some(c), Some(a)) => Some(LumpedThermal { c, a }),
             (None, None) => None,
             (Some(_), None) => {
                 return Err(self.err(ck, "needs environment.thermal_a too: give both or neither"))
@@ -1150,11 +1067,14 @@ impl B<'_> {
                 return Err(self.err(ak2, "needs environment.thermal_C too: give both or neither"))
             }
         };
-        Ok(Environment {
+        let env = Environment {
             ambient,
             cooling,
             lumped,
-        })
+        };
+        env.validate()
+            .map_err(|e| self.located(&e, |f| format!("environment.{f}")))?;
+        Ok(env)
     }
 
     fn load(&mut self, kind: &str) -> Result<Load, ConfigError> {
@@ -1183,11 +1103,13 @@ impl B<'_> {
             }
             return Ok(None);
         }
-        let m = self.q_req("load.mass", "")?;
-        let mass = self.positive("load.mass", m)?;
-        let c = self.q_or("load.damping", 0.0)?;
-        let damping = self.non_negative("load.damping", c)?;
-        Ok(Some(Inertia { mass, damping }))
+        let mass = self.q_req("load.mass", "")?;
+        let damping = self.q_or("load.damping", 0.0)?;
+        let inertia = Inertia { mass, damping };
+        inertia
+            .validate()
+            .map_err(|e| self.located(&e, |f| format!("load.{f}")))?;
+        Ok(Some(inertia))
     }
 
     fn drive(&mut self, table: &str) -> Result<Drive, ConfigError> {
@@ -1196,16 +1118,14 @@ impl B<'_> {
         self.check_applies(table, &kind_key, kind, DRIVE_APPLIES)?;
         let key = |n: &str| format!("{table}.{n}");
         let ctx = format!("for {kind_key} = \"{kind}\"");
-        Ok(match kind {
+        let drive = match kind {
             "constant" => Drive::Constant {
                 current: self.q_req(&key("current"), &ctx)?,
             },
             "pulse" => {
                 let current = self.q_req(&key("current"), &ctx)?;
-                let w = self.q_req(&key("width"), &ctx)?;
-                let width = self.positive(&key("width"), w)?;
-                let s = self.q_or(&key("start"), 0.0)?;
-                let start = self.non_negative(&key("start"), s)?;
+                let width = self.q_req(&key("width"), &ctx)?;
+                let start = self.q_or(&key("start"), 0.0)?;
                 Drive::Pulse {
                     current,
                     width,
@@ -1214,22 +1134,10 @@ impl B<'_> {
             }
             "pwm" => {
                 let current = self.q_req(&key("current"), &ctx)?;
-                let p = self.q_req(&key("period"), &ctx)?;
-                let period = self.positive(&key("period"), p)?;
-                let dk = key("duty");
-                let duty = self.q_req(&dk, &ctx)?;
-                if !(duty > 0.0 && duty <= 1.0) {
-                    return Err(self.err(
-                        &dk,
-                        format!(
-                            "expected a duty cycle with 0 < duty <= 1 (e.g. \"25 %\" or 0.25), found {}",
-                            self.found(&dk, duty)
-                        ),
-                    ));
-                }
+                let period = self.q_req(&key("period"), &ctx)?;
+                let duty = self.q_req(&key("duty"), &ctx)?;
                 let count = self.int(&key("count"))?.map(|c| c as u32);
-                let s = self.q_or(&key("start"), 0.0)?;
-                let start = self.non_negative(&key("start"), s)?;
+                let start = self.q_or(&key("start"), 0.0)?;
                 Drive::Pwm {
                     current,
                     period,
@@ -1280,7 +1188,11 @@ impl B<'_> {
                 Drive::Table { points }
             }
             _ => Drive::Off,
-        })
+        };
+        drive
+            .validate()
+            .map_err(|e| self.located(&e, |f| format!("{table}.{f}")))?;
+        Ok(drive)
     }
 
     /// Refuses a pulse train with more than [`MAX_DRIVE_EDGES`] edges within the duration: each
@@ -1316,27 +1228,51 @@ impl B<'_> {
 
     fn simulation(&mut self) -> Result<SimulationSettings, ConfigError> {
         let d = SimulationSettings::default();
-        let dk = "simulation.duration";
-        let duration = self.q_or(dk, d.duration)?;
-        let duration = self.positive(dk, duration)?;
+        let duration = self.q_or("simulation.duration", d.duration)?;
         let ok = "simulation.output_interval";
-        let output_interval = match self.q(ok)? {
-            Some(v) => {
-                let v = self.positive(ok, v)?;
-                if v > duration {
+        let output_interval = self.q_or(ok, d.output_interval.min(duration))?;
+        let rtol = self.q_or("simulation.rtol", d.rtol)?;
+        let atol_temperature = self.q_or("simulation.atol_temperature", d.atol_temperature)?;
+        let mk = "simulation.max_step";
+        let max_step = self.q_or(mk, d.max_step)?;
+        let max_temperature = self.q_or("simulation.max_temperature", d.max_temperature)?;
+        let max_steps = match self.int("simulation.max_steps")? {
+            Some(n) => n as u64,
+            None => d.max_steps,
+        };
+        let kinetics = match self.text("simulation.kinetics")? {
+            "tanaka" => {
+                if self.is_set("simulation.kappa") {
                     return Err(self.err(
-                        ok,
-                        format!(
-                            "{} must not exceed simulation.duration ({})",
-                            format_quantity(v, Dimension::Time),
-                            format_quantity(duration, Dimension::Time)
-                        ),
+                        "simulation.kappa",
+                        "does not apply to simulation.kinetics = \"tanaka\"; it is for \"ikuta\"",
                     ));
                 }
-                v
+                KineticsKind::Tanaka
             }
-            None => d.output_interval.min(duration),
+            _ => KineticsKind::Ikuta {
+                kappa: self.q_or("simulation.kappa", IKUTA_KAPPA)?,
+            },
         };
+        let sublayers = match self.text("simulation.sublayers")? {
+            "series" => Sublayers::Series,
+            _ => Sublayers::Parallel,
+        };
+        let settings = SimulationSettings {
+            duration,
+            output_interval,
+            rtol,
+            atol_temperature,
+            max_step,
+            max_temperature,
+            max_steps,
+            kinetics,
+            sublayers,
+        };
+        settings
+            .validate()
+            .map_err(|e| self.located(&e, |f| format!("simulation.{f}")))?;
+        // the work the settings ask for (not physics: what this program accepts)
         let rows = duration / output_interval;
         let max_rows = crate::sim::MAX_SAMPLES as f64;
         if rows > max_rows * (1.0 + 1e-9) {
@@ -1350,31 +1286,6 @@ impl B<'_> {
                 ),
             ));
         }
-        let rk = "simulation.rtol";
-        let rtol = self.q_or(rk, d.rtol)?;
-        if !(rtol > 0.0 && rtol < 0.1) {
-            return Err(self.err(
-                rk,
-                format!(
-                    "expected a tolerance in (0, 0.1), found {}",
-                    self.found(rk, rtol)
-                ),
-            ));
-        }
-        let tk = "simulation.atol_temperature";
-        let atol = self.q_or(tk, d.atol_temperature)?;
-        let atol_temperature = self.positive(tk, atol)?;
-        let mk = "simulation.max_step";
-        let max_step = match self.q(mk)? {
-            Some(v) => self.positive(mk, v)?,
-            None => d.max_step,
-        };
-        let xk = "simulation.max_temperature";
-        let max_temperature = self.q_or(xk, crate::scenario::DEFAULT_MAX_TEMPERATURE)?;
-        let max_steps = match self.int("simulation.max_steps")? {
-            Some(n) => n as u64,
-            None => crate::scenario::DEFAULT_MAX_STEPS,
-        };
         if duration / max_step > MAX_FORCED_STEPS {
             return Err(self.err(
                 mk,
@@ -1388,39 +1299,7 @@ impl B<'_> {
                 ),
             ));
         }
-        let kinetics = match self.text("simulation.kinetics")? {
-            "tanaka" => {
-                if self.is_set("simulation.kappa") {
-                    return Err(self.err(
-                        "simulation.kappa",
-                        "does not apply to simulation.kinetics = \"tanaka\"; it is for \"ikuta\"",
-                    ));
-                }
-                KineticsKind::Tanaka
-            }
-            _ => {
-                let kk = "simulation.kappa";
-                let kappa = self.q_or(kk, IKUTA_KAPPA)?;
-                KineticsKind::Ikuta {
-                    kappa: self.positive(kk, kappa)?,
-                }
-            }
-        };
-        let sublayers = match self.text("simulation.sublayers")? {
-            "series" => Sublayers::Series,
-            _ => Sublayers::Parallel,
-        };
-        Ok(SimulationSettings {
-            duration,
-            output_interval,
-            rtol,
-            atol_temperature,
-            max_step,
-            max_temperature,
-            max_steps,
-            kinetics,
-            sublayers,
-        })
+        Ok(settings)
     }
 
     /// Warns when user-entered C and a give a steady temperature rise C i²/a outside 1–500 K.
@@ -1447,32 +1326,9 @@ impl B<'_> {
     }
 }
 
-fn divisors(n: u32) -> Vec<u32> {
-    let mut small = Vec::new();
-    let mut large = Vec::new();
-    let mut d = 1u32;
-    while (d as u64) * (d as u64) <= n as u64 {
-        if n.is_multiple_of(d) {
-            small.push(d);
-            if d != n / d {
-                large.push(n / d);
-            }
-        }
-        d += 1;
-    }
-    small.extend(large.into_iter().rev());
-    small
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
-
-    #[test]
-    fn divisors_are_sorted() {
-        assert_eq!(divisors(84), vec![1, 2, 3, 4, 6, 7, 12, 14, 21, 28, 42, 84]);
-        assert_eq!(divisors(1), vec![1]);
-    }
 
     #[test]
     fn csv_rows_with_and_without_header() {

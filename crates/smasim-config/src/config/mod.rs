@@ -52,25 +52,18 @@ pub struct ConfigError {
 
 impl ConfigError {
     fn render(&self) -> String {
-        let mut s = String::new();
-        if !self.file.is_empty() {
-            s.push_str(&self.file);
-            if let Some(l) = self.line {
-                s.push_str(&format!(":{l}"));
-            }
-            s.push_str(": ");
-        }
-        if let Some(k) = &self.key {
-            s.push_str(&format!("key `{k}`: "));
-        }
-        s.push_str(&self.message);
-        s
+        crate::error::render_located(&self.file, self.line, self.key.as_deref(), &self.message)
     }
 }
 
 impl From<ConfigError> for crate::Error {
     fn from(e: ConfigError) -> Self {
-        crate::Error::Input(e.to_string())
+        crate::Error::Invalid {
+            file: e.file,
+            line: e.line,
+            key: e.key,
+            message: e.message,
+        }
     }
 }
 

@@ -2,8 +2,8 @@
 //! binary. Each file has a `[preset]` table (name, title, source, notes) and a `[material]` table
 //! that sets every material value, with units.
 
-use super::schema::{MATERIAL_FIELDS, PRESET_NAMES};
-use crate::model::material::Material;
+use super::schema::PRESET_NAMES;
+use crate::model::material::{Material, FIELDS};
 use crate::units;
 use std::sync::OnceLock;
 
@@ -52,77 +52,9 @@ pub fn preset(name: &str) -> Option<Preset> {
     presets().into_iter().find(|p| p.name == name)
 }
 
-/// A material with every value NaN (to be filled field by field).
-fn blank(name: &str) -> Material {
-    let n = f64::NAN;
-    Material {
-        name: name.to_string(),
-        density: n,
-        specific_heat: n,
-        latent_heat: n,
-        resistivity_martensite: n,
-        resistivity_austenite: n,
-        resistivity_temperature_coefficient: n,
-        resistivity_reference_temperature: n,
-        austenite_start: n,
-        austenite_finish: n,
-        martensite_start: n,
-        martensite_finish: n,
-        stress_slope_austenite: n,
-        stress_slope_martensite: n,
-        austenite_modulus: n,
-        martensite_modulus: n,
-        detwinning_stress: n,
-        plateau_modulus: n,
-        transformation_strain: n,
-        detwinned_modulus: n,
-        emissivity: n,
-        thermal_conductivity: n,
-    }
-}
-
-fn field_mut<'a>(m: &'a mut Material, field: &str) -> Option<&'a mut f64> {
-    Some(match field {
-        "density" => &mut m.density,
-        "specific_heat" => &mut m.specific_heat,
-        "latent_heat" => &mut m.latent_heat,
-        "resistivity_martensite" => &mut m.resistivity_martensite,
-        "resistivity_austenite" => &mut m.resistivity_austenite,
-        "resistivity_temperature_coefficient" => &mut m.resistivity_temperature_coefficient,
-        "resistivity_reference_temperature" => &mut m.resistivity_reference_temperature,
-        "austenite_start" => &mut m.austenite_start,
-        "austenite_finish" => &mut m.austenite_finish,
-        "martensite_start" => &mut m.martensite_start,
-        "martensite_finish" => &mut m.martensite_finish,
-        "stress_slope_austenite" => &mut m.stress_slope_austenite,
-        "stress_slope_martensite" => &mut m.stress_slope_martensite,
-        "austenite_modulus" => &mut m.austenite_modulus,
-        "martensite_modulus" => &mut m.martensite_modulus,
-        "detwinning_stress" => &mut m.detwinning_stress,
-        "plateau_modulus" => &mut m.plateau_modulus,
-        "transformation_strain" => &mut m.transformation_strain,
-        "detwinned_modulus" => &mut m.detwinned_modulus,
-        "emissivity" => &mut m.emissivity,
-        "thermal_conductivity" => &mut m.thermal_conductivity,
-        _ => return None,
-    })
-}
-
-/// Sets one material value by its key name (SI); false if there is no such field.
-pub(crate) fn set_field(m: &mut Material, field: &str, value: f64) -> bool {
-    match field_mut(m, field) {
-        Some(f) => {
-            *f = value;
-            true
-        }
-        None => false,
-    }
-}
-
 /// One material value by its key name (SI).
 pub fn get_field(m: &Material, field: &str) -> Option<f64> {
-    let mut c = m.clone();
-    field_mut(&mut c, field).map(|f| *f)
+    m.field(field)
 }
 
 fn parse_preset(name: &'static str, text: &str) -> Result<Preset, String> {
@@ -146,9 +78,9 @@ fn parse_preset(name: &'static str, text: &str) -> Result<Preset, String> {
         .get("material")
         .and_then(|v| v.as_table())
         .ok_or("no [material] table")?;
-    let mut m = blank(name);
+    let mut m = Material::blank(name);
     for (key, v) in values {
-        let dim = MATERIAL_FIELDS
+        let dim = FIELDS
             .iter()
             .find(|(f, _)| f == key)
             .map(|(_, d)| *d)
@@ -160,9 +92,11 @@ fn parse_preset(name: &'static str, text: &str) -> Result<Preset, String> {
             other => return Err(format!("`{key}`: expected a quantity, found {other}")),
         }
         .map_err(|e| format!("`{key}`: {e}"))?;
-        set_field(&mut m, key, parsed.value);
+        if let Some(f) = m.field_mut(key) {
+            *f = parsed.value;
+        }
     }
-    for (field, _) in MATERIAL_FIELDS {
+    for (field, _) in FIELDS {
         if get_field(&m, field).is_none_or(f64::is_nan) {
             return Err(format!("`material.{field}` is missing"));
         }

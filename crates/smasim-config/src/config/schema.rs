@@ -64,32 +64,7 @@ pub(crate) const SUBLAYERS: &[&str] = &["parallel", "series"];
 /// The material fields that `[material]` overrides and preset files set, with their dimensions
 /// (in the order of [`crate::model::material::Material`]; for listing presets).
 pub const MATERIAL_KEYS: &[(&str, Dimension)] = MATERIAL_FIELDS;
-pub(crate) const MATERIAL_FIELDS: &[(&str, Dimension)] = &[
-    ("density", D::Density),
-    ("specific_heat", D::SpecificHeat),
-    ("latent_heat", D::SpecificEnergy),
-    ("resistivity_martensite", D::Resistivity),
-    ("resistivity_austenite", D::Resistivity),
-    (
-        "resistivity_temperature_coefficient",
-        D::TemperatureCoefficient,
-    ),
-    ("resistivity_reference_temperature", D::Temperature),
-    ("austenite_start", D::Temperature),
-    ("austenite_finish", D::Temperature),
-    ("martensite_start", D::Temperature),
-    ("martensite_finish", D::Temperature),
-    ("stress_slope_austenite", D::StressSlope),
-    ("stress_slope_martensite", D::StressSlope),
-    ("austenite_modulus", D::Pressure),
-    ("martensite_modulus", D::Pressure),
-    ("detwinning_stress", D::Pressure),
-    ("plateau_modulus", D::Pressure),
-    ("transformation_strain", D::Dimensionless),
-    ("detwinned_modulus", D::Pressure),
-    ("emissivity", D::Dimensionless),
-    ("thermal_conductivity", D::ThermalConductivity),
-];
+pub(crate) const MATERIAL_FIELDS: &[(&str, Dimension)] = crate::model::material::FIELDS;
 
 const FROM_PRESET: &str = "preset";
 

@@ -1,10 +1,12 @@
 //! One SMA actuator: geometry + material + electrical wiring + internal preload springs.
 //! Maps (length, ξ, T) to pull, stress, resistance and heat, all SI.
 
+use crate::error::{check, Invalid};
 use crate::model::constitutive::Constitutive;
 use crate::model::geometry::{Geometry, Kinematics};
 use crate::model::load::CellSprings;
 use crate::model::material::Material;
+use crate::units::Dimension;
 use std::f64::consts::PI;
 
 /// The physical description of one actuator.
@@ -94,5 +96,128 @@ impl ActuatorSpec {
         PI * self.geometry.fiber_diameter()
             * self.geometry.memorized_fiber_length()
             * (1.0 + strain.max(0.0)).sqrt()
+    }
+}
+
+/// The divisors of n, ascending.
+pub fn divisors(n: u32) -> Vec<u32> {
+    let mut small = Vec::new();
+    let mut large = Vec::new();
+    let mut d = 1u32;
+    while (d as u64) * (d as u64) <= n as u64 {
+        if n.is_multiple_of(d) {
+            small.push(d);
+            if d != n / d {
+                large.push(n / d);
+            }
+        }
+        d += 1;
+    }
+    small.extend(large.into_iter().rev());
+    small
+}
+
+impl ActuatorSpec {
+    /// Checks the actuator (fields named as in the `[actuator]` table; `paths` is
+    /// `electrical.paths`): positive diameters and lengths, at least 2 disks and notches, an
+    /// offset angle in (0, 180°], a non-negative disk thickness, a positive memorized length,
+    /// non-negative cell springs, and a number of parallel paths that divides the fibres.
+    pub fn validate(&self) -> Result<(), Invalid> {
+        const P: &str = "actuator";
+        use Dimension::{Angle, Dimensionless, Force, Length, Stiffness};
+        match &self.geometry {
+            Geometry::Woven(w) => {
+                check::positive(P, "fiber_diameter", w.fiber_diameter, Length)?;
+                if w.disks < 2 {
+                    return Err(Invalid::expected(
+                        P,
+                        "disks",
+                        w.disks as f64,
+                        Dimensionless,
+                        "an integer >= 2",
+                    ));
+                }
+                if w.notches < 2 {
+                    return Err(Invalid::expected(
+                        P,
+                        "notches",
+                        w.notches as f64,
+                        Dimensionless,
+                        "an integer >= 2",
+                    ));
+                }
+                if !(w.offset_angle > 0.0 && w.offset_angle <= PI) {
+                    return Err(Invalid::expected(
+                        P,
+                        "offset_angle",
+                        w.offset_angle,
+                        Angle,
+                        "an angle in (0, 180 deg]",
+                    ));
+                }
+                check::positive(P, "notch_diameter", w.notch_diameter, Length)?;
+                check::non_negative(P, "disk_thickness", w.disk_thickness, Length)?;
+                check::finite(P, "disk_thickness", w.disk_thickness, Length)?;
+                check::positive(P, "gap", w.rest_gap, Length)?;
+                check::positive(P, "prestrain", w.memorized_fiber_length, Length)?;
+                for (f, v) in [
+                    ("fiber_diameter", w.fiber_diameter),
+                    ("notch_diameter", w.notch_diameter),
+                    ("gap", w.rest_gap),
+                    ("prestrain", w.memorized_fiber_length),
+                ] {
+                    check::finite(P, f, v, Length)?;
+                }
+            }
+            Geometry::Wire(w) => {
+                check::positive(P, "diameter", w.diameter, Length)?;
+                check::finite(P, "diameter", w.diameter, Length)?;
+                if w.count < 1 {
+                    return Err(Invalid::expected(
+                        P,
+                        "count",
+                        0.0,
+                        Dimensionless,
+                        "an integer >= 1",
+                    ));
+                }
+                check::positive(P, "length", w.rest_length, Length)?;
+                check::finite(P, "length", w.rest_length, Length)?;
+                check::positive(P, "prestrain", w.memorized_length, Length)?;
+                check::finite(P, "prestrain", w.memorized_length, Length)?;
+            }
+        }
+        if let Some(s) = &self.springs {
+            check::non_negative(P, "spring_stiffness", s.stiffness, Stiffness)?;
+            check::finite(P, "spring_stiffness", s.stiffness, Stiffness)?;
+            check::non_negative(P, "spring_preload", s.preload, Force)?;
+            check::finite(P, "spring_preload", s.preload, Force)?;
+        }
+        let n = self.geometry.fiber_count();
+        let paths = self.paths;
+        if paths == 0 || !n.is_multiple_of(paths) {
+            let detail = match &self.geometry {
+                Geometry::Woven(w) => format!(
+                    "2 × {} notches × {} cells = {n} fibres",
+                    w.notches,
+                    w.cells()
+                ),
+                Geometry::Wire(w) => format!("{} wires", w.count),
+            };
+            let divisors = divisors(n);
+            let shown: Vec<String> = divisors.iter().take(16).map(|d| d.to_string()).collect();
+            let more = if divisors.len() > 16 { ", ..." } else { "" };
+            return Err(Invalid::message(
+                P,
+                "paths",
+                None,
+                paths as f64,
+                format!(
+                    "{paths} parallel paths do not divide the fibres evenly ({detail}); choose a divisor of {n}: {}{more}",
+                    shown.join(", ")
+                ),
+            ));
+        }
+        Ok(())
     }
 }

@@ -1,6 +1,9 @@
 //! Current drives: terminal current i(t) in amperes, with the instants where it is discontinuous
 //! (or its slope is) so that the integrator can land on them exactly.
 
+use crate::error::{check, Invalid};
+use crate::units::{fmt_num, Dimension};
+
 /// A terminal-current waveform, SI (A, s).
 #[derive(Debug, Clone, PartialEq)]
 pub enum Drive {
@@ -318,5 +321,123 @@ impl Supply {
         matches!(self.source, Source::Current)
             && self.max_current == f64::INFINITY
             && self.max_voltage == f64::INFINITY
+    }
+}
+
+impl Drive {
+    /// Checks the waveform (fields named as in the `[drive]` table): finite currents, a positive
+    /// pulse width and PWM period, non-negative start times, 0 < duty ≤ 1, at least one period,
+    /// table points with finite values and strictly increasing times.
+    pub fn validate(&self) -> Result<(), Invalid> {
+        const P: &str = "drive";
+        use Dimension::{Current, Dimensionless, Time};
+        match self {
+            Drive::Off => {}
+            Drive::Constant { current } => check::finite(P, "current", *current, Current)?,
+            Drive::Pulse {
+                current,
+                width,
+                start,
+            } => {
+                check::finite(P, "current", *current, Current)?;
+                check::positive(P, "width", *width, Time)?;
+                check::finite(P, "width", *width, Time)?;
+                check::non_negative(P, "start", *start, Time)?;
+                check::finite(P, "start", *start, Time)?;
+            }
+            Drive::Pwm {
+                current,
+                period,
+                duty,
+                count,
+                start,
+            } => {
+                check::finite(P, "current", *current, Current)?;
+                check::positive(P, "period", *period, Time)?;
+                check::finite(P, "period", *period, Time)?;
+                if !(*duty > 0.0 && *duty <= 1.0) {
+                    return Err(Invalid::expected(
+                        P,
+                        "duty",
+                        *duty,
+                        Dimensionless,
+                        "a duty cycle with 0 < duty <= 1 (e.g. \"25 %\" or 0.25)",
+                    ));
+                }
+                if *count == Some(0) {
+                    return Err(Invalid::expected(
+                        P,
+                        "count",
+                        0.0,
+                        Dimensionless,
+                        "an integer >= 1",
+                    ));
+                }
+                check::non_negative(P, "start", *start, Time)?;
+                check::finite(P, "start", *start, Time)?;
+            }
+            Drive::Table { points } => {
+                if points.is_empty() {
+                    return Err(Invalid::message(
+                        P,
+                        "points",
+                        None,
+                        f64::NAN,
+                        "needs at least one [time, current] pair",
+                    ));
+                }
+                for (n, w) in points.iter().enumerate() {
+                    if !(w.0.is_finite() && w.1.is_finite()) {
+                        return Err(Invalid::message(
+                            P,
+                            "points",
+                            None,
+                            if w.0.is_finite() { w.1 } else { w.0 },
+                            format!("point {}: expected finite numbers", n + 1),
+                        ));
+                    }
+                    if n > 0 && w.0 <= points[n - 1].0 {
+                        return Err(Invalid::message(
+                            P,
+                            "points",
+                            None,
+                            w.0,
+                            format!(
+                                "point {}: time {} s is not after the previous point's {} s (times must be strictly increasing)",
+                                n + 1,
+                                fmt_num(w.0),
+                                fmt_num(points[n - 1].0)
+                            ),
+                        ));
+                    }
+                }
+            }
+        }
+        Ok(())
+    }
+}
+
+impl Supply {
+    /// Checks the supply (fields named `max_current`, `max_voltage`, `source_resistance`):
+    /// positive limits (∞: none) and a finite, non-negative source resistance.
+    pub fn validate(&self) -> Result<(), Invalid> {
+        const P: &str = "supply";
+        check::positive(P, "max_current", self.max_current, Dimension::Current)?;
+        check::positive(P, "max_voltage", self.max_voltage, Dimension::Dimensionless)?;
+        if let Source::Voltage { source_resistance } = self.source {
+            check::non_negative(
+                P,
+                "source_resistance",
+                source_resistance,
+                Dimension::Dimensionless,
+            )?;
+            check::finite(
+                P,
+                "source_resistance",
+                source_resistance,
+                Dimension::Dimensionless,
+            )?;
+        }
+        Ok(())
     }
 }

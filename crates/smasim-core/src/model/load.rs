@@ -1,6 +1,9 @@
 //! External loads on the actuator's output. Sign convention: a load force is the tension it applies
 //! to the actuator (positive pulls it longer); the quasi-static balance is F_actuator(L) = F_load(L).
 
+use crate::error::{check, Invalid};
+use crate::units::Dimension;
+
 /// What the actuator pulls against.
 #[derive(Debug, Clone, PartialEq)]
 pub enum Load {
@@ -49,4 +52,29 @@ pub struct Inertia {
     pub mass: f64,
     /// Damping coefficient c, N·s/m (≥ 0).
     pub damping: f64,
+}
+
+impl Load {
+    /// Checks the load (fields named as in the `[load]` table): finite forces and stiffness (a
+    /// negative stiffness is a negative-stiffness mechanism, allowed).
+    pub fn validate(&self) -> Result<(), Invalid> {
+        match self {
+            Load::Force { force } => check::finite("load", "force", *force, Dimension::Force),
+            Load::Spring { stiffness, preload } => {
+                check::finite("load", "stiffness", *stiffness, Dimension::Stiffness)?;
+                check::finite("load", "preload", *preload, Dimension::Force)
+            }
+            Load::None | Load::Antagonist | Load::Blocked => Ok(()),
+        }
+    }
+}
+
+impl Inertia {
+    /// Checks the output's dynamics (`load.mass` > 0, `load.damping` ≥ 0, both finite).
+    pub fn validate(&self) -> Result<(), Invalid> {
+        check::positive("load", "mass", self.mass, Dimension::Mass)?;
+        check::finite("load", "mass", self.mass, Dimension::Mass)?;
+        check::non_negative("load", "damping", self.damping, Dimension::Damping)?;
+        check::finite("load", "damping", self.damping, Dimension::Damping)
+    }
 }
