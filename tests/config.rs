@@ -815,3 +815,93 @@ fn model_types_built_in_code_are_validated() {
         "supply.max_current"
     );
 }
+
+/// Scenarios that between them give every `Param` a value.
+fn param_scenarios() -> Vec<Scenario> {
+    let woven = format!(
+        "{WOVEN}spring_stiffness = \"100 N/m\"\nspring_preload = \"0.5 N\"\n\
+         [environment]\nheat_transfer = 80\nheat_transfer_quadratic = 0.01\n\
+         [load]\nkind = \"spring\"\nstiffness = \"200 N/m\"\npreload = \"1 N\"\nmass = \"10 g\"\ndamping = 0.5\n\
+         [drive]\nkind = \"pulse\"\ncurrent = \"0.3 A\"\nwidth = \"50 ms\"\nstart = \"10 ms\"\n"
+    );
+    let wire = "[wire]\ndiameter = \"100 um\"\nlength = \"100 mm\"\nprestrain = \"3 %\"\n\
+         [environment]\nthermal_C = 1000\nthermal_a = 5\n\
+         [load]\nkind = \"force\"\nforce = \"2 N\"\n\
+         [drive]\nkind = \"pwm\"\ncurrent = \"0.3 A\"\nperiod = \"20 ms\"\nduty = 0.5\nstart = \"5 ms\"\n";
+    [woven.as_str(), wire]
+        .iter()
+        .map(|t| build_str(t).unwrap_or_else(|e| panic!("{e}")).scenario)
+        .collect()
+}
+
+#[test]
+fn every_param_is_a_numeric_key_of_its_dimension() {
+    use smasim::param::Param;
+    for &p in Param::ALL {
+        let doc = config::key_doc(p.key()).unwrap_or_else(|| panic!("{p}: no such key"));
+        assert_eq!(doc.kind, KeyKind::Quantity(p.dimension()), "{p}");
+        assert_eq!(config::param(p.key()), Some(p));
+    }
+    assert_eq!(config::param("wire.diameter"), Some(Param::WireDiameter));
+    assert_eq!(config::param("actuator.disks"), None);
+}
+
+#[test]
+fn every_param_round_trips_through_get_and_set() {
+    use smasim::param::Param;
+    let scenarios = param_scenarios();
+    for &p in Param::ALL {
+        let mut found = false;
+        for s in &scenarios {
+            let Some(v) = p.get(s) else { continue };
+            found = true;
+            let mut s = s.clone();
+            let w = v * 0.999;
+            p.set(&mut s, w).unwrap_or_else(|e| panic!("{p}: {e}"));
+            assert_eq!(p.get(&s), Some(w), "{p}");
+            // and back
+            let mut c = s.clone();
+            p.set(&mut c, v).unwrap();
+            assert_eq!(p.get(&c), Some(v), "{p}");
+        }
+        assert!(found, "{p}: no scenario of the test has it");
+    }
+}
+
+#[test]
+fn a_param_set_to_an_invalid_value_is_refused_and_leaves_the_scenario_unchanged() {
+    use smasim::param::Param;
+    for s in param_scenarios() {
+        for &p in Param::ALL {
+            if p.get(&s).is_none() {
+                let mut t = s.clone();
+                let e = p.set(&mut t, 1.0).unwrap_err();
+                assert!(e.to_string().contains("does not apply"), "{p}: {e}");
+                assert_eq!(t, s);
+                continue;
+            }
+            let mut t = s.clone();
+            let e = p.set(&mut t, f64::NAN).unwrap_err();
+            assert_eq!(e.exit_code(), 2, "{p}");
+            assert!(
+                matches!(&e, smasim::Error::Invalid { key: Some(k), .. } if k == p.key()),
+                "{p}: {e:?}"
+            );
+            assert_eq!(t, s, "{p}");
+        }
+    }
+    // an order check reports at the parameter that was set
+    let mut s = good("prototype");
+    let e = Param::AusteniteStart.set(&mut s, 500.0).unwrap_err();
+    assert!(
+        e.to_string()
+            .starts_with("key `material.austenite_start`: austenite_finish (A_f"),
+        "{e}"
+    );
+    let e = Param::AusteniteFinish.set(&mut s, 200.0).unwrap_err();
+    assert!(
+        e.to_string()
+            .starts_with("key `material.austenite_finish`: "),
+        "{e}"
+    );
+}

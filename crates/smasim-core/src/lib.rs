@@ -13,6 +13,7 @@ pub mod curves;
 pub mod design;
 pub mod error;
 pub mod model;
+pub mod param;
 pub mod scenario;
 pub mod sim;
 pub mod trace;

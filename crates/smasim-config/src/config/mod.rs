@@ -23,6 +23,7 @@ mod build;
 mod presets;
 mod schema;
 
+pub use crate::param::Param;
 pub use build::{check_limits, Built};
 pub use presets::{get_field as material_field, preset, presets, Preset};
 pub use schema::{
@@ -289,6 +290,12 @@ fn canonical(key: &str) -> String {
     }
 }
 
+/// The typed parameter of a configuration key (`wire.diameter` is `actuator.diameter`), if the
+/// key is one of [`Param::ALL`]: the one map from keys to parameters is [`Param::key`].
+pub fn param(key: &str) -> Option<Param> {
+    Param::from_key(&canonical(key))
+}
+
 /// The message for a key that is not in the schema, with a suggestion.
 fn unknown_key_message(key: &str) -> String {
     let (table, name) = key.split_once('.').unwrap_or(("", key));
@@ -542,6 +549,11 @@ impl Config {
             },
         );
         Ok(())
+    }
+
+    /// Sets a typed parameter to an SI value, as [`Config::set_number`] of its key.
+    pub fn set_param(&mut self, p: Param, si_value: f64) -> Result<(), ConfigError> {
+        self.set_number(p.key(), si_value)
     }
 
     /// The SI value of a numeric key if it is set (in the file or by `--set`); None otherwise.
