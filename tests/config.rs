@@ -905,3 +905,58 @@ fn a_param_set_to_an_invalid_value_is_refused_and_leaves_the_scenario_unchanged(
         "{e}"
     );
 }
+
+#[test]
+fn the_schema_defines_each_key_once_with_where_it_applies() {
+    // the material keys are the core's field list, with its dimensions
+    let material: Vec<(&str, KeyKind)> = config::schema()
+        .iter()
+        .filter(|d| d.key.starts_with("material.") && d.key != "material.preset")
+        .map(|d| (&d.key["material.".len()..], d.kind))
+        .collect();
+    let fields: Vec<(&str, KeyKind)> = smasim::model::material::FIELDS
+        .iter()
+        .map(|&(f, d)| (f, KeyKind::Quantity(d)))
+        .collect();
+    assert_eq!(material, fields);
+    // every kind a key applies to is a kind of its table
+    for d in config::schema() {
+        let table = d.key.split('.').next().unwrap();
+        if d.applies.is_empty() {
+            continue;
+        }
+        let KeyKind::Text(kinds) = config::key_doc(&format!("{table}.kind")).unwrap().kind else {
+            panic!("{}: applies without a kind", d.key);
+        };
+        for k in d.applies {
+            assert!(kinds.contains(k), "{}: {k}", d.key);
+        }
+    }
+    // the antagonist's tables repeat [actuator] and [drive] with the same kinds and limits
+    for d in config::schema() {
+        let base = if let Some(n) = d.key.strip_prefix("antagonist_drive.") {
+            format!("drive.{n}")
+        } else if let Some(n) = d.key.strip_prefix("antagonist.") {
+            if n == "paths" {
+                "electrical.paths".into()
+            } else {
+                format!("actuator.{n}")
+            }
+        } else {
+            continue;
+        };
+        let b = config::key_doc(&base).unwrap();
+        assert_eq!(
+            (d.kind, d.applies, d.limits),
+            (b.kind, b.applies, b.limits),
+            "{}",
+            d.key
+        );
+    }
+    assert_eq!(
+        config::key_doc("actuator.disks").unwrap().applies,
+        &["woven"][..]
+    );
+    assert!(config::key_doc("load.mass").unwrap().applies_to("spring"));
+    assert!(!config::key_doc("load.mass").unwrap().applies_to("blocked"));
+}

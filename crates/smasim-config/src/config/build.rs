@@ -1,7 +1,9 @@
 //! From a [`Config`] (values as written) to a validated, SI [`Scenario`].
 
 use super::presets::preset;
-use super::schema::{KeyDoc, KeyKind, MAX_DRIVE_EDGES, MAX_DRIVE_POINTS, MAX_FORCED_STEPS};
+use super::schema::{
+    integer_bounds, KeyDoc, KeyKind, MAX_DRIVE_EDGES, MAX_DRIVE_POINTS, MAX_FORCED_STEPS,
+};
 use super::{key_doc, suggest, Config, ConfigError, Raw};
 use crate::error::Invalid;
 use crate::model::actuator::ActuatorSpec;
@@ -23,72 +25,6 @@ pub struct Built {
     pub scenario: Scenario,
     /// Each names its file, line and key, like an error.
     pub warnings: Vec<String>,
-}
-
-/// Which keys apply to which kind of each table (besides `kind`).
-type Applies = &'static [(&'static str, &'static [&'static str])];
-
-const ACTUATOR_APPLIES: Applies = &[
-    (
-        "woven",
-        &[
-            "fiber_diameter",
-            "disks",
-            "notches",
-            "offset_angle",
-            "notch_diameter",
-            "disk_thickness",
-            "gap",
-            "length",
-            "prestrain",
-            "free_stroke",
-            "spring_stiffness",
-            "spring_preload",
-            "paths",
-        ],
-    ),
-    (
-        "wire",
-        &[
-            "diameter",
-            "length",
-            "count",
-            "prestrain",
-            "free_stroke",
-            "paths",
-        ],
-    ),
-];
-
-const LOAD_APPLIES: Applies = &[
-    ("none", &["mass", "damping"]),
-    ("force", &["force", "mass", "damping"]),
-    ("spring", &["stiffness", "preload", "mass", "damping"]),
-    ("antagonist", &["mass", "damping"]),
-    ("blocked", &[]),
-];
-
-const DRIVE_APPLIES: Applies = &[
-    ("off", &[]),
-    ("constant", &["current"]),
-    ("pulse", &["current", "width", "start"]),
-    ("pwm", &["current", "period", "duty", "count", "start"]),
-    ("table", &["points"]),
-    ("csv", &["file"]),
-];
-
-/// Bounds of the integer keys, by their last name (and table for `count`).
-pub(crate) fn integer_bounds(key: &str) -> (i64, i64) {
-    let name = key.rsplit('.').next().unwrap_or(key);
-    match name {
-        "disks" => (2, 100_000),
-        "notches" => (2, 10_000),
-        "paths" => (1, 1_000_000),
-        "count" if key.contains("drive") => (1, u32::MAX as i64),
-        "max_steps" => (1, 1_000_000_000),
-        "count" => (1, 1_000_000),
-        _ => (i64::MIN, i64::MAX),
-    }
 }
 
 fn integer_value(raw: &Raw) -> Option<i64> {
@@ -615,19 +551,9 @@ impl B<'_> {
         }
     }
 
-    /// Every set key of `table` must apply to `kind` (`kind_key` names where the kind came from).
-    fn check_applies(
-        &self,
-        table: &str,
-        kind_key: &str,
-        kind: &str,
-        applies: Applies,
-    ) -> Result<(), ConfigError> {
-        let allowed: &[&str] = applies
-            .iter()
-            .find(|(k, _)| *k == kind)
-            .map(|(_, a)| *a)
-            .unwrap_or(&[]);
+    /// Every set key of `table` must apply to `kind` (`kind_key` names where the kind came from),
+    /// as the schema's [`KeyDoc::applies`] says.
+    fn check_applies(&self, table: &str, kind_key: &str, kind: &str) -> Result<(), ConfigError> {
         let prefix = format!("{table}.");
         let mut bad: Vec<(&str, usize)> = self
             .cfg
@@ -635,7 +561,7 @@ impl B<'_> {
             .iter()
             .filter_map(|(k, e)| {
                 let name = k.strip_prefix(&prefix)?;
-                if name == "kind" || allowed.contains(&name) {
+                if name == "kind" || key_doc(k).is_none_or(|d| d.applies_to(kind)) {
                     return None;
                 }
                 let line = match &e.origin {
@@ -647,12 +573,8 @@ impl B<'_> {
             .collect();
         bad.sort_by_key(|(_, l)| *l);
         if let Some((key, _)) = bad.first() {
-            let name = &key[prefix.len()..];
-            let kinds: Vec<String> = applies
-                .iter()
-                .filter(|(_, a)| a.contains(&name))
-                .map(|(k, _)| format!("\"{k}\""))
-                .collect();
+            let applies = key_doc(key).map_or(&[][..], |d| d.applies);
+            let kinds: Vec<String> = applies.iter().map(|k| format!("\"{k}\"")).collect();
             let default = if self.is_set(kind_key) {
                 ""
             } else {
@@ -663,15 +585,16 @@ impl B<'_> {
             } else {
                 format!("; it is for {kind_key} = {}", kinds.join(" or "))
             };
+            let allowed: Vec<&str> = super::schema()
+                .iter()
+                .filter_map(|d| d.key.strip_prefix(&prefix).map(|n| (n, d)))
+                .filter(|(n, d)| *n != "kind" && d.applies_to(kind))
+                .map(|(n, _)| n)
+                .collect();
             let keys = if allowed.is_empty() {
                 "no other keys".to_string()
             } else {
-                allowed
-                    .iter()
-                    .filter(|a| key_doc(&format!("{prefix}{a}")).is_some())
-                    .copied()
-                    .collect::<Vec<_>>()
-                    .join(", ")
+                allowed.join(", ")
             };
             return Err(self.err(
                 key,
@@ -778,7 +701,7 @@ impl B<'_> {
         } else {
             kind_key
         };
-        self.check_applies(table, kind_src, kind, ACTUATOR_APPLIES)?;
+        self.check_applies(table, kind_src, kind)?;
         let src = |name: &str| -> String {
             let own = format!("{table}.{name}");
             if copy && self.cfg.entry(&own).is_none() {
@@ -1078,7 +1001,7 @@ impl B<'_> {
     }
 
     fn load(&mut self, kind: &str) -> Result<Load, ConfigError> {
-        self.check_applies("load", "load.kind", kind, LOAD_APPLIES)?;
+        self.check_applies("load", "load.kind", kind)?;
         Ok(match kind {
             "force" => Load::Force {
                 force: self.q_req("load.force", "for load.kind = \"force\"")?,
@@ -1115,7 +1038,7 @@ impl B<'_> {
     fn drive(&mut self, table: &str) -> Result<Drive, ConfigError> {
         let kind_key = format!("{table}.kind");
         let kind = self.text(&kind_key)?;
-        self.check_applies(table, &kind_key, kind, DRIVE_APPLIES)?;
+        self.check_applies(table, &kind_key, kind)?;
         let key = |n: &str| format!("{table}.{n}");
         let ctx = format!("for {kind_key} = \"{kind}\"");
         let drive = match kind {

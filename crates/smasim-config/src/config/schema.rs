@@ -33,6 +33,34 @@ pub struct KeyDoc {
     pub default: &'static str,
     /// One-line meaning.
     pub doc: &'static str,
+    /// The kinds of its table's `kind` key it applies to (`["woven"]` for `actuator.disks`); empty:
+    /// every kind (or a table without kinds). A key set for another kind is an error.
+    pub applies: &'static [&'static str],
+    /// The accepted magnitude (for an integer key, the accepted range); None: unbounded.
+    pub limits: Option<Limits>,
+}
+
+impl KeyDoc {
+    /// The key for these kinds of its table only.
+    const fn for_kinds(self, kinds: &'static [&'static str]) -> KeyDoc {
+        KeyDoc {
+            applies: kinds,
+            ..self
+        }
+    }
+
+    /// The key's accepted magnitude (see [`Limits`]), or an integer key's range.
+    const fn within(self, min: f64, max: f64) -> KeyDoc {
+        KeyDoc {
+            limits: Some(Limits { min, max }),
+            ..self
+        }
+    }
+
+    /// Whether the key applies to `kind` of its table.
+    pub fn applies_to(&self, kind: &str) -> bool {
+        self.applies.is_empty() || self.applies.contains(&kind)
+    }
 }
 
 use Dimension as D;
@@ -49,6 +77,8 @@ const fn k(key: &'static str, kind: KeyKind, default: &'static str, doc: &'stati
         unit,
         default,
         doc,
+        applies: &[],
+        limits: None,
     }
 }
 
@@ -77,98 +107,98 @@ const BASE: &[KeyDoc] = &[
         "flexinol-lt",
         "Material preset that the overrides below start from (`smasim materials` lists them; data in `data/materials/`).",
     ),
-    k("material.density", Quantity(D::Density), FROM_PRESET, "Mass density ρ (> 0)."),
-    k("material.specific_heat", Quantity(D::SpecificHeat), FROM_PRESET, "Specific heat c_p (> 0)."),
+    k("material.density", Quantity(D::Density), FROM_PRESET, "Mass density ρ (> 0).").within(100.0, 1e5),
+    k("material.specific_heat", Quantity(D::SpecificHeat), FROM_PRESET, "Specific heat c_p (> 0).").within(1.0, 1e5),
     k(
         "material.latent_heat",
         Quantity(D::SpecificEnergy),
         FROM_PRESET,
         "Latent heat of transformation ΔH (≥ 0; released A→M, absorbed M→A; 0 turns it off).",
-    ),
+    ).within(0.0, 1e7),
     k(
         "material.resistivity_martensite",
         Quantity(D::Resistivity),
         FROM_PRESET,
         "Electrical resistivity of martensite ρ_M at the reference temperature (> 0).",
-    ),
+    ).within(1e-10, 1e-2),
     k(
         "material.resistivity_austenite",
         Quantity(D::Resistivity),
         FROM_PRESET,
         "Electrical resistivity of austenite ρ_A at the reference temperature (> 0); 1/ρ_e = (1 − ξ)/ρ_A + ξ/ρ_M.",
-    ),
+    ).within(1e-10, 1e-2),
     k(
         "material.resistivity_temperature_coefficient",
         Quantity(D::TemperatureCoefficient),
         FROM_PRESET,
         "α in ρ_X(T) = ρ_X0 (1 + α (T − T0)), both phases.",
-    ),
+    ).within(0.0, 0.1),
     k(
         "material.resistivity_reference_temperature",
         Quantity(D::Temperature),
         FROM_PRESET,
         "Reference temperature T0 of the resistivities.",
-    ),
+    ).within(0.0, 1000.0),
     k(
         "material.austenite_start",
         Quantity(D::Temperature),
         FROM_PRESET,
         "Austenite start temperature A_s at zero stress.",
-    ),
+    ).within(0.0, 1000.0),
     k(
         "material.austenite_finish",
         Quantity(D::Temperature),
         FROM_PRESET,
         "Austenite finish temperature A_f at zero stress (> A_s).",
-    ),
+    ).within(0.0, 1000.0),
     k(
         "material.martensite_start",
         Quantity(D::Temperature),
         FROM_PRESET,
         "Martensite start temperature M_s at zero stress (> M_f).",
-    ),
+    ).within(0.0, 1000.0),
     k(
         "material.martensite_finish",
         Quantity(D::Temperature),
         FROM_PRESET,
         "Martensite finish temperature M_f at zero stress.",
-    ),
+    ).within(0.0, 1000.0),
     k(
         "material.stress_slope_austenite",
         Quantity(D::StressSlope),
         FROM_PRESET,
         "Clausius–Clapeyron slope C_A (> 0): a stress σ moves A_s and A_f up by σ/C_A.",
-    ),
+    ).within(1e3, 1e10),
     k(
         "material.stress_slope_martensite",
         Quantity(D::StressSlope),
         FROM_PRESET,
         "Clausius–Clapeyron slope C_M (> 0): a stress σ moves M_s and M_f up by σ/C_M.",
-    ),
+    ).within(1e3, 1e10),
     k(
         "material.austenite_modulus",
         Quantity(D::Pressure),
         FROM_PRESET,
         "Young's modulus of austenite E_A (> 0): σ_A = E_A ε.",
-    ),
+    ).within(1e6, 1e13),
     k(
         "material.martensite_modulus",
         Quantity(D::Pressure),
         FROM_PRESET,
         "Initial (twinned) modulus of martensite E_M (> 0).",
-    ),
+    ).within(1e6, 1e13),
     k(
         "material.detwinning_stress",
         Quantity(D::Pressure),
         FROM_PRESET,
         "Detwinning stress σ_y where the martensite plateau starts (> 0).",
-    ),
+    ).within(1e3, 1e10),
     k(
         "material.plateau_modulus",
         Quantity(D::Pressure),
         FROM_PRESET,
         "Slope E_T of the detwinning plateau (≥ 0).",
-    ),
+    ).within(0.0, 1e13),
     k(
         "material.transformation_strain",
         Quantity(D::Dimensionless),
@@ -180,7 +210,7 @@ const BASE: &[KeyDoc] = &[
         Quantity(D::Pressure),
         FROM_PRESET,
         "Modulus E_D of detwinned martensite beyond the plateau (> 0).",
-    ),
+    ).within(1e6, 1e13),
     k(
         "material.emissivity",
         Quantity(D::Dimensionless),
@@ -192,7 +222,7 @@ const BASE: &[KeyDoc] = &[
         Quantity(D::ThermalConductivity),
         FROM_PRESET,
         "Thermal conductivity (> 0; checks the lumped, Biot ≪ 1 assumption).",
-    ),
+    ).within(1e-3, 1e4),
     // actuator
     k(
         "actuator.kind",
@@ -205,43 +235,43 @@ const BASE: &[KeyDoc] = &[
         Quantity(D::Length),
         "",
         "Required for woven: fibre diameter d_f (> 0).",
-    ),
+    ).for_kinds(&["woven"]).within(1e-6, 1e-2),
     k(
         "actuator.disks",
         Integer,
         "",
         "Required for woven: number of disks N_s + 1 (≥ 2), so N_s cells.",
-    ),
+    ).for_kinds(&["woven"]).within(2.0, 100000.0),
     k(
         "actuator.notches",
         Integer,
         "",
         "Required for woven: notches per disk N_n (≥ 2); a cell holds 2 N_n fibres.",
-    ),
+    ).for_kinds(&["woven"]).within(2.0, 10000.0),
     k(
         "actuator.offset_angle",
         Quantity(D::Angle),
         "",
         "Required for woven: offset angle β between the notches one fibre joins on successive disks, 0 < β ≤ 180 deg.",
-    ),
+    ).for_kinds(&["woven"]),
     k(
         "actuator.notch_diameter",
         Quantity(D::Length),
         "",
         "Required for woven: notch-circle diameter D (> 0); chord c = D sin(β/2).",
-    ),
+    ).for_kinds(&["woven"]).within(1e-6, 10.0),
     k(
         "actuator.disk_thickness",
         Quantity(D::Length),
         "0",
         "For woven: disk thickness t (≥ 0); length L = N_s d + (N_s + 1) t.",
-    ),
+    ).for_kinds(&["woven"]).within(0.0, 10.0),
     k(
         "actuator.gap",
         Quantity(D::Length),
         "",
         "Woven: gap d between successive disks at rest (> 0); required unless `actuator.length` is given.",
-    ),
+    ).for_kinds(&["woven"]).within(1e-7, 10.0),
     k(
         "actuator.prestrain",
         Quantity(D::Dimensionless),
@@ -253,51 +283,51 @@ const BASE: &[KeyDoc] = &[
         Quantity(D::Length),
         "one of the two",
         "Contraction from the rest length to the length at which the fibres are at zero strain. Exactly one of prestrain and free_stroke is required.",
-    ),
+    ).within(0.0, 1e3),
     k(
         "actuator.spring_stiffness",
         Quantity(D::Stiffness),
         "none",
         "For woven: stiffness k of the preload springs inside one cell (≥ 0); push F_p = P + k (d_rest − d).",
-    ),
+    ).for_kinds(&["woven"]).within(0.0, 1e10),
     k(
         "actuator.spring_preload",
         Quantity(D::Force),
         "0",
         "For woven: push P of the springs of one cell at the rest gap (≥ 0); setting it adds cell springs.",
-    ),
+    ).for_kinds(&["woven"]).within(0.0, 1e6),
     k(
         "actuator.diameter",
         Quantity(D::Length),
         "",
         "Required for wire: wire diameter (> 0).",
-    ),
+    ).for_kinds(&["wire"]).within(1e-6, 1e-2),
     k(
         "actuator.length",
         Quantity(D::Length),
         "",
         "Wire (required): wire length at rest (> 0). Woven (instead of `gap`): overall length at rest, L = N_s d + (N_s + 1) t, so the gap follows from the disks and their thickness.",
-    ),
+    ).within(1e-6, 1e3),
     k(
         "actuator.count",
         Integer,
         "1",
         "For wire: number of wires pulling in parallel (≥ 1).",
-    ),
+    ).for_kinds(&["wire"]).within(1.0, 1e6),
     // electrical
     k(
         "electrical.paths",
         Integer,
         "1",
         "Parallel electrical paths P (≥ 1); must divide the fibre count (2 N_n N_s woven, count for wires); each fibre carries I/P.",
-    ),
+    ).within(1.0, 1000000.0),
     // environment
     k(
         "environment.ambient",
         Quantity(D::Temperature),
         "20 degC",
         "Ambient temperature T∞.",
-    ),
+    ).within(0.0, 1000.0),
     k(
         "environment.medium",
         Text(MEDIA),
@@ -309,25 +339,25 @@ const BASE: &[KeyDoc] = &[
         Quantity(D::HeatTransfer),
         "from medium",
         "A constant convective h (> 0) that replaces the medium's correlation (radiation is still added); h0 when heat_transfer_quadratic is set.",
-    ),
+    ).within(1e-3, 1e6),
     k(
         "environment.heat_transfer_quadratic",
         Quantity(D::HeatTransferQuadratic),
         "none",
         "h2 (≥ 0) of h = h0 + h2 T_C² (T_C the fibre temperature in °C), with heat_transfer as h0; needs heat_transfer.",
-    ),
+    ).within(0.0, 1e3),
     k(
         "environment.thermal_C",
         Quantity(D::ThermalC),
         "none",
         "LGH97's C (> 0, per fibre) in dT/dt = C i² − a (T − T∞); with thermal_a it replaces the physical heating and cooling. Both or neither.",
-    ),
+    ).within(1e-6, 1e10),
     k(
         "environment.thermal_a",
         Quantity(D::Rate),
         "none",
         "LGH97's a (> 0) in dT/dt = C i² − a (T − T∞). Both or neither with thermal_C.",
-    ),
+    ).within(1e-6, 1e5),
     // load
     k(
         "load.kind",
@@ -340,31 +370,31 @@ const BASE: &[KeyDoc] = &[
         Quantity(D::Force),
         "",
         "Required for force: the dead weight's constant tension on the actuator.",
-    ),
+    ).for_kinds(&["force"]).within(0.0, 1e6),
     k(
         "load.stiffness",
         Quantity(D::Stiffness),
         "",
         "Required for spring: bias stiffness k in F = P + k (L_rest − L); may be negative (a negative-stiffness mechanism).",
-    ),
+    ).for_kinds(&["spring"]).within(0.0, 1e10),
     k(
         "load.preload",
         Quantity(D::Force),
         "0",
         "For spring: tension P of the bias spring at the rest length.",
-    ),
+    ).for_kinds(&["spring"]).within(0.0, 1e6),
     k(
         "load.mass",
         Quantity(D::Mass),
         "",
         "A moving mass M on the output (not for blocked): M dV/dt = F_load − F_actuator − c V replaces the quasi-static balance (second-order dynamics, the ripples LGH97 §4.2 could not model).",
-    ),
+    ).for_kinds(&["none", "force", "spring", "antagonist"]).within(1e-6, 1e6),
     k(
         "load.damping",
         Quantity(D::Damping),
         "0",
         "With load.mass: viscous damping c of the output motion.",
-    ),
+    ).for_kinds(&["none", "force", "spring", "antagonist"]).within(0.0, 1e9),
     // drive
     k(
         "drive.kind",
@@ -377,80 +407,80 @@ const BASE: &[KeyDoc] = &[
         Quantity(D::Current),
         "",
         "Required for constant, pulse and pwm: total terminal current I (any sign; each fibre carries I/P).",
-    ),
+    ).for_kinds(&["constant", "pulse", "pwm"]).within(0.0, 1e4),
     k(
         "drive.width",
         Quantity(D::Time),
         "",
         "Required for pulse: pulse width (> 0).",
-    ),
+    ).for_kinds(&["pulse"]).within(1e-9, MAX_DURATION * 10.0),
     k(
         "drive.start",
         Quantity(D::Time),
         "0",
         "For pulse and pwm: start of the pulse or of the first period (≥ 0).",
-    ),
+    ).for_kinds(&["pulse", "pwm"]).within(0.0, MAX_DURATION * 10.0),
     k(
         "drive.period",
         Quantity(D::Time),
         "",
         "Required for pwm: period (> 0).",
-    ),
+    ).for_kinds(&["pwm"]).within(1e-9, MAX_DURATION * 10.0),
     k(
         "drive.duty",
         Quantity(D::Dimensionless),
         "",
         "Required for pwm: duty cycle, 0 < duty ≤ 1 (\"25 %\" works).",
-    ),
+    ).for_kinds(&["pwm"]),
     k(
         "drive.count",
         Integer,
         "unending",
         "For pwm: number of periods (≥ 1).",
-    ),
+    ).for_kinds(&["pwm"]).within(1.0, u32::MAX as f64),
     k(
         "drive.points",
         Points,
         "",
         "Required for table: `[[time, current], ...]`, times strictly increasing, each a number (s, A) or a unit string; held at the end values outside them.",
-    ),
+    ).for_kinds(&["table"]),
     k(
         "drive.file",
         Path,
         "",
         "Required for csv: a file of `time, current` rows (s, A, or with units), relative to this file's directory; a header row is optional.",
-    ),
+    ).for_kinds(&["csv"]),
     // simulation
     k(
         "simulation.duration",
         Quantity(D::Time),
         "1 s",
         "Simulated time (> 0).",
-    ),
+    ).within(1e-9, MAX_DURATION),
     k(
         "simulation.output_interval",
         Quantity(D::Time),
         "1 ms",
         "Interval between trace rows (> 0, ≤ duration); by default 1 ms, or the duration if that is shorter.",
-    ),
+    ).within(1e-12, MAX_DURATION),
     k(
         "simulation.rtol",
         Quantity(D::Dimensionless),
         "1e-6",
         "Relative tolerance of the adaptive integrator, in (0, 0.1).",
-    ),
+    ).within(1e-12, 0.1),
     k(
         "simulation.atol_temperature",
         Quantity(D::TemperatureDifference),
         "1e-4 K",
         "Absolute tolerance on temperature (> 0); ξ uses atol/100 K.",
-    ),
+    ).within(1e-10, 100.0),
     k(
         "simulation.max_step",
         Quantity(D::Time),
         "none",
         "Largest internal step (> 0); unbounded by default.",
-    ),
+    ).within(1e-12, MAX_DURATION * 10.0),
     k(
         "simulation.max_temperature",
         Quantity(D::Temperature),
@@ -462,7 +492,7 @@ const BASE: &[KeyDoc] = &[
         Integer,
         "10000000",
         "Work budget: most integrator steps (accepted and rejected) in one run (1 to 1e9); a run that needs more stops (exit 1) with the time it reached.",
-    ),
+    ).within(1.0, 1000000000.0),
     k(
         "simulation.kinetics",
         Text(KINETICS),
@@ -474,7 +504,7 @@ const BASE: &[KeyDoc] = &[
         Quantity(D::Dimensionless),
         "6.2",
         "Ikuta only: steepness κ of the logistic law (> 0); 6.2 puts 4.3 %/95.7 % on the start/finish temperatures.",
-    ),
+    ).within(1e-3, 1e3),
     k(
         "simulation.sublayers",
         Text(SUBLAYERS),
@@ -495,10 +525,6 @@ pub struct Limits {
     pub max: f64,
 }
 
-const fn lim(min: f64, max: f64) -> Option<Limits> {
-    Some(Limits { min, max })
-}
-
 /// Longest simulated time, s (about 11.6 days; a lumped thermal model has nothing to say beyond).
 pub const MAX_DURATION: f64 = 1e6;
 /// Most internal steps that `simulation.max_step` alone may force (duration / max_step).
@@ -509,56 +535,10 @@ pub const MAX_DRIVE_EDGES: f64 = 1e6;
 /// Most points of a table or CSV drive.
 pub const MAX_DRIVE_POINTS: usize = 100_000;
 
-/// The accepted range of a numeric key (by its name within its table, so `[antagonist]` and
-/// `[antagonist_drive]` share the bounds of `[actuator]` and `[drive]`).
+/// The accepted range of a numeric key (`[antagonist]` and `[antagonist_drive]` share the bounds
+/// of `[actuator]` and `[drive]`; `wire.X` is `actuator.X`).
 pub fn limits(key: &str) -> Option<Limits> {
-    let name = key.rsplit('.').next().unwrap_or(key);
-    let in_load = key.starts_with("load.");
-    match name {
-        "fiber_diameter" | "diameter" => lim(1e-6, 1e-2),
-        "notch_diameter" => lim(1e-6, 10.0),
-        "disk_thickness" => lim(0.0, 10.0),
-        "gap" => lim(1e-7, 10.0),
-        "length" => lim(1e-6, 1e3),
-        "free_stroke" => lim(0.0, 1e3),
-        "spring_stiffness" => lim(0.0, 1e10),
-        "spring_preload" => lim(0.0, 1e6),
-        "density" => lim(100.0, 1e5),
-        "specific_heat" => lim(1.0, 1e5),
-        "latent_heat" => lim(0.0, 1e7),
-        "resistivity_martensite" | "resistivity_austenite" => lim(1e-10, 1e-2),
-        "resistivity_temperature_coefficient" => lim(0.0, 0.1),
-        "resistivity_reference_temperature"
-        | "austenite_start"
-        | "austenite_finish"
-        | "martensite_start"
-        | "martensite_finish"
-        | "ambient" => lim(0.0, 1000.0),
-        "stress_slope_austenite" | "stress_slope_martensite" => lim(1e3, 1e10),
-        "austenite_modulus" | "martensite_modulus" | "detwinned_modulus" => lim(1e6, 1e13),
-        "plateau_modulus" => lim(0.0, 1e13),
-        "detwinning_stress" => lim(1e3, 1e10),
-        "thermal_conductivity" => lim(1e-3, 1e4),
-        "heat_transfer" => lim(1e-3, 1e6),
-        "heat_transfer_quadratic" => lim(0.0, 1e3),
-        "thermal_C" => lim(1e-6, 1e10),
-        "thermal_a" => lim(1e-6, 1e5),
-        "force" if in_load => lim(0.0, 1e6),
-        "stiffness" if in_load => lim(0.0, 1e10),
-        "preload" if in_load => lim(0.0, 1e6),
-        "mass" => lim(1e-6, 1e6),
-        "damping" => lim(0.0, 1e9),
-        "current" => lim(0.0, 1e4),
-        "width" | "period" => lim(1e-9, MAX_DURATION * 10.0),
-        "start" => lim(0.0, MAX_DURATION * 10.0),
-        "duration" => lim(1e-9, MAX_DURATION),
-        "output_interval" => lim(1e-12, MAX_DURATION),
-        "rtol" => lim(1e-12, 0.1),
-        "atol_temperature" => lim(1e-10, 100.0),
-        "max_step" => lim(1e-12, MAX_DURATION * 10.0),
-        "kappa" => lim(1e-3, 1e3),
-        _ => None,
-    }
+    key_doc(&super::canonical(key)).and_then(|d| d.limits)
 }
 
 /// A bound in words: "10 m", "1 µm", "1e-9 s", "1000 K" (with °C when `celsius`).
@@ -576,7 +556,7 @@ pub(crate) fn bound_text(v: f64, d: Dimension, celsius: bool) -> String {
 /// A key's range in words for the reference page ("1 µm – 10 mm"), "" when it has none.
 pub(crate) fn limits_text(doc: &KeyDoc) -> String {
     if doc.kind == Integer {
-        let (lo, hi) = super::build::integer_bounds(doc.key);
+        let (lo, hi) = integer_bounds(doc.key);
         return if hi < i64::MAX / 2 {
             format!("{lo} – {hi}")
         } else {
@@ -594,29 +574,13 @@ pub(crate) fn limits_text(doc: &KeyDoc) -> String {
     }
 }
 
-/// The `[actuator]` keys that `[antagonist]` may override.
-pub(crate) const ACTUATOR_KEYS: &[&str] = &[
-    "kind",
-    "fiber_diameter",
-    "disks",
-    "notches",
-    "offset_angle",
-    "notch_diameter",
-    "disk_thickness",
-    "gap",
-    "prestrain",
-    "free_stroke",
-    "spring_stiffness",
-    "spring_preload",
-    "diameter",
-    "length",
-    "count",
-];
-
-/// The `[drive]` keys, which `[antagonist_drive]` repeats.
-pub(crate) const DRIVE_KEYS: &[&str] = &[
-    "kind", "current", "width", "start", "period", "duty", "count", "points", "file",
-];
+/// Bounds of an integer key (its `limits`), or the whole range of i64.
+pub(crate) fn integer_bounds(key: &str) -> (i64, i64) {
+    match limits(key) {
+        Some(l) => (l.min as i64, l.max as i64),
+        None => (i64::MIN, i64::MAX),
+    }
+}
 
 /// The tables of a configuration file, in the order of the reference page, with their intros.
 pub(crate) const TABLES: &[(&str, &str)] = &[
@@ -643,36 +607,39 @@ pub fn schema() -> &'static [KeyDoc] {
                 .copied()
                 .expect("base key")
         };
+        let in_table = |t: &'static str| {
+            BASE.iter()
+                .filter(move |d| d.key.split('.').next() == Some(t))
+        };
         for (table, _) in TABLES {
             match *table {
+                // the antagonist's tables repeat every key of [actuator] (and electrical.paths)
+                // and of [drive], with the same kind, unit, kinds and limits
                 "antagonist" => {
-                    for name in ACTUATOR_KEYS {
-                        let d = base(&format!("actuator.{name}"));
+                    for d in in_table("actuator") {
+                        let name = &d.key["actuator.".len()..];
                         out.push(KeyDoc {
                             key: leak(format!("antagonist.{name}")),
-                            kind: d.kind,
-                            unit: d.unit,
-                            default: leak(format!("actuator.{name}")),
-                            doc: leak(format!("The antagonist's `actuator.{name}`.")),
+                            default: d.key,
+                            doc: leak(format!("The antagonist's `{}`.", d.key)),
+                            ..*d
                         });
                     }
+                    let d = base("electrical.paths");
                     out.push(KeyDoc {
                         key: "antagonist.paths",
-                        kind: Integer,
-                        unit: "",
-                        default: "electrical.paths",
+                        default: d.key,
                         doc: "The antagonist's `electrical.paths`.",
+                        ..d
                     });
                 }
                 "antagonist_drive" => {
-                    for name in DRIVE_KEYS {
-                        let d = base(&format!("drive.{name}"));
+                    for d in in_table("drive") {
+                        let name = &d.key["drive.".len()..];
                         out.push(KeyDoc {
                             key: leak(format!("antagonist_drive.{name}")),
-                            kind: d.kind,
-                            unit: d.unit,
-                            default: d.default,
-                            doc: leak(format!("The antagonist's `drive.{name}`.")),
+                            doc: leak(format!("The antagonist's `{}`.", d.key)),
+                            ..*d
                         });
                     }
                 }
