@@ -341,6 +341,31 @@ enum Side {
     Antagonist,
 }
 
+/// Where the keys of one actuator come from: its own table, or for an antagonist of the main
+/// actuator's kind, the main actuator's key when its own is unset.
+struct ActuatorKeys<'a> {
+    cfg: &'a Config,
+    table: &'static str,
+    kind: &'static str,
+    /// The key the kind came from (`actuator.kind` for an antagonist without its own).
+    kind_src: &'static str,
+    copy: bool,
+    /// The keys the memorized length is given by.
+    prestrain: String,
+    free_stroke: String,
+}
+
+impl ActuatorKeys<'_> {
+    fn src(&self, name: &str) -> String {
+        let own = format!("{}.{name}", self.table);
+        if self.copy && self.cfg.entry(&own).is_none() {
+            format!("actuator.{name}")
+        } else {
+            own
+        }
+    }
+}
+
 struct B<'a> {
     cfg: &'a Config,
     warnings: Vec<String>,
@@ -407,7 +432,7 @@ pub(crate) fn build(cfg: &Config) -> Result<Built, ConfigError> {
     })
 }
 
-impl B<'_> {
+impl<'a> B<'a> {
     /// The configuration error for a model type's refusal: at the key `key_of(field)` (or of the
     /// related field, when the user wrote that one and not this), quoting the value as written.
     fn located(&self, e: &Invalid, key_of: impl Fn(&str) -> String) -> ConfigError {
@@ -684,6 +709,47 @@ impl B<'_> {
     }
 
     fn actuator(&mut self, side: Side, material: &Material) -> Result<ActuatorSpec, ConfigError> {
+        let k = self.actuator_keys(side)?;
+        self.check_applies(k.table, k.kind_src, k.kind)?;
+        let (geometry, rest_strain, memory) = match k.kind {
+            "woven" => self.woven(&k)?,
+            _ => self.wire(&k)?,
+        };
+        self.rest_strain(&k, rest_strain, memory, material)?;
+        // cell springs (woven only; check_applies has rejected them on wires)
+        let springs = if k.kind == "woven" {
+            let stiffness = self.q(&k.src("spring_stiffness"))?;
+            let preload = self.q(&k.src("spring_preload"))?;
+            (stiffness.is_some() || preload.is_some()).then(|| CellSprings {
+                stiffness: stiffness.unwrap_or(0.0),
+                preload: preload.unwrap_or(0.0),
+            })
+        } else {
+            None
+        };
+        // electrical paths
+        let paths_key = match side {
+            Side::Antagonist if !k.copy || self.is_set("antagonist.paths") => "antagonist.paths",
+            _ => "electrical.paths",
+        };
+        let paths = self.int(paths_key)?.unwrap_or(1) as u32;
+        let spec = ActuatorSpec {
+            geometry,
+            paths,
+            springs,
+        };
+        spec.validate().map_err(|e| {
+            self.located(&e, |f| match f {
+                "paths" => paths_key.to_string(),
+                "prestrain" => k.prestrain.clone(),
+                _ => k.src(f),
+            })
+        })?;
+        Ok(spec)
+    }
+
+    /// Where the keys of the main actuator or the antagonist come from.
+    fn actuator_keys(&self, side: Side) -> Result<ActuatorKeys<'a>, ConfigError> {
         let main_kind = self.text("actuator.kind")?;
         let (table, kind_key) = match side {
             Side::Main => ("actuator", "actuator.kind"),
@@ -701,143 +767,162 @@ impl B<'_> {
         } else {
             kind_key
         };
-        self.check_applies(table, kind_src, kind)?;
-        let src = |name: &str| -> String {
-            let own = format!("{table}.{name}");
-            if copy && self.cfg.entry(&own).is_none() {
-                format!("actuator.{name}")
-            } else {
-                own
-            }
-        };
         let own_memory = !copy
             || self.is_set(&format!("{table}.prestrain"))
             || self.is_set(&format!("{table}.free_stroke"));
         let mem_table = if own_memory { table } else { "actuator" };
-        let pk = format!("{mem_table}.prestrain");
-        let fk = format!("{mem_table}.free_stroke");
-        let geometry_err = |b: &Self, e: GeometryError, disks_key: &str| {
-            match e {
-            GeometryError::FreeStrokeTooLarge { stroke_m, max_m } => b.err(
-                &fk,
+        Ok(ActuatorKeys {
+            cfg: self.cfg,
+            table,
+            kind,
+            kind_src,
+            copy,
+            prestrain: format!("{mem_table}.prestrain"),
+            free_stroke: format!("{mem_table}.free_stroke"),
+        })
+    }
+
+    /// The error of a geometry's constructor, at the key it is about.
+    fn geometry_error(&self, k: &ActuatorKeys, e: GeometryError, disks_key: &str) -> ConfigError {
+        match e {
+            GeometryError::FreeStrokeTooLarge { stroke_m, max_m } => self.err(
+                &k.free_stroke,
                 format!(
                     "a free stroke of {} is too large for the geometry: it must be below {} (where the gaps close)",
                     format_quantity(stroke_m, Dimension::Length),
                     format_quantity(max_m, Dimension::Length)
                 ),
             ),
-            GeometryError::BadPrestrain(p) => b.err(
-                &pk,
+            GeometryError::BadPrestrain(p) => self.err(
+                &k.prestrain,
                 format!("expected a prestrain in (-50 %, 50 %), found {}", fmt_num(p)),
             ),
-            GeometryError::TautAtContact { prestrain, max } => b.err(
-                &pk,
+            GeometryError::TautAtContact { prestrain, max } => self.err(
+                &k.prestrain,
                 format!(
                     "a prestrain of {} leaves the fibres taut even with the disks touching: it must be below {}",
                     fmt_num(prestrain),
                     fmt_num(max)
                 ),
             ),
-            GeometryError::Disks(m) => b.err(disks_key, m),
+            GeometryError::Disks(m) => self.err(disks_key, m),
         }
-        };
-        let (geometry, rest_strain, memory) = match kind {
-            "woven" => {
-                let ctx = format!("for a woven actuator ({kind_src} = \"woven\")");
-                let kd = src("fiber_diameter");
-                let d_f = self.q_req(&kd, &ctx)?;
-                let d_f = self.positive(&kd, d_f)?;
-                let disks_key = src("disks");
-                let disks = self.int(&disks_key)?.ok_or_else(|| {
-                    self.err(
-                        &disks_key,
-                        format!("is required {ctx} (e.g. {disks_key} = 8)"),
-                    )
-                })? as u32;
-                let nk = src("notches");
-                let notches = self
-                    .int(&nk)?
-                    .ok_or_else(|| self.err(&nk, format!("is required {ctx} (e.g. {nk} = 6)")))?
-                    as u32;
-                let bk = src("offset_angle");
-                let beta = self.q_req(&bk, &ctx)?;
-                if !(beta > 0.0 && beta <= PI * (1.0 + 1e-12)) {
-                    let hint = match self.cfg.entry(&bk).map(|e| &e.value) {
-                        Some(Raw::Int(_) | Raw::Float(_)) => {
-                            " (plain numbers are radians: write \"60 deg\")"
-                        }
-                        _ => "",
-                    };
-                    return Err(self.err(
-                        &bk,
-                        format!(
-                            "expected an angle in (0, 180 deg], found {}{hint}",
-                            self.found(&bk, beta)
-                        ),
-                    ));
+    }
+
+    fn required_int(&self, key: &str, ctx: &str, example: u32) -> Result<u32, ConfigError> {
+        Ok(self
+            .int(key)?
+            .ok_or_else(|| self.err(key, format!("is required {ctx} (e.g. {key} = {example})")))?
+            as u32)
+    }
+
+    /// A woven actuator's geometry, the fibre strain at rest, and how its memorized length was given.
+    fn woven(&mut self, k: &ActuatorKeys) -> Result<(Geometry, f64, Memory), ConfigError> {
+        let ctx = format!("for a woven actuator ({} = \"woven\")", k.kind_src);
+        let kd = k.src("fiber_diameter");
+        let d_f = self.q_req(&kd, &ctx)?;
+        let d_f = self.positive(&kd, d_f)?;
+        let disks_key = k.src("disks");
+        let disks = self.required_int(&disks_key, &ctx, 8)?;
+        let notches = self.required_int(&k.src("notches"), &ctx, 6)?;
+        let bk = k.src("offset_angle");
+        let beta = self.q_req(&bk, &ctx)?;
+        if !(beta > 0.0 && beta <= PI * (1.0 + 1e-12)) {
+            let hint = match self.cfg.entry(&bk).map(|e| &e.value) {
+                Some(Raw::Int(_) | Raw::Float(_)) => {
+                    " (plain numbers are radians: write \"60 deg\")"
                 }
-                let beta = beta.min(PI);
-                let dk = src("notch_diameter");
-                let dn = self.q_req(&dk, &ctx)?;
-                let dn = self.positive(&dk, dn)?;
-                let tk = src("disk_thickness");
-                let t = self.q_or(&tk, 0.0)?;
-                let t = self.non_negative(&tk, t)?;
-                // the rest state: a gap, or the overall length with the gap derived from it
-                let gk = src("gap");
-                let lk = src("length");
-                let gap = if self.is_set(&lk) {
-                    if self.is_set(&gk) {
-                        return Err(self.err(
-                            &lk,
-                            format!("give {gk} or {lk} for a woven actuator, not both"),
-                        ));
-                    }
-                    let l = self.q_req(&lk, &ctx)?;
-                    let l = self.positive(&lk, l)?;
-                    let gap = (l - disks as f64 * t) / (disks as f64 - 1.0);
-                    if gap <= 0.0 {
-                        return Err(self.err(
-                            &lk,
-                            format!(
-                                "{} leaves no gap between {disks} disks {} thick",
-                                format_quantity(l, Dimension::Length),
-                                format_quantity(t, Dimension::Length)
-                            ),
-                        ));
-                    }
-                    gap
-                } else {
-                    let gap = self.q_req(&gk, &format!("{ctx} (or {lk})"))?;
-                    self.positive(&gk, gap)?
-                };
-                let memory = self.memory(&pk, &fk)?;
-                let w = Woven::new(d_f, disks, notches, beta, dn, t, gap, memory)
-                    .map_err(|e| geometry_err(self, e, &disks_key))?;
-                let rest = w.segment_length_at_gap(w.rest_gap) / w.memorized_fiber_length - 1.0;
-                self.diameter_warning(&kd, d_f);
-                (Geometry::Woven(w), rest, memory)
-            }
-            _ => {
-                let ctx = format!("for a wire actuator ({kind_src} = \"wire\")");
-                let kd = src("diameter");
-                let d = self.q_req(&kd, &ctx)?;
-                let d = self.positive(&kd, d)?;
-                let lk = src("length");
-                let l = self.q_req(&lk, &ctx)?;
-                let l = self.positive(&lk, l)?;
-                let count = self.int(&src("count"))?.unwrap_or(1) as u32;
-                let memory = self.memory(&pk, &fk)?;
-                let w = Wire::new(d, count, l, memory).map_err(|e| geometry_err(self, e, &lk))?;
-                let rest = w.rest_length / w.memorized_length - 1.0;
-                self.diameter_warning(&kd, d);
-                (Geometry::Wire(w), rest, memory)
-            }
-        };
+                _ => "",
+            };
+            return Err(self.err(
+                &bk,
+                format!(
+                    "expected an angle in (0, 180 deg], found {}{hint}",
+                    self.found(&bk, beta)
+                ),
+            ));
+        }
+        let beta = beta.min(PI);
+        let dk = k.src("notch_diameter");
+        let dn = self.q_req(&dk, &ctx)?;
+        let dn = self.positive(&dk, dn)?;
+        let tk = k.src("disk_thickness");
+        let t = self.q_or(&tk, 0.0)?;
+        let t = self.non_negative(&tk, t)?;
+        let gap = self.rest_gap(k, disks, t, &ctx)?;
+        let memory = self.memory(&k.prestrain, &k.free_stroke)?;
+        let w = Woven::new(d_f, disks, notches, beta, dn, t, gap, memory)
+            .map_err(|e| self.geometry_error(k, e, &disks_key))?;
+        let rest = w.segment_length_at_gap(w.rest_gap) / w.memorized_fiber_length - 1.0;
+        self.diameter_warning(&kd, d_f);
+        Ok((Geometry::Woven(w), rest, memory))
+    }
+
+    /// The rest state of a woven actuator: a gap, or the overall length with the gap derived from it.
+    fn rest_gap(
+        &mut self,
+        k: &ActuatorKeys,
+        disks: u32,
+        t: f64,
+        ctx: &str,
+    ) -> Result<f64, ConfigError> {
+        let gk = k.src("gap");
+        let lk = k.src("length");
+        if !self.is_set(&lk) {
+            let gap = self.q_req(&gk, &format!("{ctx} (or {lk})"))?;
+            return self.positive(&gk, gap);
+        }
+        if self.is_set(&gk) {
+            return Err(self.err(
+                &lk,
+                format!("give {gk} or {lk} for a woven actuator, not both"),
+            ));
+        }
+        let l = self.q_req(&lk, ctx)?;
+        let l = self.positive(&lk, l)?;
+        let gap = (l - disks as f64 * t) / (disks as f64 - 1.0);
+        if gap <= 0.0 {
+            return Err(self.err(
+                &lk,
+                format!(
+                    "{} leaves no gap between {disks} disks {} thick",
+                    format_quantity(l, Dimension::Length),
+                    format_quantity(t, Dimension::Length)
+                ),
+            ));
+        }
+        Ok(gap)
+    }
+
+    /// A wire actuator's geometry, the fibre strain at rest, and how its memorized length was given.
+    fn wire(&mut self, k: &ActuatorKeys) -> Result<(Geometry, f64, Memory), ConfigError> {
+        let ctx = format!("for a wire actuator ({} = \"wire\")", k.kind_src);
+        let kd = k.src("diameter");
+        let d = self.q_req(&kd, &ctx)?;
+        let d = self.positive(&kd, d)?;
+        let lk = k.src("length");
+        let l = self.q_req(&lk, &ctx)?;
+        let l = self.positive(&lk, l)?;
+        let count = self.int(&k.src("count"))?.unwrap_or(1) as u32;
+        let memory = self.memory(&k.prestrain, &k.free_stroke)?;
+        let w = Wire::new(d, count, l, memory).map_err(|e| self.geometry_error(k, e, &lk))?;
+        let rest = w.rest_length / w.memorized_length - 1.0;
+        self.diameter_warning(&kd, d);
+        Ok((Geometry::Wire(w), rest, memory))
+    }
+
+    /// A free stroke must give a prestrain in (-50 %, 50 %); above 4 % is a warning.
+    fn rest_strain(
+        &mut self,
+        k: &ActuatorKeys,
+        rest_strain: f64,
+        memory: Memory,
+        material: &Material,
+    ) -> Result<(), ConfigError> {
         if let Memory::FreeStroke(_) = memory {
             if !(rest_strain > -0.5 && rest_strain < 0.5) {
                 return Err(self.err(
-                    &fk,
+                    &k.free_stroke,
                     format!(
                         "this free stroke gives a fibre prestrain of {} %, outside (-50 %, 50 %)",
                         fmt_num(rest_strain * 100.0)
@@ -846,9 +931,9 @@ impl B<'_> {
             }
         }
         let strain_key = if matches!(memory, Memory::Prestrain(_)) {
-            &pk
+            &k.prestrain
         } else {
-            &fk
+            &k.free_stroke
         };
         if rest_strain > 0.04 {
             self.warn(
@@ -860,39 +945,7 @@ impl B<'_> {
                 ),
             );
         }
-        // cell springs (woven only; check_applies has rejected them on wires)
-        let springs = if kind == "woven" {
-            let k = self.q(&src("spring_stiffness"))?;
-            let p = self.q(&src("spring_preload"))?;
-            (k.is_some() || p.is_some()).then(|| CellSprings {
-                stiffness: k.unwrap_or(0.0),
-                preload: p.unwrap_or(0.0),
-            })
-        } else {
-            None
-        };
-        // electrical paths
-        let paths_key = match side {
-            Side::Main => "electrical.paths".to_string(),
-            Side::Antagonist if copy && !self.is_set("antagonist.paths") => {
-                "electrical.paths".to_string()
-            }
-            Side::Antagonist => "antagonist.paths".to_string(),
-        };
-        let paths = self.int(&paths_key)?.unwrap_or(1) as u32;
-        let spec = ActuatorSpec {
-            geometry,
-            paths,
-            springs,
-        };
-        spec.validate().map_err(|e| {
-            self.located(&e, |f| match f {
-                "paths" => paths_key.clone(),
-                "prestrain" => pk.clone(),
-                _ => src(f),
-            })
-        })?;
-        Ok(spec)
+        Ok(())
     }
 
     /// The memorized length: exactly one of prestrain (in (-50 %, 50 %)) and free stroke.
