@@ -12,6 +12,7 @@
 //! they are differences (1 degC = 1 K, 1 degF = 5/9 K). A plain number is SI: a plain temperature
 //! is kelvin, with a warning when it is below 150 K (it looks like °C).
 
+use crate::model::thermal::ZERO_CELSIUS;
 use std::f64::consts::PI;
 use std::fmt;
 
@@ -875,14 +876,21 @@ const UNITS: &[UnitDef] = &[
     (&["Hz"], 1.0, 0, Dims::new(0, 0, -1, 0, 0, 0), true, None),
     (&["A"], 1.0, 0, Dims::new(0, 0, 0, 1, 0, 0), true, None),
     (&["K"], 1.0, 0, D_TEMP, true, Some(0.0)),
-    (&["degC", "°C", "℃"], 1.0, 0, D_TEMP, false, Some(273.15)),
+    (
+        &["degC", "°C", "℃"],
+        1.0,
+        0,
+        D_TEMP,
+        false,
+        Some(ZERO_CELSIUS),
+    ),
     (
         &["degF", "°F", "℉"],
         5.0 / 9.0,
         0,
         D_TEMP,
         false,
-        Some(273.15 - 32.0 * 5.0 / 9.0),
+        Some(ZERO_CELSIUS - 32.0 * 5.0 / 9.0),
     ),
     (&["N"], 1.0, 0, D_FORCE, true, None),
     (&["Pa"], 1.0, 0, D_PRESSURE, true, None),
@@ -996,7 +1004,7 @@ pub fn format_quantity(value: f64, dim: Dimension) -> String {
         Time if value.abs() < 1.0 && value != 0.0 => (value * 1e3, "ms"),
         Time => (value, "s"),
         Current => (value, "A"),
-        Temperature => (value - 273.15, "°C"),
+        Temperature => (value - ZERO_CELSIUS, "°C"),
         TemperatureDifference => (value, "K"),
         Force => (value, "N"),
         Stiffness => (value, "N/m"),

@@ -637,7 +637,7 @@ pub fn logistic(x: f64) -> f64 {
 mod tests {
     use super::*;
 
-    const C0: f64 = 273.15;
+    const C0: f64 = crate::model::thermal::ZERO_CELSIUS;
 
     /// Flexinol LT (data/materials/flexinol-lt.toml); the kinetics read only the four temperatures.
     fn lt() -> Material {

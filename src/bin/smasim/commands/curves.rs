@@ -3,6 +3,7 @@
 use super::common::{out_dir, print_json, report_written, warn_all, ScenarioArgs};
 use clap::Args;
 use smasim::curves::{curves, extension_range, Family};
+use smasim::model::thermal::ZERO_CELSIUS;
 use smasim::output::write_csv_records;
 use smasim::plot::{write_chart, Chart, Style};
 use smasim::Error;
@@ -150,7 +151,7 @@ pub fn exec(args: CurvesArgs) -> anyhow::Result<u8> {
                 "the curve {} is not finite at an extension of {}: nothing written",
                 match c.family {
                     Family::Fraction(x) => format!("ξ = {x}"),
-                    Family::Temperature(t) => format!("at {:.1} °C", t - 273.15),
+                    Family::Temperature(t) => format!("at {:.1} °C", t - ZERO_CELSIUS),
                 },
                 smasim::units::format_quantity(p.displacement_m, smasim::units::Dimension::Length)
             ))
@@ -159,7 +160,7 @@ pub fn exec(args: CurvesArgs) -> anyhow::Result<u8> {
     }
     let label = |f: &Family| match f {
         Family::Fraction(x) => format!("ξ = {x:.2}"),
-        Family::Temperature(t) => format!("{:.1} °C", t - 273.15),
+        Family::Temperature(t) => format!("{:.1} °C", t - ZERO_CELSIUS),
     };
     // the files are written as one set: into a staging directory, then moved into place
     let set = smasim::output::OutputSet::begin(&out_dir(&args.out, "curves"))?;
@@ -178,7 +179,7 @@ pub fn exec(args: CurvesArgs) -> anyhow::Result<u8> {
         );
         let (xi_s, t_s) = match c.family {
             Family::Fraction(x) => (x.to_string(), String::new()),
-            Family::Temperature(t) => (String::new(), (t - 273.15).to_string()),
+            Family::Temperature(t) => (String::new(), (t - ZERO_CELSIUS).to_string()),
         };
         for p in &c.points {
             rows.push(vec![
@@ -223,7 +224,7 @@ pub fn exec(args: CurvesArgs) -> anyhow::Result<u8> {
                     })).collect::<Vec<_>>(),
                 });
                 if let Family::Temperature(t) = c.family {
-                    o["temperature_C"] = serde_json::json!(t - 273.15);
+                    o["temperature_C"] = serde_json::json!(t - ZERO_CELSIUS);
                 }
                 o
             })

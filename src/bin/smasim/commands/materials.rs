@@ -3,6 +3,7 @@
 use super::common::print_json;
 use clap::Args;
 use smasim::model::material::Material;
+use smasim::model::thermal::ZERO_CELSIUS;
 
 #[derive(Debug, Args)]
 pub struct MaterialsArgs {
@@ -13,7 +14,7 @@ pub struct MaterialsArgs {
 
 /// Every field of a material as (key, SI value, display unit, display scale).
 fn fields(m: &Material) -> Vec<(&'static str, f64, &'static str, f64)> {
-    let c = |t: f64| t - 273.15;
+    let c = |t: f64| t - ZERO_CELSIUS;
     vec![
         ("density", m.density, "kg/m³", 1.0),
         ("specific_heat", m.specific_heat, "J/(kg·K)", 1.0),

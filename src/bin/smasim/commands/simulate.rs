@@ -2,6 +2,7 @@
 
 use super::common::{finite_json, out_dir, print_json, report_written, warn_all, ScenarioArgs};
 use clap::Args;
+use smasim::model::thermal::ZERO_CELSIUS;
 use smasim::output::{write_csv_stream, write_json};
 use smasim::plot::{write_chart, write_panels, Chart, Style};
 use std::path::PathBuf;
@@ -64,7 +65,7 @@ pub fn exec(args: SimulateArgs) -> anyhow::Result<u8> {
         };
         let mut temp = Chart::new("temperature", "time (s)", "temperature (°C)").series(
             "actuator",
-            t(&|s| s.temperature - 273.15),
+            t(&|s| s.temperature - ZERO_CELSIUS),
             Style::Line,
         );
         let mut frac = Chart::new(
@@ -76,7 +77,7 @@ pub fn exec(args: SimulateArgs) -> anyhow::Result<u8> {
         if antagonist {
             temp = temp.series(
                 "antagonist",
-                t(&|s| s.antagonist.map_or(f64::NAN, |a| a.0 - 273.15)),
+                t(&|s| s.antagonist.map_or(f64::NAN, |a| a.0 - ZERO_CELSIUS)),
                 Style::Dashed,
             );
             frac = frac.series(
@@ -110,7 +111,7 @@ pub fn exec(args: SimulateArgs) -> anyhow::Result<u8> {
             "ξ against T",
             out.samples
                 .iter()
-                .map(|s| (s.temperature - 273.15, s.martensite_fraction)),
+                .map(|s| (s.temperature - ZERO_CELSIUS, s.martensite_fraction)),
             Style::Line,
         );
         written.extend(write_chart(&loop_chart, &dir.join("hysteresis"))?);
