@@ -194,3 +194,85 @@ impl Material {
         Ok(())
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::model::thermal::ZERO_CELSIUS;
+
+    /// Flexinol LT (data/materials/flexinol-lt.toml), built in code.
+    fn flexinol() -> Material {
+        let mut m = Material::blank("flexinol-lt");
+        for (f, v) in [
+            ("density", 6450.0),
+            ("specific_heat", 837.0),
+            ("latent_heat", 24.2e3),
+            ("resistivity_martensite", 80e-8),
+            ("resistivity_austenite", 100e-8),
+            ("resistivity_temperature_coefficient", 0.0),
+            ("resistivity_reference_temperature", ZERO_CELSIUS + 20.0),
+            ("austenite_start", ZERO_CELSIUS + 68.0),
+            ("austenite_finish", ZERO_CELSIUS + 78.0),
+            ("martensite_start", ZERO_CELSIUS + 52.0),
+            ("martensite_finish", ZERO_CELSIUS + 42.0),
+            ("stress_slope_austenite", 10.3e6),
+            ("stress_slope_martensite", 10.3e6),
+            ("austenite_modulus", 35.9e9),
+            ("martensite_modulus", 20.5e9),
+            ("detwinning_stress", 50e6),
+            ("plateau_modulus", 0.83e9),
+            ("transformation_strain", 0.04),
+            ("detwinned_modulus", 16.8e9),
+            ("emissivity", 0.4),
+            ("thermal_conductivity", 18.0),
+        ] {
+            *m.field_mut(f).unwrap() = v;
+        }
+        m
+    }
+
+    #[test]
+    fn a_material_built_in_code_is_validated() {
+        let m = flexinol();
+        assert_eq!(m.validate(), Ok(()));
+        assert_eq!(
+            Material::blank("x").validate().unwrap_err().field,
+            "density"
+        );
+        let mut bad = m.clone();
+        bad.austenite_finish = bad.austenite_start - 1.0;
+        let e = bad.validate().unwrap_err();
+        assert_eq!(
+            (e.field, e.related),
+            ("austenite_finish", Some("austenite_start"))
+        );
+        assert!(
+            e.to_string().starts_with(
+                "material.austenite_finish: austenite_finish (A_f = 67 °C) must be above"
+            ),
+            "{e}"
+        );
+        let mut bad = m.clone();
+        bad.emissivity = 1.2;
+        let e = bad.validate().unwrap_err();
+        assert_eq!(e.expected.as_deref(), Some("an emissivity in [0, 1]"));
+        let mut bad = m.clone();
+        bad.latent_heat = -1.0;
+        assert_eq!(bad.validate().unwrap_err().field, "latent_heat");
+        let mut ok = m;
+        ok.latent_heat = 0.0;
+        assert_eq!(ok.validate(), Ok(()));
+    }
+
+    #[test]
+    fn every_field_is_reachable_by_name() {
+        let mut m = Material::blank("x");
+        for (i, (f, _)) in FIELDS.iter().enumerate() {
+            *m.field_mut(f).unwrap() = i as f64;
+        }
+        for (i, (f, _)) in FIELDS.iter().enumerate() {
+            assert_eq!(m.field(f), Some(i as f64), "{f}");
+        }
+        assert_eq!(m.field("name"), None);
+    }
+}
