@@ -194,7 +194,33 @@ fn missing_file_is_named() {
 fn config_errors_are_input_errors() {
     let e: smasim::Error = build_str("").unwrap_err().into();
     assert_eq!(e.exit_code(), 2);
-    assert!(matches!(&e, smasim::Error::Input(m) if m.contains("empty")));
+    assert!(matches!(&e, smasim::Error::Invalid { message, .. } if message.contains("empty")));
+}
+
+#[test]
+fn config_errors_keep_file_line_and_key_in_the_library_error() {
+    let text = "[material]\naustenite_start = \"80 degC\"\naustenite_finish = \"70 degC\"\n";
+    let e: smasim::Error = build_str(text).unwrap_err().into();
+    assert_eq!(e.exit_code(), 2);
+    let smasim::Error::Invalid {
+        file,
+        line,
+        key,
+        message,
+    } = &e
+    else {
+        panic!("not structured: {e:?}");
+    };
+    assert_eq!(line, &Some(3), "{e}");
+    assert_eq!(key.as_deref(), Some("material.austenite_finish"));
+    assert!(
+        message.contains("must be above austenite_start"),
+        "{message}"
+    );
+    assert_eq!(
+        e.to_string(),
+        format!("{file}:3: key `material.austenite_finish`: {message}")
+    );
 }
 
 #[test]
@@ -725,4 +751,212 @@ fn reference_page_is_in_sync_with_the_schema() {
     for doc in config::schema() {
         assert!(generated.contains(&format!("`{}`", doc.key)), "{}", doc.key);
     }
+}
+
+#[test]
+fn a_material_built_in_code_with_af_below_as_is_refused_by_scenario_validate() {
+    let mut s = good("prototype");
+    assert_eq!(s.validate(), Ok(()));
+    s.material.austenite_finish = s.material.austenite_start - 1.0;
+    let e = s.validate().unwrap_err();
+    assert_eq!((e.part, e.field), ("material", "austenite_finish"));
+    assert!(e.message.contains("must be above austenite_start"), "{e}");
+    let e: smasim::Error = e.into();
+    assert_eq!(e.exit_code(), 2);
+    assert!(
+        e.to_string()
+            .starts_with("key `material.austenite_finish`: "),
+        "{e}"
+    );
+}
+
+#[test]
+fn model_types_built_in_code_are_validated() {
+    use smasim::model::drive::Drive;
+    let base = good("prototype");
+    let refused = |f: &dyn Fn(&mut smasim::scenario::Scenario)| {
+        let mut s = base.clone();
+        f(&mut s);
+        s.validate().unwrap_err().path()
+    };
+    assert_eq!(
+        refused(&|s| s.material.emissivity = 1.5),
+        "material.emissivity"
+    );
+    assert_eq!(refused(&|s| s.material.density = -1.0), "material.density");
+    assert_eq!(
+        refused(&|s| s.material.martensite_finish = s.material.martensite_start),
+        "material.martensite_start"
+    );
+    assert_eq!(
+        refused(&|s| s.material.austenite_modulus = f64::NAN),
+        "material.austenite_modulus"
+    );
+    assert_eq!(
+        refused(&|s| s.environment.ambient = 0.0),
+        "environment.ambient"
+    );
+    assert_eq!(
+        refused(&|s| s.drive = Drive::Pulse {
+            current: 1.0,
+            width: -1.0,
+            start: 0.0
+        }),
+        "drive.width"
+    );
+    assert_eq!(refused(&|s| s.actuator.paths = 5), "actuator.paths");
+    assert_eq!(refused(&|s| s.simulation.rtol = 0.5), "simulation.rtol");
+    assert_eq!(
+        refused(&|s| s.simulation.max_temperature = s.environment.ambient),
+        "simulation.max_temperature"
+    );
+    assert_eq!(
+        refused(&|s| s.supply.max_current = 0.0),
+        "supply.max_current"
+    );
+}
+
+/// Scenarios that between them give every `Param` a value.
+fn param_scenarios() -> Vec<Scenario> {
+    let woven = format!(
+        "{WOVEN}spring_stiffness = \"100 N/m\"\nspring_preload = \"0.5 N\"\n\
+         [environment]\nheat_transfer = 80\nheat_transfer_quadratic = 0.01\n\
+         [load]\nkind = \"spring\"\nstiffness = \"200 N/m\"\npreload = \"1 N\"\nmass = \"10 g\"\ndamping = 0.5\n\
+         [drive]\nkind = \"pulse\"\ncurrent = \"0.3 A\"\nwidth = \"50 ms\"\nstart = \"10 ms\"\n"
+    );
+    let wire = "[wire]\ndiameter = \"100 um\"\nlength = \"100 mm\"\nprestrain = \"3 %\"\n\
+         [environment]\nthermal_C = 1000\nthermal_a = 5\n\
+         [load]\nkind = \"force\"\nforce = \"2 N\"\n\
+         [drive]\nkind = \"pwm\"\ncurrent = \"0.3 A\"\nperiod = \"20 ms\"\nduty = 0.5\nstart = \"5 ms\"\n";
+    [woven.as_str(), wire]
+        .iter()
+        .map(|t| build_str(t).unwrap_or_else(|e| panic!("{e}")).scenario)
+        .collect()
+}
+
+#[test]
+fn every_param_is_a_numeric_key_of_its_dimension() {
+    use smasim::param::Param;
+    for &p in Param::ALL {
+        let doc = config::key_doc(p.key()).unwrap_or_else(|| panic!("{p}: no such key"));
+        assert_eq!(doc.kind, KeyKind::Quantity(p.dimension()), "{p}");
+        assert_eq!(config::param(p.key()), Some(p));
+    }
+    assert_eq!(config::param("wire.diameter"), Some(Param::WireDiameter));
+    assert_eq!(config::param("actuator.disks"), None);
+}
+
+#[test]
+fn every_param_round_trips_through_get_and_set() {
+    use smasim::param::Param;
+    let scenarios = param_scenarios();
+    for &p in Param::ALL {
+        let mut found = false;
+        for s in &scenarios {
+            let Some(v) = p.get(s) else { continue };
+            found = true;
+            let mut s = s.clone();
+            let w = v * 0.999;
+            p.set(&mut s, w).unwrap_or_else(|e| panic!("{p}: {e}"));
+            assert_eq!(p.get(&s), Some(w), "{p}");
+            // and back
+            let mut c = s.clone();
+            p.set(&mut c, v).unwrap();
+            assert_eq!(p.get(&c), Some(v), "{p}");
+        }
+        assert!(found, "{p}: no scenario of the test has it");
+    }
+}
+
+#[test]
+fn a_param_set_to_an_invalid_value_is_refused_and_leaves_the_scenario_unchanged() {
+    use smasim::param::Param;
+    for s in param_scenarios() {
+        for &p in Param::ALL {
+            if p.get(&s).is_none() {
+                let mut t = s.clone();
+                let e = p.set(&mut t, 1.0).unwrap_err();
+                assert!(e.to_string().contains("does not apply"), "{p}: {e}");
+                assert_eq!(t, s);
+                continue;
+            }
+            let mut t = s.clone();
+            let e = p.set(&mut t, f64::NAN).unwrap_err();
+            assert_eq!(e.exit_code(), 2, "{p}");
+            assert!(
+                matches!(&e, smasim::Error::Invalid { key: Some(k), .. } if k == p.key()),
+                "{p}: {e:?}"
+            );
+            assert_eq!(t, s, "{p}");
+        }
+    }
+    // an order check reports at the parameter that was set
+    let mut s = good("prototype");
+    let e = Param::AusteniteStart.set(&mut s, 500.0).unwrap_err();
+    assert!(
+        e.to_string()
+            .starts_with("key `material.austenite_start`: austenite_finish (A_f"),
+        "{e}"
+    );
+    let e = Param::AusteniteFinish.set(&mut s, 200.0).unwrap_err();
+    assert!(
+        e.to_string()
+            .starts_with("key `material.austenite_finish`: "),
+        "{e}"
+    );
+}
+
+#[test]
+fn the_schema_defines_each_key_once_with_where_it_applies() {
+    // the material keys are the core's field list, with its dimensions
+    let material: Vec<(&str, KeyKind)> = config::schema()
+        .iter()
+        .filter(|d| d.key.starts_with("material.") && d.key != "material.preset")
+        .map(|d| (&d.key["material.".len()..], d.kind))
+        .collect();
+    let fields: Vec<(&str, KeyKind)> = smasim::model::material::FIELDS
+        .iter()
+        .map(|&(f, d)| (f, KeyKind::Quantity(d)))
+        .collect();
+    assert_eq!(material, fields);
+    // every kind a key applies to is a kind of its table
+    for d in config::schema() {
+        let table = d.key.split('.').next().unwrap();
+        if d.applies.is_empty() {
+            continue;
+        }
+        let KeyKind::Text(kinds) = config::key_doc(&format!("{table}.kind")).unwrap().kind else {
+            panic!("{}: applies without a kind", d.key);
+        };
+        for k in d.applies {
+            assert!(kinds.contains(k), "{}: {k}", d.key);
+        }
+    }
+    // the antagonist's tables repeat [actuator] and [drive] with the same kinds and limits
+    for d in config::schema() {
+        let base = if let Some(n) = d.key.strip_prefix("antagonist_drive.") {
+            format!("drive.{n}")
+        } else if let Some(n) = d.key.strip_prefix("antagonist.") {
+            if n == "paths" {
+                "electrical.paths".into()
+            } else {
+                format!("actuator.{n}")
+            }
+        } else {
+            continue;
+        };
+        let b = config::key_doc(&base).unwrap();
+        assert_eq!(
+            (d.kind, d.applies, d.limits),
+            (b.kind, b.applies, b.limits),
+            "{}",
+            d.key
+        );
+    }
+    assert_eq!(
+        config::key_doc("actuator.disks").unwrap().applies,
+        &["woven"][..]
+    );
+    assert!(config::key_doc("load.mass").unwrap().applies_to("spring"));
+    assert!(!config::key_doc("load.mass").unwrap().applies_to("blocked"));
 }

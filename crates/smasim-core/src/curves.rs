@@ -52,7 +52,8 @@ pub fn ensure_finite(curves: &[Curve]) -> crate::Result<()> {
                 "the curve {} is not finite at an extension of {}: nothing written",
                 match c.family {
                     Family::Fraction(x) => format!("ξ = {x}"),
-                    Family::Temperature(t) => format!("at {:.1} °C", t - 273.15),
+                    Family::Temperature(t) =>
+                        format!("at {:.1} °C", t - crate::constants::ZERO_CELSIUS),
                 },
                 crate::units::format_quantity(p.displacement_m, crate::units::Dimension::Length)
             )));

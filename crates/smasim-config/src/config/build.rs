@@ -1,16 +1,17 @@
 //! From a [`Config`] (values as written) to a validated, SI [`Scenario`].
 
-use super::presets::{preset, set_field};
+use super::presets::preset;
 use super::schema::{
-    KeyDoc, KeyKind, MATERIAL_FIELDS, MAX_DRIVE_EDGES, MAX_DRIVE_POINTS, MAX_FORCED_STEPS,
+    integer_bounds, KeyDoc, KeyKind, MAX_DRIVE_EDGES, MAX_DRIVE_POINTS, MAX_FORCED_STEPS,
 };
 use super::{key_doc, suggest, Config, ConfigError, Raw};
+use crate::error::Invalid;
 use crate::model::actuator::ActuatorSpec;
 use crate::model::constitutive::Sublayers;
 use crate::model::drive::Drive;
 use crate::model::geometry::{Geometry, GeometryError, Memory, Wire, Woven};
 use crate::model::load::{CellSprings, Inertia, Load};
-use crate::model::material::Material;
+use crate::model::material::{self, Material};
 use crate::model::phase::{KineticsKind, IKUTA_KAPPA};
 use crate::model::thermal::{Cooling, Fluid, ZERO_CELSIUS};
 use crate::scenario::{Antagonist, Environment, LumpedThermal, Scenario, SimulationSettings};
@@ -24,72 +25,6 @@ pub struct Built {
     pub scenario: Scenario,
     /// Each names its file, line and key, like an error.
     pub warnings: Vec<String>,
-}
-
-/// Which keys apply to which kind of each table (besides `kind`).
-type Applies = &'static [(&'static str, &'static [&'static str])];
-
-const ACTUATOR_APPLIES: Applies = &[
-    (
-        "woven",
-        &[
-            "fiber_diameter",
-            "disks",
-            "notches",
-            "offset_angle",
-            "notch_diameter",
-            "disk_thickness",
-            "gap",
-            "length",
-            "prestrain",
-            "free_stroke",
-            "spring_stiffness",
-            "spring_preload",
-            "paths",
-        ],
-    ),
-    (
-        "wire",
-        &[
-            "diameter",
-            "length",
-            "count",
-            "prestrain",
-            "free_stroke",
-            "paths",
-        ],
-    ),
-];
-
-const LOAD_APPLIES: Applies = &[
-    ("none", &["mass", "damping"]),
-    ("force", &["force", "mass", "damping"]),
-    ("spring", &["stiffness", "preload", "mass", "damping"]),
-    ("antagonist", &["mass", "damping"]),
-    ("blocked", &[]),
-];
-
-const DRIVE_APPLIES: Applies = &[
-    ("off", &[]),
-    ("constant", &["current"]),
-    ("pulse", &["current", "width", "start"]),
-    ("pwm", &["current", "period", "duty", "count", "start"]),
-    ("table", &["points"]),
-    ("csv", &["file"]),
-];
-
-/// Bounds of the integer keys, by their last name (and table for `count`).
-pub(crate) fn integer_bounds(key: &str) -> (i64, i64) {
-    let name = key.rsplit('.').next().unwrap_or(key);
-    match name {
-        "disks" => (2, 100_000),
-        "notches" => (2, 10_000),
-        "paths" => (1, 1_000_000),
-        "count" if key.contains("drive") => (1, u32::MAX as i64),
-        "max_steps" => (1, 1_000_000_000),
-        "count" => (1, 1_000_000),
-        _ => (i64::MIN, i64::MAX),
-    }
 }
 
 fn integer_value(raw: &Raw) -> Option<i64> {
@@ -406,6 +341,31 @@ enum Side {
     Antagonist,
 }
 
+/// Where the keys of one actuator come from: its own table, or for an antagonist of the main
+/// actuator's kind, the main actuator's key when its own is unset.
+struct ActuatorKeys<'a> {
+    cfg: &'a Config,
+    table: &'static str,
+    kind: &'static str,
+    /// The key the kind came from (`actuator.kind` for an antagonist without its own).
+    kind_src: &'static str,
+    copy: bool,
+    /// The keys the memorized length is given by.
+    prestrain: String,
+    free_stroke: String,
+}
+
+impl ActuatorKeys<'_> {
+    fn src(&self, name: &str) -> String {
+        let own = format!("{}.{name}", self.table);
+        if self.copy && self.cfg.entry(&own).is_none() {
+            format!("actuator.{name}")
+        } else {
+            own
+        }
+    }
+}
+
 struct B<'a> {
     cfg: &'a Config,
     warnings: Vec<String>,
@@ -436,44 +396,61 @@ pub(crate) fn build(cfg: &Config) -> Result<Built, ConfigError> {
         None
     };
     let simulation = b.simulation()?;
-    if simulation.max_temperature <= environment.ambient {
-        return Err(b.err(
-            "simulation.max_temperature",
-            format!(
-                "expected a temperature above the ambient ({}), found {}",
-                format_quantity(environment.ambient, Dimension::Temperature),
-                format_quantity(simulation.max_temperature, Dimension::Temperature)
-            ),
-        ));
-    }
-    b.drive_edges("drive", &drive, simulation.duration)?;
-    if let Some(a) = &antagonist {
-        b.drive_edges("antagonist_drive", &a.drive, simulation.duration)?;
-    }
-    b.lumped_check(&environment, &actuator, &drive);
     let name = Path::new(cfg.name())
         .file_stem()
         .map(|s| s.to_string_lossy().into_owned())
         .filter(|s| !s.is_empty())
         .unwrap_or_else(|| cfg.name().to_string());
+    let scenario = Scenario {
+        name,
+        material,
+        actuator,
+        environment,
+        load,
+        inertia,
+        antagonist,
+        drive,
+        supply: Default::default(),
+        simulation,
+    };
+    // every part was checked where it was built; this adds the checks across parts
+    scenario.validate().map_err(|e| {
+        b.located(&e, |f| match (e.part, f) {
+            ("actuator", "paths") => "electrical.paths".to_string(),
+            (part, f) => format!("{part}.{f}"),
+        })
+    })?;
+    let duration = scenario.simulation.duration;
+    b.drive_edges("drive", &scenario.drive, duration)?;
+    if let Some(a) = &scenario.antagonist {
+        b.drive_edges("antagonist_drive", &a.drive, duration)?;
+    }
+    b.lumped_check(&scenario.environment, &scenario.actuator, &scenario.drive);
     Ok(Built {
-        scenario: Scenario {
-            name,
-            material,
-            actuator,
-            environment,
-            load,
-            inertia,
-            antagonist,
-            drive,
-            supply: Default::default(),
-            simulation,
-        },
+        scenario,
         warnings: b.warnings,
     })
 }
 
-impl B<'_> {
+impl<'a> B<'a> {
+    /// The configuration error for a model type's refusal: at the key `key_of(field)` (or of the
+    /// related field, when the user wrote that one and not this), quoting the value as written.
+    fn located(&self, e: &Invalid, key_of: impl Fn(&str) -> String) -> ConfigError {
+        let mut key = key_of(e.field);
+        if let Some(r) = e.related {
+            if !self.is_set(&key) {
+                key = key_of(r);
+            }
+        }
+        match &e.expected {
+            Some(x) => self.err(
+                &key,
+                format!("expected {x}, found {}", self.found(&key, e.value)),
+            ),
+            None => self.err(&key, e.message.clone()),
+        }
+    }
+
     fn err(&self, key: &str, msg: impl Into<String>) -> ConfigError {
         self.cfg.error_at(key, msg)
     }
@@ -599,19 +576,9 @@ impl B<'_> {
         }
     }
 
-    /// Every set key of `table` must apply to `kind` (`kind_key` names where the kind came from).
-    fn check_applies(
-        &self,
-        table: &str,
-        kind_key: &str,
-        kind: &str,
-        applies: Applies,
-    ) -> Result<(), ConfigError> {
-        let allowed: &[&str] = applies
-            .iter()
-            .find(|(k, _)| *k == kind)
-            .map(|(_, a)| *a)
-            .unwrap_or(&[]);
+    /// Every set key of `table` must apply to `kind` (`kind_key` names where the kind came from),
+    /// as the schema's [`KeyDoc::applies`] says.
+    fn check_applies(&self, table: &str, kind_key: &str, kind: &str) -> Result<(), ConfigError> {
         let prefix = format!("{table}.");
         let mut bad: Vec<(&str, usize)> = self
             .cfg
@@ -619,7 +586,7 @@ impl B<'_> {
             .iter()
             .filter_map(|(k, e)| {
                 let name = k.strip_prefix(&prefix)?;
-                if name == "kind" || allowed.contains(&name) {
+                if name == "kind" || key_doc(k).is_none_or(|d| d.applies_to(kind)) {
                     return None;
                 }
                 let line = match &e.origin {
@@ -631,12 +598,8 @@ impl B<'_> {
             .collect();
         bad.sort_by_key(|(_, l)| *l);
         if let Some((key, _)) = bad.first() {
-            let name = &key[prefix.len()..];
-            let kinds: Vec<String> = applies
-                .iter()
-                .filter(|(_, a)| a.contains(&name))
-                .map(|(k, _)| format!("\"{k}\""))
-                .collect();
+            let applies = key_doc(key).map_or(&[][..], |d| d.applies);
+            let kinds: Vec<String> = applies.iter().map(|k| format!("\"{k}\"")).collect();
             let default = if self.is_set(kind_key) {
                 ""
             } else {
@@ -647,15 +610,16 @@ impl B<'_> {
             } else {
                 format!("; it is for {kind_key} = {}", kinds.join(" or "))
             };
+            let allowed: Vec<&str> = super::schema()
+                .iter()
+                .filter_map(|d| d.key.strip_prefix(&prefix).map(|n| (n, d)))
+                .filter(|(n, d)| *n != "kind" && d.applies_to(kind))
+                .map(|(n, _)| n)
+                .collect();
             let keys = if allowed.is_empty() {
                 "no other keys".to_string()
             } else {
-                allowed
-                    .iter()
-                    .filter(|a| key_doc(&format!("{prefix}{a}")).is_some())
-                    .copied()
-                    .collect::<Vec<_>>()
-                    .join(", ")
+                allowed.join(", ")
             };
             return Err(self.err(
                 key,
@@ -704,85 +668,17 @@ impl B<'_> {
         let mut m = preset(name)
             .ok_or_else(|| self.err("material.preset", format!("no preset \"{name}\"")))?
             .material;
-        for (field, _) in MATERIAL_FIELDS {
+        for (field, _) in material::FIELDS {
             let key = format!("material.{field}");
             if let Some(v) = self.q(&key)? {
-                set_field(&mut m, field, v);
+                if let Some(f) = m.field_mut(field) {
+                    *f = v;
+                }
             }
         }
         let k = |f: &str| format!("material.{f}");
-        for f in [
-            "density",
-            "specific_heat",
-            "resistivity_martensite",
-            "resistivity_austenite",
-            "resistivity_reference_temperature",
-            "austenite_start",
-            "austenite_finish",
-            "martensite_start",
-            "martensite_finish",
-            "stress_slope_austenite",
-            "stress_slope_martensite",
-            "austenite_modulus",
-            "martensite_modulus",
-            "detwinning_stress",
-            "detwinned_modulus",
-            "thermal_conductivity",
-        ] {
-            let v = super::presets::get_field(&m, f).unwrap_or(f64::NAN);
-            self.positive(&k(f), v)?;
-        }
-        self.non_negative(&k("latent_heat"), m.latent_heat)?;
-        self.non_negative(&k("plateau_modulus"), m.plateau_modulus)?;
-        if !(0.0..=1.0).contains(&m.emissivity) {
-            return Err(self.err(
-                &k("emissivity"),
-                format!(
-                    "expected an emissivity in [0, 1], found {}",
-                    self.found(&k("emissivity"), m.emissivity)
-                ),
-            ));
-        }
-        if !(m.transformation_strain > 0.0 && m.transformation_strain < 0.2) {
-            return Err(self.err(
-                &k("transformation_strain"),
-                format!(
-                    "expected a strain in (0, 20 %), found {}",
-                    self.found(&k("transformation_strain"), m.transformation_strain)
-                ),
-            ));
-        }
+        m.validate().map_err(|e| self.located(&e, k))?;
         let c = |t: f64| format_quantity(t, Dimension::Temperature);
-        if m.austenite_finish <= m.austenite_start {
-            let key = if self.is_set(&k("austenite_finish")) {
-                k("austenite_finish")
-            } else {
-                k("austenite_start")
-            };
-            return Err(self.err(
-                &key,
-                format!(
-                    "austenite_finish (A_f = {}) must be above austenite_start (A_s = {})",
-                    c(m.austenite_finish),
-                    c(m.austenite_start)
-                ),
-            ));
-        }
-        if m.martensite_start <= m.martensite_finish {
-            let key = if self.is_set(&k("martensite_start")) {
-                k("martensite_start")
-            } else {
-                k("martensite_finish")
-            };
-            return Err(self.err(
-                &key,
-                format!(
-                    "martensite_start (M_s = {}) must be above martensite_finish (M_f = {})",
-                    c(m.martensite_start),
-                    c(m.martensite_finish)
-                ),
-            ));
-        }
         if m.martensite_modulus > m.austenite_modulus {
             let key = if self.is_set(&k("martensite_modulus")) {
                 k("martensite_modulus")
@@ -804,7 +700,7 @@ impl B<'_> {
             "martensite_start",
             "martensite_finish",
         ] {
-            let v = super::presets::get_field(&m, f).unwrap_or(0.0);
+            let v = m.field(f).unwrap_or(0.0);
             if v > ZERO_CELSIUS + 200.0 && self.is_set(&k(f)) {
                 self.warn(&k(f), format!("{} is above 200 °C", c(v)));
             }
@@ -813,6 +709,47 @@ impl B<'_> {
     }
 
     fn actuator(&mut self, side: Side, material: &Material) -> Result<ActuatorSpec, ConfigError> {
+        let k = self.actuator_keys(side)?;
+        self.check_applies(k.table, k.kind_src, k.kind)?;
+        let (geometry, rest_strain, memory) = match k.kind {
+            "woven" => self.woven(&k)?,
+            _ => self.wire(&k)?,
+        };
+        self.rest_strain(&k, rest_strain, memory, material)?;
+        // cell springs (woven only; check_applies has rejected them on wires)
+        let springs = if k.kind == "woven" {
+            let stiffness = self.q(&k.src("spring_stiffness"))?;
+            let preload = self.q(&k.src("spring_preload"))?;
+            (stiffness.is_some() || preload.is_some()).then(|| CellSprings {
+                stiffness: stiffness.unwrap_or(0.0),
+                preload: preload.unwrap_or(0.0),
+            })
+        } else {
+            None
+        };
+        // electrical paths
+        let paths_key = match side {
+            Side::Antagonist if !k.copy || self.is_set("antagonist.paths") => "antagonist.paths",
+            _ => "electrical.paths",
+        };
+        let paths = self.int(paths_key)?.unwrap_or(1) as u32;
+        let spec = ActuatorSpec {
+            geometry,
+            paths,
+            springs,
+        };
+        spec.validate().map_err(|e| {
+            self.located(&e, |f| match f {
+                "paths" => paths_key.to_string(),
+                "prestrain" => k.prestrain.clone(),
+                _ => k.src(f),
+            })
+        })?;
+        Ok(spec)
+    }
+
+    /// Where the keys of the main actuator or the antagonist come from.
+    fn actuator_keys(&self, side: Side) -> Result<ActuatorKeys<'a>, ConfigError> {
         let main_kind = self.text("actuator.kind")?;
         let (table, kind_key) = match side {
             Side::Main => ("actuator", "actuator.kind"),
@@ -830,143 +767,162 @@ impl B<'_> {
         } else {
             kind_key
         };
-        self.check_applies(table, kind_src, kind, ACTUATOR_APPLIES)?;
-        let src = |name: &str| -> String {
-            let own = format!("{table}.{name}");
-            if copy && self.cfg.entry(&own).is_none() {
-                format!("actuator.{name}")
-            } else {
-                own
-            }
-        };
         let own_memory = !copy
             || self.is_set(&format!("{table}.prestrain"))
             || self.is_set(&format!("{table}.free_stroke"));
         let mem_table = if own_memory { table } else { "actuator" };
-        let pk = format!("{mem_table}.prestrain");
-        let fk = format!("{mem_table}.free_stroke");
-        let geometry_err = |b: &Self, e: GeometryError, disks_key: &str| {
-            match e {
-            GeometryError::FreeStrokeTooLarge { stroke_m, max_m } => b.err(
-                &fk,
+        Ok(ActuatorKeys {
+            cfg: self.cfg,
+            table,
+            kind,
+            kind_src,
+            copy,
+            prestrain: format!("{mem_table}.prestrain"),
+            free_stroke: format!("{mem_table}.free_stroke"),
+        })
+    }
+
+    /// The error of a geometry's constructor, at the key it is about.
+    fn geometry_error(&self, k: &ActuatorKeys, e: GeometryError, disks_key: &str) -> ConfigError {
+        match e {
+            GeometryError::FreeStrokeTooLarge { stroke_m, max_m } => self.err(
+                &k.free_stroke,
                 format!(
                     "a free stroke of {} is too large for the geometry: it must be below {} (where the gaps close)",
                     format_quantity(stroke_m, Dimension::Length),
                     format_quantity(max_m, Dimension::Length)
                 ),
             ),
-            GeometryError::BadPrestrain(p) => b.err(
-                &pk,
+            GeometryError::BadPrestrain(p) => self.err(
+                &k.prestrain,
                 format!("expected a prestrain in (-50 %, 50 %), found {}", fmt_num(p)),
             ),
-            GeometryError::TautAtContact { prestrain, max } => b.err(
-                &pk,
+            GeometryError::TautAtContact { prestrain, max } => self.err(
+                &k.prestrain,
                 format!(
                     "a prestrain of {} leaves the fibres taut even with the disks touching: it must be below {}",
                     fmt_num(prestrain),
                     fmt_num(max)
                 ),
             ),
-            GeometryError::Disks(m) => b.err(disks_key, m),
+            GeometryError::Disks(m) => self.err(disks_key, m),
         }
-        };
-        let (geometry, rest_strain, memory) = match kind {
-            "woven" => {
-                let ctx = format!("for a woven actuator ({kind_src} = \"woven\")");
-                let kd = src("fiber_diameter");
-                let d_f = self.q_req(&kd, &ctx)?;
-                let d_f = self.positive(&kd, d_f)?;
-                let disks_key = src("disks");
-                let disks = self.int(&disks_key)?.ok_or_else(|| {
-                    self.err(
-                        &disks_key,
-                        format!("is required {ctx} (e.g. {disks_key} = 8)"),
-                    )
-                })? as u32;
-                let nk = src("notches");
-                let notches = self
-                    .int(&nk)?
-                    .ok_or_else(|| self.err(&nk, format!("is required {ctx} (e.g. {nk} = 6)")))?
-                    as u32;
-                let bk = src("offset_angle");
-                let beta = self.q_req(&bk, &ctx)?;
-                if !(beta > 0.0 && beta <= PI * (1.0 + 1e-12)) {
-                    let hint = match self.cfg.entry(&bk).map(|e| &e.value) {
-                        Some(Raw::Int(_) | Raw::Float(_)) => {
-                            " (plain numbers are radians: write \"60 deg\")"
-                        }
-                        _ => "",
-                    };
-                    return Err(self.err(
-                        &bk,
-                        format!(
-                            "expected an angle in (0, 180 deg], found {}{hint}",
-                            self.found(&bk, beta)
-                        ),
-                    ));
+    }
+
+    fn required_int(&self, key: &str, ctx: &str, example: u32) -> Result<u32, ConfigError> {
+        Ok(self
+            .int(key)?
+            .ok_or_else(|| self.err(key, format!("is required {ctx} (e.g. {key} = {example})")))?
+            as u32)
+    }
+
+    /// A woven actuator's geometry, the fibre strain at rest, and how its memorized length was given.
+    fn woven(&mut self, k: &ActuatorKeys) -> Result<(Geometry, f64, Memory), ConfigError> {
+        let ctx = format!("for a woven actuator ({} = \"woven\")", k.kind_src);
+        let kd = k.src("fiber_diameter");
+        let d_f = self.q_req(&kd, &ctx)?;
+        let d_f = self.positive(&kd, d_f)?;
+        let disks_key = k.src("disks");
+        let disks = self.required_int(&disks_key, &ctx, 8)?;
+        let notches = self.required_int(&k.src("notches"), &ctx, 6)?;
+        let bk = k.src("offset_angle");
+        let beta = self.q_req(&bk, &ctx)?;
+        if !(beta > 0.0 && beta <= PI * (1.0 + 1e-12)) {
+            let hint = match self.cfg.entry(&bk).map(|e| &e.value) {
+                Some(Raw::Int(_) | Raw::Float(_)) => {
+                    " (plain numbers are radians: write \"60 deg\")"
                 }
-                let beta = beta.min(PI);
-                let dk = src("notch_diameter");
-                let dn = self.q_req(&dk, &ctx)?;
-                let dn = self.positive(&dk, dn)?;
-                let tk = src("disk_thickness");
-                let t = self.q_or(&tk, 0.0)?;
-                let t = self.non_negative(&tk, t)?;
-                // the rest state: a gap, or the overall length with the gap derived from it
-                let gk = src("gap");
-                let lk = src("length");
-                let gap = if self.is_set(&lk) {
-                    if self.is_set(&gk) {
-                        return Err(self.err(
-                            &lk,
-                            format!("give {gk} or {lk} for a woven actuator, not both"),
-                        ));
-                    }
-                    let l = self.q_req(&lk, &ctx)?;
-                    let l = self.positive(&lk, l)?;
-                    let gap = (l - disks as f64 * t) / (disks as f64 - 1.0);
-                    if gap <= 0.0 {
-                        return Err(self.err(
-                            &lk,
-                            format!(
-                                "{} leaves no gap between {disks} disks {} thick",
-                                format_quantity(l, Dimension::Length),
-                                format_quantity(t, Dimension::Length)
-                            ),
-                        ));
-                    }
-                    gap
-                } else {
-                    let gap = self.q_req(&gk, &format!("{ctx} (or {lk})"))?;
-                    self.positive(&gk, gap)?
-                };
-                let memory = self.memory(&pk, &fk)?;
-                let w = Woven::new(d_f, disks, notches, beta, dn, t, gap, memory)
-                    .map_err(|e| geometry_err(self, e, &disks_key))?;
-                let rest = w.segment_length_at_gap(w.rest_gap) / w.memorized_fiber_length - 1.0;
-                self.diameter_warning(&kd, d_f);
-                (Geometry::Woven(w), rest, memory)
-            }
-            _ => {
-                let ctx = format!("for a wire actuator ({kind_src} = \"wire\")");
-                let kd = src("diameter");
-                let d = self.q_req(&kd, &ctx)?;
-                let d = self.positive(&kd, d)?;
-                let lk = src("length");
-                let l = self.q_req(&lk, &ctx)?;
-                let l = self.positive(&lk, l)?;
-                let count = self.int(&src("count"))?.unwrap_or(1) as u32;
-                let memory = self.memory(&pk, &fk)?;
-                let w = Wire::new(d, count, l, memory).map_err(|e| geometry_err(self, e, &lk))?;
-                let rest = w.rest_length / w.memorized_length - 1.0;
-                self.diameter_warning(&kd, d);
-                (Geometry::Wire(w), rest, memory)
-            }
-        };
+                _ => "",
+            };
+            return Err(self.err(
+                &bk,
+                format!(
+                    "expected an angle in (0, 180 deg], found {}{hint}",
+                    self.found(&bk, beta)
+                ),
+            ));
+        }
+        let beta = beta.min(PI);
+        let dk = k.src("notch_diameter");
+        let dn = self.q_req(&dk, &ctx)?;
+        let dn = self.positive(&dk, dn)?;
+        let tk = k.src("disk_thickness");
+        let t = self.q_or(&tk, 0.0)?;
+        let t = self.non_negative(&tk, t)?;
+        let gap = self.rest_gap(k, disks, t, &ctx)?;
+        let memory = self.memory(&k.prestrain, &k.free_stroke)?;
+        let w = Woven::new(d_f, disks, notches, beta, dn, t, gap, memory)
+            .map_err(|e| self.geometry_error(k, e, &disks_key))?;
+        let rest = w.segment_length_at_gap(w.rest_gap) / w.memorized_fiber_length - 1.0;
+        self.diameter_warning(&kd, d_f);
+        Ok((Geometry::Woven(w), rest, memory))
+    }
+
+    /// The rest state of a woven actuator: a gap, or the overall length with the gap derived from it.
+    fn rest_gap(
+        &mut self,
+        k: &ActuatorKeys,
+        disks: u32,
+        t: f64,
+        ctx: &str,
+    ) -> Result<f64, ConfigError> {
+        let gk = k.src("gap");
+        let lk = k.src("length");
+        if !self.is_set(&lk) {
+            let gap = self.q_req(&gk, &format!("{ctx} (or {lk})"))?;
+            return self.positive(&gk, gap);
+        }
+        if self.is_set(&gk) {
+            return Err(self.err(
+                &lk,
+                format!("give {gk} or {lk} for a woven actuator, not both"),
+            ));
+        }
+        let l = self.q_req(&lk, ctx)?;
+        let l = self.positive(&lk, l)?;
+        let gap = (l - disks as f64 * t) / (disks as f64 - 1.0);
+        if gap <= 0.0 {
+            return Err(self.err(
+                &lk,
+                format!(
+                    "{} leaves no gap between {disks} disks {} thick",
+                    format_quantity(l, Dimension::Length),
+                    format_quantity(t, Dimension::Length)
+                ),
+            ));
+        }
+        Ok(gap)
+    }
+
+    /// A wire actuator's geometry, the fibre strain at rest, and how its memorized length was given.
+    fn wire(&mut self, k: &ActuatorKeys) -> Result<(Geometry, f64, Memory), ConfigError> {
+        let ctx = format!("for a wire actuator ({} = \"wire\")", k.kind_src);
+        let kd = k.src("diameter");
+        let d = self.q_req(&kd, &ctx)?;
+        let d = self.positive(&kd, d)?;
+        let lk = k.src("length");
+        let l = self.q_req(&lk, &ctx)?;
+        let l = self.positive(&lk, l)?;
+        let count = self.int(&k.src("count"))?.unwrap_or(1) as u32;
+        let memory = self.memory(&k.prestrain, &k.free_stroke)?;
+        let w = Wire::new(d, count, l, memory).map_err(|e| self.geometry_error(k, e, &lk))?;
+        let rest = w.rest_length / w.memorized_length - 1.0;
+        self.diameter_warning(&kd, d);
+        Ok((Geometry::Wire(w), rest, memory))
+    }
+
+    /// A free stroke must give a prestrain in (-50 %, 50 %); above 4 % is a warning.
+    fn rest_strain(
+        &mut self,
+        k: &ActuatorKeys,
+        rest_strain: f64,
+        memory: Memory,
+        material: &Material,
+    ) -> Result<(), ConfigError> {
         if let Memory::FreeStroke(_) = memory {
             if !(rest_strain > -0.5 && rest_strain < 0.5) {
                 return Err(self.err(
-                    &fk,
+                    &k.free_stroke,
                     format!(
                         "this free stroke gives a fibre prestrain of {} %, outside (-50 %, 50 %)",
                         fmt_num(rest_strain * 100.0)
@@ -975,9 +931,9 @@ impl B<'_> {
             }
         }
         let strain_key = if matches!(memory, Memory::Prestrain(_)) {
-            &pk
+            &k.prestrain
         } else {
-            &fk
+            &k.free_stroke
         };
         if rest_strain > 0.04 {
             self.warn(
@@ -989,60 +945,7 @@ impl B<'_> {
                 ),
             );
         }
-        // cell springs (woven only; check_applies has rejected them on wires)
-        let springs = if kind == "woven" {
-            let sk = src("spring_stiffness");
-            let pk2 = src("spring_preload");
-            let k = self.q(&sk)?;
-            let p = self.q(&pk2)?;
-            if k.is_some() || p.is_some() {
-                let k = self.non_negative(&sk, k.unwrap_or(0.0))?;
-                let p = self.non_negative(&pk2, p.unwrap_or(0.0))?;
-                Some(CellSprings {
-                    stiffness: k,
-                    preload: p,
-                })
-            } else {
-                None
-            }
-        } else {
-            None
-        };
-        // electrical paths
-        let paths_key = match side {
-            Side::Main => "electrical.paths".to_string(),
-            Side::Antagonist if copy && !self.is_set("antagonist.paths") => {
-                "electrical.paths".to_string()
-            }
-            Side::Antagonist => "antagonist.paths".to_string(),
-        };
-        let paths = self.int(&paths_key)?.unwrap_or(1) as u32;
-        let n = geometry.fiber_count();
-        if !n.is_multiple_of(paths) {
-            let detail = match &geometry {
-                Geometry::Woven(w) => format!(
-                    "2 × {} notches × {} cells = {n} fibres",
-                    w.notches,
-                    w.cells()
-                ),
-                Geometry::Wire(w) => format!("{} wires", w.count),
-            };
-            let divisors = divisors(n);
-            let shown: Vec<String> = divisors.iter().take(16).map(|d| d.to_string()).collect();
-            let more = if divisors.len() > 16 { ", ..." } else { "" };
-            return Err(self.err(
-                &paths_key,
-                format!(
-                    "{paths} parallel paths do not divide the fibres evenly ({detail}); choose a divisor of {n}: {}{more}",
-                    shown.join(", ")
-                ),
-            ));
-        }
-        Ok(ActuatorSpec {
-            geometry,
-            paths,
-            springs,
-        })
+        Ok(())
     }
 
     /// The memorized length: exactly one of prestrain (in (-50 %, 50 %)) and free stroke.
@@ -1093,7 +996,6 @@ impl B<'_> {
     fn environment(&mut self) -> Result<Environment, ConfigError> {
         let ak = "environment.ambient";
         let ambient = self.q_or(ak, ZERO_CELSIUS + 20.0)?;
-        let ambient = self.positive(ak, ambient)?;
         if ambient > ZERO_CELSIUS + 200.0 {
             self.warn(
                 ak,
@@ -1110,14 +1012,8 @@ impl B<'_> {
         };
         let hk = "environment.heat_transfer";
         let h2k = "environment.heat_transfer_quadratic";
-        let h = match self.q(hk)? {
-            Some(h) => Some(self.positive(hk, h)?),
-            None => None,
-        };
-        let h2 = match self.q(h2k)? {
-            Some(v) => Some(self.non_negative(h2k, v)?),
-            None => None,
-        };
+        let h = self.q(hk)?;
+        let h2 = self.q(h2k)?;
         let cooling = match (h, h2) {
             (Some(h0), Some(h2)) => Cooling::Quadratic { h0, h2 },
             (Some(h), None) => Cooling::Constant(h),
@@ -1138,10 +1034,7 @@ impl B<'_> {
         let ck = "environment.thermal_C";
         let ak2 = "environment.thermal_a";
         let lumped = match (self.q(ck)?, self.q(ak2)?) {
-            (Some(c), Some(a)) => Some(LumpedThermal {
-                c: self.positive(ck, c)?,
-                a: self.positive(ak2, a)?,
-            }),
+            (Some(c), Some(a)) => Some(LumpedThermal { c, a }),
             (None, None) => None,
             (Some(_), None) => {
                 return Err(self.err(ck, "needs environment.thermal_a too: give both or neither"))
@@ -1150,15 +1043,18 @@ impl B<'_> {
                 return Err(self.err(ak2, "needs environment.thermal_C too: give both or neither"))
             }
         };
-        Ok(Environment {
+        let env = Environment {
             ambient,
             cooling,
             lumped,
-        })
+        };
+        env.validate()
+            .map_err(|e| self.located(&e, |f| format!("environment.{f}")))?;
+        Ok(env)
     }
 
     fn load(&mut self, kind: &str) -> Result<Load, ConfigError> {
-        self.check_applies("load", "load.kind", kind, LOAD_APPLIES)?;
+        self.check_applies("load", "load.kind", kind)?;
         Ok(match kind {
             "force" => Load::Force {
                 force: self.q_req("load.force", "for load.kind = \"force\"")?,
@@ -1183,29 +1079,29 @@ impl B<'_> {
             }
             return Ok(None);
         }
-        let m = self.q_req("load.mass", "")?;
-        let mass = self.positive("load.mass", m)?;
-        let c = self.q_or("load.damping", 0.0)?;
-        let damping = self.non_negative("load.damping", c)?;
-        Ok(Some(Inertia { mass, damping }))
+        let mass = self.q_req("load.mass", "")?;
+        let damping = self.q_or("load.damping", 0.0)?;
+        let inertia = Inertia { mass, damping };
+        inertia
+            .validate()
+            .map_err(|e| self.located(&e, |f| format!("load.{f}")))?;
+        Ok(Some(inertia))
     }
 
     fn drive(&mut self, table: &str) -> Result<Drive, ConfigError> {
         let kind_key = format!("{table}.kind");
         let kind = self.text(&kind_key)?;
-        self.check_applies(table, &kind_key, kind, DRIVE_APPLIES)?;
+        self.check_applies(table, &kind_key, kind)?;
         let key = |n: &str| format!("{table}.{n}");
         let ctx = format!("for {kind_key} = \"{kind}\"");
-        Ok(match kind {
+        let drive = match kind {
             "constant" => Drive::Constant {
                 current: self.q_req(&key("current"), &ctx)?,
             },
             "pulse" => {
                 let current = self.q_req(&key("current"), &ctx)?;
-                let w = self.q_req(&key("width"), &ctx)?;
-                let width = self.positive(&key("width"), w)?;
-                let s = self.q_or(&key("start"), 0.0)?;
-                let start = self.non_negative(&key("start"), s)?;
+                let width = self.q_req(&key("width"), &ctx)?;
+                let start = self.q_or(&key("start"), 0.0)?;
                 Drive::Pulse {
                     current,
                     width,
@@ -1214,22 +1110,10 @@ impl B<'_> {
             }
             "pwm" => {
                 let current = self.q_req(&key("current"), &ctx)?;
-                let p = self.q_req(&key("period"), &ctx)?;
-                let period = self.positive(&key("period"), p)?;
-                let dk = key("duty");
-                let duty = self.q_req(&dk, &ctx)?;
-                if !(duty > 0.0 && duty <= 1.0) {
-                    return Err(self.err(
-                        &dk,
-                        format!(
-                            "expected a duty cycle with 0 < duty <= 1 (e.g. \"25 %\" or 0.25), found {}",
-                            self.found(&dk, duty)
-                        ),
-                    ));
-                }
+                let period = self.q_req(&key("period"), &ctx)?;
+                let duty = self.q_req(&key("duty"), &ctx)?;
                 let count = self.int(&key("count"))?.map(|c| c as u32);
-                let s = self.q_or(&key("start"), 0.0)?;
-                let start = self.non_negative(&key("start"), s)?;
+                let start = self.q_or(&key("start"), 0.0)?;
                 Drive::Pwm {
                     current,
                     period,
@@ -1280,7 +1164,11 @@ impl B<'_> {
                 Drive::Table { points }
             }
             _ => Drive::Off,
-        })
+        };
+        drive
+            .validate()
+            .map_err(|e| self.located(&e, |f| format!("{table}.{f}")))?;
+        Ok(drive)
     }
 
     /// Refuses a pulse train with more than [`MAX_DRIVE_EDGES`] edges within the duration: each
@@ -1316,27 +1204,51 @@ impl B<'_> {
 
     fn simulation(&mut self) -> Result<SimulationSettings, ConfigError> {
         let d = SimulationSettings::default();
-        let dk = "simulation.duration";
-        let duration = self.q_or(dk, d.duration)?;
-        let duration = self.positive(dk, duration)?;
+        let duration = self.q_or("simulation.duration", d.duration)?;
         let ok = "simulation.output_interval";
-        let output_interval = match self.q(ok)? {
-            Some(v) => {
-                let v = self.positive(ok, v)?;
-                if v > duration {
+        let output_interval = self.q_or(ok, d.output_interval.min(duration))?;
+        let rtol = self.q_or("simulation.rtol", d.rtol)?;
+        let atol_temperature = self.q_or("simulation.atol_temperature", d.atol_temperature)?;
+        let mk = "simulation.max_step";
+        let max_step = self.q_or(mk, d.max_step)?;
+        let max_temperature = self.q_or("simulation.max_temperature", d.max_temperature)?;
+        let max_steps = match self.int("simulation.max_steps")? {
+            Some(n) => n as u64,
+            None => d.max_steps,
+        };
+        let kinetics = match self.text("simulation.kinetics")? {
+            "tanaka" => {
+                if self.is_set("simulation.kappa") {
                     return Err(self.err(
-                        ok,
-                        format!(
-                            "{} must not exceed simulation.duration ({})",
-                            format_quantity(v, Dimension::Time),
-                            format_quantity(duration, Dimension::Time)
-                        ),
+                        "simulation.kappa",
+                        "does not apply to simulation.kinetics = \"tanaka\"; it is for \"ikuta\"",
                     ));
                 }
-                v
+                KineticsKind::Tanaka
             }
-            None => d.output_interval.min(duration),
+            _ => KineticsKind::Ikuta {
+                kappa: self.q_or("simulation.kappa", IKUTA_KAPPA)?,
+            },
         };
+        let sublayers = match self.text("simulation.sublayers")? {
+            "series" => Sublayers::Series,
+            _ => Sublayers::Parallel,
+        };
+        let settings = SimulationSettings {
+            duration,
+            output_interval,
+            rtol,
+            atol_temperature,
+            max_step,
+            max_temperature,
+            max_steps,
+            kinetics,
+            sublayers,
+        };
+        settings
+            .validate()
+            .map_err(|e| self.located(&e, |f| format!("simulation.{f}")))?;
+        // the work the settings ask for (not physics: what this program accepts)
         let rows = duration / output_interval;
         let max_rows = crate::sim::MAX_SAMPLES as f64;
         if rows > max_rows * (1.0 + 1e-9) {
@@ -1350,31 +1262,6 @@ impl B<'_> {
                 ),
             ));
         }
-        let rk = "simulation.rtol";
-        let rtol = self.q_or(rk, d.rtol)?;
-        if !(rtol > 0.0 && rtol < 0.1) {
-            return Err(self.err(
-                rk,
-                format!(
-                    "expected a tolerance in (0, 0.1), found {}",
-                    self.found(rk, rtol)
-                ),
-            ));
-        }
-        let tk = "simulation.atol_temperature";
-        let atol = self.q_or(tk, d.atol_temperature)?;
-        let atol_temperature = self.positive(tk, atol)?;
-        let mk = "simulation.max_step";
-        let max_step = match self.q(mk)? {
-            Some(v) => self.positive(mk, v)?,
-            None => d.max_step,
-        };
-        let xk = "simulation.max_temperature";
-        let max_temperature = self.q_or(xk, crate::scenario::DEFAULT_MAX_TEMPERATURE)?;
-        let max_steps = match self.int("simulation.max_steps")? {
-            Some(n) => n as u64,
-            None => crate::scenario::DEFAULT_MAX_STEPS,
-        };
         if duration / max_step > MAX_FORCED_STEPS {
             return Err(self.err(
                 mk,
@@ -1388,39 +1275,7 @@ impl B<'_> {
                 ),
             ));
         }
-        let kinetics = match self.text("simulation.kinetics")? {
-            "tanaka" => {
-                if self.is_set("simulation.kappa") {
-                    return Err(self.err(
-                        "simulation.kappa",
-                        "does not apply to simulation.kinetics = \"tanaka\"; it is for \"ikuta\"",
-                    ));
-                }
-                KineticsKind::Tanaka
-            }
-            _ => {
-                let kk = "simulation.kappa";
-                let kappa = self.q_or(kk, IKUTA_KAPPA)?;
-                KineticsKind::Ikuta {
-                    kappa: self.positive(kk, kappa)?,
-                }
-            }
-        };
-        let sublayers = match self.text("simulation.sublayers")? {
-            "series" => Sublayers::Series,
-            _ => Sublayers::Parallel,
-        };
-        Ok(SimulationSettings {
-            duration,
-            output_interval,
-            rtol,
-            atol_temperature,
-            max_step,
-            max_temperature,
-            max_steps,
-            kinetics,
-            sublayers,
-        })
+        Ok(settings)
     }
 
     /// Warns when user-entered C and a give a steady temperature rise C i²/a outside 1–500 K.
@@ -1447,32 +1302,9 @@ impl B<'_> {
     }
 }
 
-fn divisors(n: u32) -> Vec<u32> {
-    let mut small = Vec::new();
-    let mut large = Vec::new();
-    let mut d = 1u32;
-    while (d as u64) * (d as u64) <= n as u64 {
-        if n.is_multiple_of(d) {
-            small.push(d);
-            if d != n / d {
-                large.push(n / d);
-            }
-        }
-        d += 1;
-    }
-    small.extend(large.into_iter().rev());
-    small
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
-
-    #[test]
-    fn divisors_are_sorted() {
-        assert_eq!(divisors(84), vec![1, 2, 3, 4, 6, 7, 12, 14, 21, 28, 42, 84]);
-        assert_eq!(divisors(1), vec![1]);
-    }
 
     #[test]
     fn csv_rows_with_and_without_header() {

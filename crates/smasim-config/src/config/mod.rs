@@ -23,6 +23,7 @@ mod build;
 mod presets;
 mod schema;
 
+pub use crate::param::Param;
 pub use build::{check_limits, Built};
 pub use presets::{get_field as material_field, preset, presets, Preset};
 pub use schema::{
@@ -52,25 +53,18 @@ pub struct ConfigError {
 
 impl ConfigError {
     fn render(&self) -> String {
-        let mut s = String::new();
-        if !self.file.is_empty() {
-            s.push_str(&self.file);
-            if let Some(l) = self.line {
-                s.push_str(&format!(":{l}"));
-            }
-            s.push_str(": ");
-        }
-        if let Some(k) = &self.key {
-            s.push_str(&format!("key `{k}`: "));
-        }
-        s.push_str(&self.message);
-        s
+        crate::error::render_located(&self.file, self.line, self.key.as_deref(), &self.message)
     }
 }
 
 impl From<ConfigError> for crate::Error {
     fn from(e: ConfigError) -> Self {
-        crate::Error::Input(e.to_string())
+        crate::Error::Invalid {
+            file: e.file,
+            line: e.line,
+            key: e.key,
+            message: e.message,
+        }
     }
 }
 
@@ -294,6 +288,12 @@ fn canonical(key: &str) -> String {
         Some(rest) => format!("actuator.{rest}"),
         None => key.to_string(),
     }
+}
+
+/// The typed parameter of a configuration key (`wire.diameter` is `actuator.diameter`), if the
+/// key is one of [`Param::ALL`]: the one map from keys to parameters is [`Param::key`].
+pub fn param(key: &str) -> Option<Param> {
+    Param::from_key(&canonical(key))
 }
 
 /// The message for a key that is not in the schema, with a suggestion.
@@ -549,6 +549,11 @@ impl Config {
             },
         );
         Ok(())
+    }
+
+    /// Sets a typed parameter to an SI value, as [`Config::set_number`] of its key.
+    pub fn set_param(&mut self, p: Param, si_value: f64) -> Result<(), ConfigError> {
+        self.set_number(p.key(), si_value)
     }
 
     /// The SI value of a numeric key if it is set (in the file or by `--set`); None otherwise.

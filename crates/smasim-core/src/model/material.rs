@@ -1,53 +1,107 @@
 //! NiTi material parameters (all SI). Presets live as data files under `data/materials/`
-//! and are parsed by the configuration layer; this module only holds the numbers.
+//! and are parsed by the configuration layer; this module holds the numbers and their checks.
 
-/// A NiTi material: thermal, electrical, transformation and stress–strain parameters, SI units.
-#[derive(Debug, Clone, PartialEq)]
-pub struct Material {
-    /// Preset name this material was built from (or "custom").
-    pub name: String,
+use crate::error::{check, Invalid};
+use crate::units::{format_quantity, Dimension};
+
+/// How a field's sign is checked.
+#[derive(Clone, Copy, PartialEq, Eq)]
+enum Sign {
+    Positive,
+    NonNegative,
+    Any,
+}
+
+/// The material's fields, written once: the struct, [`FIELDS`], [`Material::field`],
+/// [`Material::field_mut`], [`Material::blank`] and the sign checks of [`Material::validate`]
+/// all come from this list.
+macro_rules! material {
+    ($($(#[$doc:meta])* $field:ident: $dim:ident, $sign:ident;)*) => {
+        /// A NiTi material: thermal, electrical, transformation and stress–strain parameters, SI units.
+        #[derive(Debug, Clone, PartialEq)]
+        pub struct Material {
+            /// Preset name this material was built from (or "custom").
+            pub name: String,
+            $($(#[$doc])* pub $field: f64,)*
+        }
+
+        /// The material's fields with their dimensions, in declaration order: the one list that the
+        /// configuration keys, the preset files and the optimiser's parameters read.
+        pub const FIELDS: &[(&str, Dimension)] = &[$((stringify!($field), Dimension::$dim),)*];
+
+        const SIGNS: &[Sign] = &[$(Sign::$sign,)*];
+
+        impl Material {
+            /// A material with every value NaN, to be filled field by field (and then validated).
+            pub fn blank(name: &str) -> Material {
+                Material {
+                    name: name.to_string(),
+                    $($field: f64::NAN,)*
+                }
+            }
+
+            /// The field called `name` (one of [`FIELDS`]), to read or set.
+            pub fn field_mut(&mut self, name: &str) -> Option<&mut f64> {
+                match name {
+                    $(stringify!($field) => Some(&mut self.$field),)*
+                    _ => None,
+                }
+            }
+
+            /// The value of the field called `name` (one of [`FIELDS`]), SI.
+            pub fn field(&self, name: &str) -> Option<f64> {
+                match name {
+                    $(stringify!($field) => Some(self.$field),)*
+                    _ => None,
+                }
+            }
+        }
+    };
+}
+
+material! {
     /// Mass density ρ, kg/m³.
-    pub density: f64,
+    density: Density, Positive;
     /// Specific heat c_p, J/(kg·K).
-    pub specific_heat: f64,
+    specific_heat: SpecificHeat, Positive;
     /// Latent heat of transformation ΔH, J/kg (released A→M, absorbed M→A).
-    pub latent_heat: f64,
+    latent_heat: SpecificEnergy, NonNegative;
     /// Electrical resistivity of martensite ρ_M at the reference temperature, Ω·m.
-    pub resistivity_martensite: f64,
+    resistivity_martensite: Resistivity, Positive;
     /// Electrical resistivity of austenite ρ_A at the reference temperature, Ω·m.
-    pub resistivity_austenite: f64,
+    resistivity_austenite: Resistivity, Positive;
     /// Linear temperature coefficient of both resistivities α_X, 1/K (ρ_X(T) = ρ_X0 (1 + α_X (T − T0))).
-    pub resistivity_temperature_coefficient: f64,
+    resistivity_temperature_coefficient: TemperatureCoefficient, Any;
     /// Reference temperature T0 of the resistivities, K.
-    pub resistivity_reference_temperature: f64,
+    resistivity_reference_temperature: Temperature, Positive;
     /// Austenite start temperature A_s at zero stress, K.
-    pub austenite_start: f64,
+    austenite_start: Temperature, Positive;
     /// Austenite finish temperature A_f at zero stress, K.
-    pub austenite_finish: f64,
+    austenite_finish: Temperature, Positive;
     /// Martensite start temperature M_s at zero stress, K.
-    pub martensite_start: f64,
+    martensite_start: Temperature, Positive;
     /// Martensite finish temperature M_f at zero stress, K.
-    pub martensite_finish: f64,
+    martensite_finish: Temperature, Positive;
     /// Clausius–Clapeyron stress slope of the austenite transformation C_A, Pa/K.
-    pub stress_slope_austenite: f64,
+    stress_slope_austenite: StressSlope, Positive;
     /// Clausius–Clapeyron stress slope of the martensite transformation C_M, Pa/K.
-    pub stress_slope_martensite: f64,
+    stress_slope_martensite: StressSlope, Positive;
     /// Young's modulus of austenite E_A, Pa.
-    pub austenite_modulus: f64,
+    austenite_modulus: Pressure, Positive;
     /// Initial (twinned) Young's modulus of martensite E_M, Pa.
-    pub martensite_modulus: f64,
+    martensite_modulus: Pressure, Positive;
     /// Detwinning (plateau start) stress of martensite σ_y, Pa.
-    pub detwinning_stress: f64,
+    detwinning_stress: Pressure, Positive;
     /// Slope of the detwinning plateau E_T, Pa.
-    pub plateau_modulus: f64,
+    plateau_modulus: Pressure, NonNegative;
     /// Transformation (plateau) strain ε_L, dimensionless.
-    pub transformation_strain: f64,
+    transformation_strain: Dimensionless, Any;
     /// Modulus of detwinned martensite beyond the plateau E_D, Pa.
-    pub detwinned_modulus: f64,
+    detwinned_modulus: Pressure, Positive;
     /// Thermal emissivity of the fibre surface, dimensionless.
-    pub emissivity: f64,
+    emissivity: Dimensionless, Any;
     /// Thermal conductivity, W/(m·K) (used to check the lumped Biot-number assumption).
-    pub thermal_conductivity: f64,
+    thermal_conductivity: ThermalConductivity, Positive;
 }
 
 impl Material {
@@ -65,5 +119,160 @@ impl Material {
         let ra = self.phase_resistivity(self.resistivity_austenite, temperature);
         let rm = self.phase_resistivity(self.resistivity_martensite, temperature);
         1.0 / ((1.0 - xi) / ra + xi / rm)
+    }
+}
+
+impl Material {
+    /// Checks that the material is physical: every value finite; densities, heats, resistivities,
+    /// absolute temperatures, slopes and moduli positive (the latent heat and plateau slope may be
+    /// 0); emissivity in [0, 1]; transformation strain in (0, 20 %); A_f > A_s and M_s > M_f.
+    pub fn validate(&self) -> Result<(), Invalid> {
+        const P: &str = "material";
+        for &(f, d) in FIELDS {
+            check::finite(P, f, self.field(f).unwrap_or(f64::NAN), d)?;
+        }
+        let value = |f: &str| self.field(f).unwrap_or(f64::NAN);
+        for (&(f, d), _) in FIELDS
+            .iter()
+            .zip(SIGNS)
+            .filter(|(_, s)| **s == Sign::Positive)
+        {
+            check::positive(P, f, value(f), d)?;
+        }
+        for (&(f, d), _) in FIELDS
+            .iter()
+            .zip(SIGNS)
+            .filter(|(_, s)| **s == Sign::NonNegative)
+        {
+            check::non_negative(P, f, value(f), d)?;
+        }
+        if !(0.0..=1.0).contains(&self.emissivity) {
+            return Err(Invalid::expected(
+                P,
+                "emissivity",
+                self.emissivity,
+                Dimension::Dimensionless,
+                "an emissivity in [0, 1]",
+            ));
+        }
+        if !(self.transformation_strain > 0.0 && self.transformation_strain < 0.2) {
+            return Err(Invalid::expected(
+                P,
+                "transformation_strain",
+                self.transformation_strain,
+                Dimension::Dimensionless,
+                "a strain in (0, 20 %)",
+            ));
+        }
+        let c = |t: f64| format_quantity(t, Dimension::Temperature);
+        if self.austenite_finish <= self.austenite_start {
+            return Err(Invalid::message(
+                P,
+                "austenite_finish",
+                Some("austenite_start"),
+                self.austenite_finish,
+                format!(
+                    "austenite_finish (A_f = {}) must be above austenite_start (A_s = {})",
+                    c(self.austenite_finish),
+                    c(self.austenite_start)
+                ),
+            ));
+        }
+        if self.martensite_start <= self.martensite_finish {
+            return Err(Invalid::message(
+                P,
+                "martensite_start",
+                Some("martensite_finish"),
+                self.martensite_start,
+                format!(
+                    "martensite_start (M_s = {}) must be above martensite_finish (M_f = {})",
+                    c(self.martensite_start),
+                    c(self.martensite_finish)
+                ),
+            ));
+        }
+        Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::model::thermal::ZERO_CELSIUS;
+
+    /// Flexinol LT (data/materials/flexinol-lt.toml), built in code.
+    fn flexinol() -> Material {
+        let mut m = Material::blank("flexinol-lt");
+        for (f, v) in [
+            ("density", 6450.0),
+            ("specific_heat", 837.0),
+            ("latent_heat", 24.2e3),
+            ("resistivity_martensite", 80e-8),
+            ("resistivity_austenite", 100e-8),
+            ("resistivity_temperature_coefficient", 0.0),
+            ("resistivity_reference_temperature", ZERO_CELSIUS + 20.0),
+            ("austenite_start", ZERO_CELSIUS + 68.0),
+            ("austenite_finish", ZERO_CELSIUS + 78.0),
+            ("martensite_start", ZERO_CELSIUS + 52.0),
+            ("martensite_finish", ZERO_CELSIUS + 42.0),
+            ("stress_slope_austenite", 10.3e6),
+            ("stress_slope_martensite", 10.3e6),
+            ("austenite_modulus", 35.9e9),
+            ("martensite_modulus", 20.5e9),
+            ("detwinning_stress", 50e6),
+            ("plateau_modulus", 0.83e9),
+            ("transformation_strain", 0.04),
+            ("detwinned_modulus", 16.8e9),
+            ("emissivity", 0.4),
+            ("thermal_conductivity", 18.0),
+        ] {
+            *m.field_mut(f).unwrap() = v;
+        }
+        m
+    }
+
+    #[test]
+    fn a_material_built_in_code_is_validated() {
+        let m = flexinol();
+        assert_eq!(m.validate(), Ok(()));
+        assert_eq!(
+            Material::blank("x").validate().unwrap_err().field,
+            "density"
+        );
+        let mut bad = m.clone();
+        bad.austenite_finish = bad.austenite_start - 1.0;
+        let e = bad.validate().unwrap_err();
+        assert_eq!(
+            (e.field, e.related),
+            ("austenite_finish", Some("austenite_start"))
+        );
+        assert!(
+            e.to_string().starts_with(
+                "material.austenite_finish: austenite_finish (A_f = 67 °C) must be above"
+            ),
+            "{e}"
+        );
+        let mut bad = m.clone();
+        bad.emissivity = 1.2;
+        let e = bad.validate().unwrap_err();
+        assert_eq!(e.expected.as_deref(), Some("an emissivity in [0, 1]"));
+        let mut bad = m.clone();
+        bad.latent_heat = -1.0;
+        assert_eq!(bad.validate().unwrap_err().field, "latent_heat");
+        let mut ok = m;
+        ok.latent_heat = 0.0;
+        assert_eq!(ok.validate(), Ok(()));
+    }
+
+    #[test]
+    fn every_field_is_reachable_by_name() {
+        let mut m = Material::blank("x");
+        for (i, (f, _)) in FIELDS.iter().enumerate() {
+            *m.field_mut(f).unwrap() = i as f64;
+        }
+        for (i, (f, _)) in FIELDS.iter().enumerate() {
+            assert_eq!(m.field(f), Some(i as f64), "{f}");
+        }
+        assert_eq!(m.field("name"), None);
     }
 }
