@@ -1,0 +1,712 @@
+"""smasim: simulate and design shape memory alloy (NiTi) tension actuators, after Lu, Grant &
+Hayward, "Design and comparison of high strain shape memory alloy actuators", ICRA 1997.
+
+The Python face of the ``smasim`` command line, with the same names::
+
+    import smasim
+    sc = smasim.example("prototype")            # or smasim.load("my.toml", set={"actuator.disks": 12})
+    rep = sc.check()                            # smasim check: a dict
+    res = sc.simulate()                         # smasim simulate: res.trace (NumPy), res.summary (dict)
+    res.trace["stroke_m"].max(), res.summary["rise_time_s"]
+    smasim.curves(sc), smasim.sweep(sc, "actuator.disks=6..12:7", ["max_force"])
+    smasim.design(force="2 N", stroke="3 mm", diameter="6 mm", length="13 mm")
+    smasim.compare(diameter="6 mm", length="13 mm", stroke="3 mm")
+
+    sim = sc.simulation()                       # the stepping simulation, for a Python controller
+    while sim.time < sim.duration:
+        s = sim.sample()
+        sim.set_current(0.3 if s["temperature_C"] < 80 else 0.0)
+        sim.advance_to(sim.time + 1e-3)
+    res = sim.finish()
+
+Numbers are SI (m, N, A, s, K, Pa); strings carry units as in the configuration files ("100 um",
+"20 degC", "4 bar"). Errors are :class:`ConfigError` (with ``file``, ``line``, ``key``,
+``message``), :class:`InputError` and :class:`RunError`, all :class:`SmasimError`. Every run
+releases the GIL, and scenarios and results pickle, so runs fan out over threads, processes
+(``concurrent.futures``), Dask or Ray.
+"""
+
+from __future__ import annotations
+
+import math
+import os
+from pathlib import Path
+from typing import Any, Dict, Iterable, List, Mapping, Optional, Sequence, Tuple, Union
+
+import numpy as np
+
+from . import _smasim
+from ._smasim import ConfigError, InputError, RunError, SmasimError
+
+__version__: str = _smasim.__version__
+
+__all__ = [
+    "ConfigError",
+    "InputError",
+    "RunError",
+    "SmasimError",
+    "Result",
+    "Scenario",
+    "Simulation",
+    "check",
+    "compare",
+    "curves",
+    "design",
+    "example",
+    "examples",
+    "format_f64",
+    "load",
+    "simulate",
+    "sweep",
+]
+
+Number = Union[int, float]
+Quantity = Union[int, float, str]
+Sets = Union[Mapping[str, Any], Sequence[str], None]
+
+
+# ----------------------------------------------------------------------------------------------
+# helpers
+
+
+def _set_value(v: Any) -> str:
+    if isinstance(v, bool):
+        return "true" if v else "false"
+    if isinstance(v, (int, float)):
+        return repr(v)
+    if isinstance(v, (list, tuple)):
+        return "[" + ", ".join(_toml_value(x) for x in v) + "]"
+    return str(v)
+
+
+def _set_list(set: Sets) -> List[str]:
+    """`set=` as the command line's `--set KEY=VALUE` strings, in order."""
+    if set is None:
+        return []
+    if isinstance(set, str):
+        return [set]
+    if isinstance(set, Mapping):
+        return [f"{k}={_set_value(v)}" for k, v in set.items()]
+    out = []
+    for s in set:
+        if not isinstance(s, str):
+            raise TypeError(f"set: expected a dict or KEY=VALUE strings, found {s!r}")
+        out.append(s)
+    return out
+
+
+def _toml_str(s: str) -> str:
+    out = ['"']
+    for ch in s:
+        if ch == '"':
+            out.append('\\"')
+        elif ch == "\\":
+            out.append("\\\\")
+        elif ch == "\n":
+            out.append("\\n")
+        elif ch == "\t":
+            out.append("\\t")
+        elif ord(ch) < 0x20 or ord(ch) == 0x7F:
+            out.append("\\u%04x" % ord(ch))
+        else:
+            out.append(ch)
+    out.append('"')
+    return "".join(out)
+
+
+def _toml_key(k: str) -> str:
+    if k and all(c.isalnum() or c in "-_" for c in k) and k.isascii():
+        return k
+    return _toml_str(k)
+
+
+def _toml_value(v: Any) -> str:
+    if isinstance(v, bool):
+        return "true" if v else "false"
+    if isinstance(v, (int, np.integer)):
+        return str(int(v))
+    if isinstance(v, (float, np.floating)):
+        f = float(v)
+        if math.isnan(f):
+            return "nan"
+        if math.isinf(f):
+            return "inf" if f > 0 else "-inf"
+        return repr(f)
+    if isinstance(v, str):
+        return _toml_str(v)
+    if isinstance(v, (list, tuple, np.ndarray)):
+        return "[" + ", ".join(_toml_value(x) for x in v) + "]"
+    if isinstance(v, Mapping):
+        return "{" + ", ".join(f"{_toml_key(str(k))} = {_toml_value(x)}" for k, x in v.items()) + "}"
+    raise TypeError(f"cannot write {type(v).__name__} {v!r} as a TOML value")
+
+
+def _toml_dumps(d: Mapping[str, Any]) -> str:
+    """A nested dict as TOML text (tables for dicts, inline arrays for lists)."""
+    lines: List[str] = []
+
+    def table(prefix: List[str], t: Mapping[str, Any]) -> None:
+        subs = []
+        for k, v in t.items():
+            if isinstance(v, Mapping):
+                subs.append((k, v))
+            else:
+                lines.append(f"{_toml_key(str(k))} = {_toml_value(v)}")
+        for k, v in subs:
+            path = prefix + [str(k)]
+            lines.append("")
+            lines.append("[" + ".".join(_toml_key(p) for p in path) + "]")
+            table(path, v)
+
+    table([], d)
+    return "\n".join(lines).lstrip("\n") + "\n"
+
+
+def _si(value: Quantity, dim: str, name: str) -> float:
+    """A number (SI) or a string with a unit, as an SI float."""
+    if isinstance(value, bool):
+        raise TypeError(f"{name}: expected a number or a quantity string, found {value!r}")
+    if isinstance(value, (int, float, np.integer, np.floating)):
+        return float(value)
+    if isinstance(value, str):
+        try:
+            return _smasim.parse_quantity(value, dim)
+        except InputError as e:
+            raise InputError(f"{name} {e}") from None
+    raise TypeError(f"{name}: expected a number or a quantity string, found {value!r}")
+
+
+def _opt_si(value: Optional[Quantity], dim: str, name: str) -> Optional[float]:
+    return None if value is None else _si(value, dim, name)
+
+
+def _list_si(value: Union[Quantity, Sequence[Quantity], None], dim: str, name: str) -> Optional[List[float]]:
+    if value is None:
+        return None
+    if isinstance(value, (str, int, float)):
+        if isinstance(value, str) and "," in value:
+            return [_si(v.strip(), dim, name) for v in value.split(",")]
+        return [_si(value, dim, name)]
+    return [_si(v, dim, name) for v in value]
+
+
+def _int_range(value: Union[str, Tuple[int, int], None], name: str) -> Optional[Tuple[int, int]]:
+    if value is None:
+        return None
+    if isinstance(value, str):
+        a, sep, b = value.partition("..")
+        try:
+            if not sep:
+                raise ValueError
+            return (int(a.strip()), int(b.strip()))
+        except ValueError:
+            raise InputError(f"{name} `{value}`: expected A..B with whole numbers, A <= B") from None
+    a, b = value
+    return (int(a), int(b))
+
+
+def format_f64(v: float) -> str:
+    """A number as the command line's CSV files write it: the shortest digits that read back to the
+    same float, positional for 1e-4 <= |v| < 1e15 and in exponent form (``1.5e-9``) otherwise."""
+    f = float(v)
+    a = abs(f)
+    if a == 0.0 or 1e-4 <= a < 1e15:
+        s = repr(f)
+        if s.endswith(".0"):
+            s = s[:-2]
+        return s
+    m, _, e = ("%r" % f).partition("e")
+    if not e:  # repr chose positional; take the exponent form of its digits
+        m, _, e = ("%.17e" % f).partition("e")
+        # shortest digits: find the fewest that round-trip
+        for digits in range(0, 17):
+            cand = "%.*e" % (digits, f)
+            if float(cand) == f:
+                m, _, e = cand.partition("e")
+                break
+    if m.endswith(".0"):
+        m = m[:-2]
+    if "." in m:
+        m = m.rstrip("0").rstrip(".")
+    return f"{m}e{int(e)}"
+
+
+# ----------------------------------------------------------------------------------------------
+# results
+
+
+class Result:
+    """A simulation's result, as plain data (it pickles).
+
+    Attributes:
+        name: the scenario's name.
+        trace: the trace, a dict of NumPy arrays named as trace.csv's columns (``time_s``,
+            ``current_A``, ``voltage_V``, ``power_W``, ``temperature_C``, ``martensite_fraction``,
+            ``stress_Pa``, ``strain``, ``force_N``, ``length_m``, ``stroke_m``, ``resistance_ohm``,
+            ``energy_J``, ``heat_lost_J``, and with an antagonist ``antagonist_temperature_C``,
+            ``antagonist_martensite_fraction``, ``antagonist_stress_Pa``).
+        summary: summary.json as a dict (``peak_temperature_C``, ``max_stroke_m``, ``rise_time_s``,
+            ``fall_time_s`` (None when not reached), ``peak_force_N``, ``energy_J``, ..., ``name``,
+            ``samples``, ``warnings``).
+    """
+
+    __slots__ = ("name", "columns", "trace", "summary")
+
+    def __init__(self, name: str, columns: List[str], trace: Dict[str, np.ndarray], summary: Dict[str, Any]):
+        self.name = name
+        self.columns = list(columns)
+        self.trace = trace
+        self.summary = summary
+
+    @classmethod
+    def _from_native(cls, name: str, data: Tuple[List[str], int, bytes, str]) -> "Result":
+        import json
+
+        header, rows, raw, summary = data
+        table = np.frombuffer(raw, dtype="<f8").reshape(rows, len(header))
+        trace = {h: np.ascontiguousarray(table[:, j]) for j, h in enumerate(header)}
+        return cls(name, header, trace, json.loads(summary))
+
+    def __getstate__(self) -> Dict[str, Any]:
+        return {"name": self.name, "columns": self.columns, "trace": self.trace, "summary": self.summary}
+
+    def __setstate__(self, state: Dict[str, Any]) -> None:
+        for k in self.__slots__:
+            setattr(self, k, state[k])
+
+    def __len__(self) -> int:
+        return len(self.trace[self.columns[0]]) if self.columns else 0
+
+    def __repr__(self) -> str:
+        s = self.summary
+        return (
+            f"<smasim.Result {self.name!r}: {len(self)} samples, peak {s.get('peak_temperature_C', float('nan')):.2f} °C, "
+            f"max stroke {1e3 * s.get('max_stroke_m', float('nan')):.4f} mm>"
+        )
+
+    def to_pandas(self) -> "Any":
+        """The trace as a pandas DataFrame (needs pandas)."""
+        try:
+            import pandas as pd
+        except ImportError as e:  # pragma: no cover - depends on the environment
+            raise ImportError("Result.to_pandas needs pandas: pip install pandas") from e
+        return pd.DataFrame({c: self.trace[c] for c in self.columns})
+
+    def to_csv(self, path: Union[str, os.PathLike, None] = None) -> str:
+        """The trace as the text of trace.csv (the same header and digits); written to `path` if given."""
+        cols = [self.trace[c] for c in self.columns]
+        lines = [",".join(self.columns)]
+        for i in range(len(self)):
+            lines.append(",".join(format_f64(c[i]) for c in cols))
+        text = "\n".join(lines) + "\n"
+        if path is not None:
+            Path(path).write_text(text)
+        return text
+
+
+# ----------------------------------------------------------------------------------------------
+# scenarios
+
+
+class Scenario:
+    """A validated scenario: built from a configuration (file, TOML text, dict or embedded example)
+    with `set` overrides, as ``smasim CMD CONFIG --set KEY=VALUE`` builds it.
+
+    It pickles as its configuration text and overrides, and is built again on unpickling.
+    """
+
+    __slots__ = ("_native", "_source")
+
+    def __init__(self, source: Tuple[str, str, Optional[str], List[str], str]):
+        name, text, base_dir, sets, scenario_name = source
+        self._source = (name, text, base_dir, list(sets), scenario_name)
+        self._native = _smasim.build(name, text, base_dir, list(sets), scenario_name)
+
+    def __reduce__(self):
+        return (Scenario, (self._source,))
+
+    def __repr__(self) -> str:
+        sets = self._source[3]
+        return f"<smasim.Scenario {self.name!r}" + (f" set={sets!r}" if sets else "") + ">"
+
+    @property
+    def name(self) -> str:
+        """The scenario's name (the file's stem, the example's name or ``scenario``)."""
+        return self._native.name
+
+    @property
+    def warnings(self) -> List[str]:
+        """The configuration layer's warnings."""
+        return self._native.warnings
+
+    @property
+    def duration(self) -> float:
+        """The simulated duration (``simulation.duration``), s."""
+        return self._native.duration
+
+    @property
+    def antagonist(self) -> bool:
+        """Whether the load is an antagonist (and the trace has its columns)."""
+        return self._native.antagonist
+
+    @property
+    def text(self) -> str:
+        """The configuration's TOML text (before the overrides)."""
+        return self._source[1]
+
+    @property
+    def sets(self) -> List[str]:
+        """The overrides, as ``KEY=VALUE`` strings."""
+        return list(self._source[3])
+
+    def get(self, key: str) -> Optional[float]:
+        """A numeric configuration value in SI, or None if the key is not set."""
+        return self._native.get_number(key)
+
+    def with_set(self, set: Sets = None, **kwargs: Any) -> "Scenario":
+        """A new scenario with more overrides: ``sc.with_set({"actuator.disks": 12})``."""
+        extra = _set_list(set) + _set_list(kwargs or None)
+        name, text, base_dir, sets, scenario_name = self._source
+        return Scenario((name, text, base_dir, sets + extra, scenario_name))
+
+    def check(self) -> Dict[str, Any]:
+        """``smasim check``: derived quantities (fibre count and lengths, gain, resistance, thermal
+        constants, stresses and pulls, ...) and warnings, as a dict."""
+        import json
+
+        return json.loads(self._native.check())
+
+    def simulate(self) -> Result:
+        """``smasim simulate``: the response to the drive (GIL released). Raises RunError."""
+        return Result._from_native(self.name, self._native.simulate())
+
+    def summary(self) -> Dict[str, Any]:
+        """The run's summary alone (no trace is copied into Python): the figures of summary.json
+        without ``name``, ``samples`` and ``warnings``. For Monte Carlo runs."""
+        import json
+
+        return json.loads(self._native.simulate_summary())
+
+    def simulation(self) -> "Simulation":
+        """The stepping simulation of this scenario."""
+        return Simulation(self)
+
+    def curves(self, fractions=None, temperatures=None, extension=None) -> List[Dict[str, Any]]:
+        """``smasim curves``: see :func:`smasim.curves`."""
+        return curves(self, fractions=fractions, temperatures=temperatures, extension=extension)
+
+    def sweep(self, vary, metric, stroke=None) -> Dict[str, Any]:
+        """``smasim sweep``: see :func:`smasim.sweep`."""
+        return sweep(self, vary, metric, stroke=stroke)
+
+
+def load(source: Union[str, os.PathLike, Mapping[str, Any]], set: Sets = None) -> Scenario:
+    """Loads a scenario, as ``smasim CMD CONFIG --set ...``.
+
+    Args:
+        source: a path to a TOML file (``str`` or ``pathlib.Path``), TOML text (a ``str`` with a
+            newline or ``=`` in it), or a dict of the configuration's tables
+            (``{"actuator": {"disks": 8, ...}, ...}``).
+        set: overrides, a dict ``{"actuator.disks": 12, "drive.current": "0.4 A"}`` or
+            ``KEY=VALUE`` strings, applied in order.
+
+    Raises:
+        ConfigError: with ``file``, ``line``, ``key`` and ``message``.
+    """
+    sets = _set_list(set)
+    if isinstance(source, Mapping):
+        return Scenario(("<dict>", _toml_dumps(source), None, sets, "scenario"))
+    if isinstance(source, os.PathLike) or (isinstance(source, str) and "\n" not in source and "=" not in source):
+        path = Path(os.fspath(source))
+        try:
+            text = path.read_text(encoding="utf-8")
+        except (OSError, UnicodeDecodeError) as e:
+            err = ConfigError(f"{path}: cannot read the configuration file: {e}")
+            err.file, err.line, err.key, err.message = str(path), None, None, f"cannot read the configuration file: {e}"
+            raise err from None
+        return Scenario((str(path), text, str(path.parent), sets, path.stem or "scenario"))
+    if isinstance(source, str):
+        return Scenario(("<string>", source, None, sets, "scenario"))
+    raise TypeError(f"load: expected a path, TOML text or a dict, found {type(source).__name__}")
+
+
+def example(name: str, set: Sets = None) -> Scenario:
+    """An embedded example (``smasim --example NAME``), e.g. ``"prototype"``; see :func:`examples`."""
+    text = _smasim.example_text(name)
+    return Scenario((f"{name}.toml", text, None, _set_list(set), name))
+
+
+def examples() -> Dict[str, str]:
+    """The embedded examples: name → description (``smasim examples``)."""
+    return dict(_smasim.examples())
+
+
+def check(scenario: Scenario) -> Dict[str, Any]:
+    """``smasim check``: :meth:`Scenario.check`."""
+    return scenario.check()
+
+
+def simulate(scenario: Scenario) -> Result:
+    """``smasim simulate``: :meth:`Scenario.simulate`."""
+    return scenario.simulate()
+
+
+# ----------------------------------------------------------------------------------------------
+# the stepping simulation
+
+
+class Simulation:
+    """A simulation advanced step by step, for a controller written in Python::
+
+        sim = smasim.example("prototype").simulation()
+        sim.set_current(0.25)           # A at the terminals, from now on
+        sim.advance_to(0.2)             # s; every instant advanced to is a breakpoint
+        sim.sample()["temperature_C"]
+        res = sim.finish()              # a Result, as simulate() gives for the same inputs
+
+    Not picklable (it is a run in progress); pickle its scenario instead.
+    """
+
+    __slots__ = ("_native", "_name", "_columns")
+
+    def __init__(self, scenario: Scenario):
+        self._native = scenario._native.simulation()
+        self._name = scenario.name
+        self._columns = _smasim.trace_header(scenario.antagonist)
+
+    def __reduce__(self):
+        raise TypeError("a smasim.Simulation in progress cannot be pickled; pickle its Scenario")
+
+    @property
+    def time(self) -> float:
+        """The simulated time reached, s."""
+        return self._native.time
+
+    @property
+    def duration(self) -> float:
+        """The end of the run, s."""
+        return self._native.duration
+
+    def advance_to(self, t: float) -> float:
+        """Advances to `t` s (at most the duration); returns the time reached. GIL released."""
+        return self._native.advance_to(float(t))
+
+    def set_current(self, current: float, unit: int = 0) -> None:
+        """Holds a constant terminal current (A) on `unit` (0 the actuator, 1 the antagonist) from
+        now on; with a voltage or power supply, the constant voltage or power."""
+        self._native.set_current(float(current), int(unit))
+
+    def sample(self) -> Dict[str, float]:
+        """The present instant as a dict of the trace's columns."""
+        return dict(zip(self._columns, self._native.sample()))
+
+    def finish(self) -> Result:
+        """Ends the run where it is: the trace and summary (the simulation cannot be used after)."""
+        return Result._from_native(self._name, self._native.finish())
+
+
+# ----------------------------------------------------------------------------------------------
+# curves, sweep, design, compare
+
+
+def _extension(extension) -> Optional[Tuple[float, float, int]]:
+    if extension is None:
+        return None
+    if isinstance(extension, str):
+        rng, sep, n = extension.rpartition(":")
+        if not sep:
+            rng, n = extension, "61"
+        a, sep2, b = rng.partition("..")
+        if not sep2:
+            raise InputError(f"extension `{extension}`: no `..` (expected A..B:N, e.g. \"0 mm..3 mm:61\")")
+        try:
+            count = int(n.strip())
+        except ValueError:
+            raise InputError(f"extension `{extension}`: `{n}` is not a count") from None
+        return (_si(a.strip(), "length", "extension"), _si(b.strip(), "length", "extension"), count)
+    a, b, n = extension
+    return (_si(a, "length", "extension"), _si(b, "length", "extension"), int(n))
+
+
+def curves(
+    scenario: Scenario,
+    fractions: Optional[Sequence[float]] = None,
+    temperatures: Optional[Sequence[Quantity]] = None,
+    extension: Union[str, Tuple[Quantity, Quantity, int], None] = None,
+) -> List[Dict[str, Any]]:
+    """``smasim curves``: force against displacement at fixed martensite fractions (default 0, 0.25,
+    0.5, 0.75, 1) or temperatures (LGH97 Figs. 7, 10, 11).
+
+    Args:
+        fractions: martensite fractions in [0, 1].
+        temperatures: instead of fractions: K as numbers or strings with units (``"75 degC"``);
+            ξ on the heating branch.
+        extension: from the memorized length: ``"0 mm..3 mm:61"`` or ``(a, b, n)``; default 0 to
+            1.5 × the rest extension, 61 points (with the rest extension itself).
+
+    Returns:
+        one dict per curve, with curves.csv's columns: ``curve`` (its label), ``curve_fraction``
+        and ``curve_temperature_C`` (None for the other family), and NumPy arrays
+        ``martensite_fraction``, ``displacement_m``, ``force_N``, ``strain``, ``stress_Pa``.
+    """
+    import json
+
+    fr = None if fractions is None else [float(x) for x in fractions]
+    te = None if temperatures is None else [_si(t, "temperature", "temperature") for t in temperatures]
+    data = json.loads(scenario._native.curves(fr, te, _extension(extension)))
+    out = []
+    for c in data["curves"]:
+        pts = c["points"]
+        xi, t = c["martensite_fraction"], c["temperature_C"]
+        label = f"ξ = {xi:.2f}" if xi is not None else f"{t:.1f} °C"
+        d: Dict[str, Any] = {"curve": label, "curve_fraction": xi, "curve_temperature_C": t}
+        for k in ("martensite_fraction", "displacement_m", "force_N", "strain", "stress_Pa"):
+            d[k] = np.array([p[k] for p in pts], dtype=float)
+        out.append(d)
+    return out
+
+
+def sweep(
+    scenario: Scenario,
+    vary: Union[str, Sequence[str], Mapping[str, Tuple[Any, Any, int]]],
+    metric: Union[str, Sequence[str]],
+    stroke: Optional[Quantity] = None,
+) -> Dict[str, Any]:
+    """``smasim sweep``: metrics over a grid of one or two keys, in parallel (GIL released).
+
+    Args:
+        vary: ``"actuator.disks=6..12:7"`` (as ``--vary``), a list of one or two such strings, or
+            a dict ``{"actuator.disks": (6, 12, 7)}``.
+        metric: names, a list or comma-separated (``max_force``, ``rise_time``, ``max_stroke``, ...).
+        stroke: the stroke of ``force_at_stroke`` (m or a string with a unit).
+
+    Returns:
+        sweep.csv's columns: each varied key and each metric a NumPy array (NaN where a point
+        failed), in row-major order (the last key fastest), and ``error`` a list (None or why).
+    """
+    import json
+
+    if isinstance(vary, str):
+        varies = [vary]
+    elif isinstance(vary, Mapping):
+        varies = []
+        for k, spec in vary.items():
+            if isinstance(spec, str):
+                varies.append(f"{k}={spec}")
+            else:
+                a, b, n = spec
+                varies.append(f"{k}={_set_value(a)}..{_set_value(b)}:{int(n)}")
+    else:
+        varies = list(vary)
+    metrics = [m.strip() for m in metric.split(",")] if isinstance(metric, str) else list(metric)
+    data = json.loads(scenario._native.sweep(varies, metrics, _opt_si(stroke, "length", "stroke")))
+    pts = data["points"]
+    out: Dict[str, Any] = {}
+    for j, k in enumerate(data["keys"]):
+        out[k] = np.array([p["values"][j] for p in pts], dtype=float)
+    for j, m in enumerate(data["metrics"]):
+        out[m] = np.array([np.nan if p["metrics"][j] is None else p["metrics"][j] for p in pts], dtype=float)
+    out["error"] = [p["error"] for p in pts]
+    return out
+
+
+def design(
+    force: Quantity,
+    stroke: Quantity,
+    diameter: Quantity,
+    length: Quantity,
+    *,
+    clearance: Optional[Quantity] = None,
+    max_strain: Optional[Quantity] = None,
+    max_stress: Optional[Quantity] = None,
+    min_notch_pitch: Optional[Quantity] = None,
+    fiber: Union[Quantity, Sequence[Quantity], None] = None,
+    material: str = "flexinol-lt",
+    disk_thickness: Optional[Quantity] = None,
+    notches: Union[str, Tuple[int, int], None] = None,
+    disks: Union[str, Tuple[int, int], None] = None,
+    angles: Optional[Sequence[float]] = None,
+    current: Optional[Quantity] = None,
+    max_rise_time: Optional[Quantity] = None,
+    medium: str = "air",
+    ambient: Optional[Quantity] = None,
+    objective: str = "mass",
+    top: int = 10,
+) -> Dict[str, Any]:
+    """``smasim design``: woven geometries that meet force, stroke, envelope (and speed)
+    requirements, ranked (LGH97 §4.1); speeds from transient simulations. GIL released.
+
+    The arguments are the command's flags (``--max-strain`` is ``max_strain``); numbers are SI,
+    strings carry units (``force="2 N"``, ``fiber=["100 um", "150 um"]``); ``notches`` and
+    ``disks`` are ``"A..B"`` or ``(a, b)``, ``angles`` a list of degrees.
+
+    Returns:
+        designs.json as a dict (``designs``: the ranked designs with ``disks``, ``notches``,
+        ``offset_angle_deg``, ``fiber_diameter_m``, ``force_N``, ``fiber_mass_kg``,
+        ``rise_time_s``, ...; and the search's counts).
+    """
+    import json
+
+    return json.loads(
+        _smasim.design(
+            _si(force, "force", "force"),
+            _si(stroke, "length", "stroke"),
+            _si(diameter, "length", "diameter"),
+            _si(length, "length", "length"),
+            clearance=_opt_si(clearance, "length", "clearance"),
+            max_strain=_opt_si(max_strain, "dimensionless", "max_strain"),
+            max_stress=_opt_si(max_stress, "pressure", "max_stress"),
+            min_notch_pitch=_opt_si(min_notch_pitch, "length", "min_notch_pitch"),
+            fiber=_list_si(fiber, "length", "fiber"),
+            material_name=material,
+            disk_thickness=_opt_si(disk_thickness, "length", "disk_thickness"),
+            notches=_int_range(notches, "notches"),
+            disks=_int_range(disks, "disks"),
+            angles_deg=None if angles is None else [float(a) for a in angles],
+            current=_opt_si(current, "current", "current"),
+            max_rise_time=_opt_si(max_rise_time, "time", "max_rise_time"),
+            medium_name=medium,
+            ambient=_opt_si(ambient, "temperature", "ambient"),
+            objective=objective,
+            top=int(top),
+        )
+    )
+
+
+def compare(
+    diameter: Quantity,
+    length: Quantity,
+    stroke: Quantity,
+    *,
+    pressure: Quantity = "4 bar",
+    current: Optional[Quantity] = None,
+    fiber: Union[Quantity, Sequence[Quantity]] = "100 um",
+    material: str = "flexinol-lt",
+    max_stress: Optional[Quantity] = "172 MPa",
+    top: int = 2,
+    medium: str = "air",
+) -> Dict[str, Any]:
+    """``smasim compare``: the best SMA designs against a solenoid and a McKibben muscle of the same
+    envelope (LGH97 §4.3–4.4). ``max_stress=None`` (or ``"none"``) lifts the stress limit.
+
+    Returns:
+        compare.json as a dict: ``actuators``, a list of rows with ``kind``, ``name``,
+        ``force_at_stroke_N``, ``max_force_N``, ``stroke_m``, ``mass_kg``, ``rise_time_s``,
+        ``work_J``, ``work_per_mass_J_per_kg``, ``power_W``.
+    """
+    import json
+
+    ms = None if max_stress is None or max_stress == "none" else _si(max_stress, "pressure", "max_stress")
+    rows = _smasim.compare(
+        _si(diameter, "length", "diameter"),
+        _si(length, "length", "length"),
+        _si(stroke, "length", "stroke"),
+        pressure=_si(pressure, "pressure", "pressure"),
+        current=_opt_si(current, "current", "current"),
+        fiber=_list_si(fiber, "length", "fiber"),
+        material_name=material,
+        max_stress=ms,
+        top=int(top),
+        medium_name=medium,
+    )
+    return {"actuators": json.loads(rows)}

@@ -1,0 +1,768 @@
+//! `smasim._smasim`: the native half of the `smasim` Python package (pyo3, abi3). The pure-Python
+//! package (python/smasim) wraps it: this module takes and returns plain data (strings, numbers,
+//! lists, JSON text and little-endian f64 bytes that become NumPy arrays), builds scenarios through
+//! the configuration layer exactly as the command line does, and releases the GIL during every run.
+
+use pyo3::exceptions::PyException;
+use pyo3::prelude::*;
+use pyo3::types::PyBytes;
+use smasim_config::Config;
+use smasim_core::curves::{curves as curves_of, extension_range, Family};
+use smasim_core::design::{search, transient, Angles, Objective, Requirement, SearchSpace, Speed};
+use smasim_core::model::thermal::{Cooling, Fluid};
+use smasim_core::scenario::Scenario;
+use smasim_core::sim::{self, Sample};
+use smasim_core::units::Dimension;
+use smasim_core::Error;
+use std::path::PathBuf;
+use std::sync::Mutex;
+
+pyo3::create_exception!(
+    _smasim,
+    SmasimError,
+    PyException,
+    "Base class of every error smasim raises."
+);
+pyo3::create_exception!(
+    _smasim,
+    InputError,
+    SmasimError,
+    "Bad input: a malformed or impossible value (the command line's exit status 2)."
+);
+pyo3::create_exception!(
+    _smasim,
+    ConfigError,
+    InputError,
+    "A configuration error, with the attributes `file`, `line` (or None), `key` (or None) and `message`."
+);
+pyo3::create_exception!(
+    _smasim,
+    RunError,
+    SmasimError,
+    "The run itself failed: no equilibrium, no convergence, overheating, no feasible design (exit status 1)."
+);
+
+/// The Python exception for a configuration error, its parts as attributes.
+fn config_err(py: Python<'_>, e: &smasim_config::ConfigError) -> PyErr {
+    let err = ConfigError::new_err(e.to_string());
+    let v = err.value(py);
+    let _ = v.setattr("file", e.file.clone());
+    let _ = v.setattr("line", e.line);
+    let _ = v.setattr("key", e.key.clone());
+    let _ = v.setattr("message", e.message.clone());
+    err
+}
+
+/// The Python exception for a library error: `Input` → InputError (a ConfigError carries its
+/// parts), `Run` and `Io` → RunError.
+fn lib_err(py: Python<'_>, e: Error) -> PyErr {
+    match e {
+        Error::Input(m) => {
+            let err = InputError::new_err(m.clone());
+            let _ = err.value(py).setattr("message", m);
+            err
+        }
+        other => {
+            let m = other.to_string();
+            let err = RunError::new_err(m.clone());
+            let _ = err.value(py).setattr("message", m);
+            err
+        }
+    }
+}
+
+fn input(m: impl Into<String>) -> Error {
+    Error::Input(m.into())
+}
+
+fn json_text<T: serde::Serialize + ?Sized>(what: &str, v: &T) -> Result<String, Error> {
+    serde_json::to_string(v).map_err(|e| Error::Run(format!("{what}: {e}")))
+}
+
+/// A value within [lo, hi], or an input error naming the argument (the bounds of the command line).
+fn within(name: &str, v: f64, lo: f64, hi: f64) -> Result<f64, Error> {
+    if v >= lo && v <= hi {
+        Ok(v)
+    } else {
+        Err(input(format!(
+            "{name} = {v}: expected a value from {lo} to {hi} (SI)"
+        )))
+    }
+}
+
+/// The dimension of that name.
+fn dimension(name: &str) -> Result<Dimension, Error> {
+    Ok(match name {
+        "dimensionless" => Dimension::Dimensionless,
+        "length" => Dimension::Length,
+        "angle" => Dimension::Angle,
+        "time" => Dimension::Time,
+        "current" => Dimension::Current,
+        "temperature" => Dimension::Temperature,
+        "temperature_difference" => Dimension::TemperatureDifference,
+        "force" => Dimension::Force,
+        "stiffness" => Dimension::Stiffness,
+        "pressure" => Dimension::Pressure,
+        other => return Err(input(format!("no dimension `{other}`"))),
+    })
+}
+
+/// Parses a quantity with a unit (`"100 um"`, `"20 degC"`, `"4 bar"`) into its SI value.
+#[pyfunction]
+fn parse_quantity(py: Python<'_>, text: &str, dim: &str) -> PyResult<f64> {
+    let d = dimension(dim).map_err(|e| lib_err(py, e))?;
+    smasim_core::units::parse(text, d)
+        .map(|p| p.value)
+        .map_err(|e| lib_err(py, input(format!("`{text}`: {e}"))))
+}
+
+/// The embedded examples: (name, description) pairs.
+#[pyfunction]
+fn examples() -> Vec<(String, String)> {
+    smasim_config::examples::EXAMPLES
+        .iter()
+        .map(|e| (e.name.to_string(), e.description.to_string()))
+        .collect()
+}
+
+/// The TOML text of an embedded example.
+#[pyfunction]
+fn example_text(py: Python<'_>, name: &str) -> PyResult<String> {
+    smasim_config::examples::example(name)
+        .map(|e| e.text.to_string())
+        .ok_or_else(|| {
+            let names: Vec<&str> = smasim_config::examples::EXAMPLES
+                .iter()
+                .map(|e| e.name)
+                .collect();
+            lib_err(
+                py,
+                input(format!(
+                    "no embedded example `{name}` ({})",
+                    names.join(", ")
+                )),
+            )
+        })
+}
+
+/// Formats numbers as the command line's CSV files do (shortest round-trip digits, positional for
+/// 1e-4 ≤ |v| < 1e15, exponent form otherwise).
+#[pyfunction]
+fn format_f64(v: f64) -> String {
+    let a = v.abs();
+    if a == 0.0 || (1e-4..1e15).contains(&a) {
+        format!("{v}")
+    } else {
+        format!("{v:e}")
+    }
+}
+
+/// The trace's column names (those of trace.csv).
+#[pyfunction]
+fn trace_header(antagonist: bool) -> Vec<String> {
+    smasim_core::trace::header(antagonist)
+        .into_iter()
+        .map(String::from)
+        .collect()
+}
+
+/// A built scenario: the configuration it came from and the validated scenario.
+#[pyclass(module = "smasim._smasim", frozen)]
+struct NativeScenario {
+    config: Config,
+    scenario: Scenario,
+    warnings: Vec<String>,
+}
+
+/// Builds a scenario from TOML text: `name` is the configuration's name in messages (a file's
+/// path), `base_dir` the base of relative paths, `sets` the `KEY=VALUE` overrides in order and
+/// `scenario_name` the name of the outputs.
+#[pyfunction]
+#[pyo3(signature = (name, text, base_dir, sets, scenario_name))]
+fn build(
+    py: Python<'_>,
+    name: &str,
+    text: &str,
+    base_dir: Option<PathBuf>,
+    sets: Vec<String>,
+    scenario_name: &str,
+) -> PyResult<NativeScenario> {
+    let mut config =
+        Config::from_str(name, text, base_dir.as_deref()).map_err(|e| config_err(py, &e))?;
+    for s in &sets {
+        config.set(s).map_err(|e| config_err(py, &e))?;
+    }
+    let built = config.build().map_err(|e| config_err(py, &e))?;
+    let mut scenario = built.scenario;
+    scenario.name = scenario_name.to_string();
+    Ok(NativeScenario {
+        config,
+        scenario,
+        warnings: built.warnings,
+    })
+}
+
+/// A finished run as plain data: header, row count, the rows as little-endian f64 bytes (row-major)
+/// and the summary as JSON text (summary.json's keys).
+type RunData = (Vec<String>, usize, Py<PyBytes>, String);
+
+fn run_data(
+    py: Python<'_>,
+    sc: &Scenario,
+    load_warnings: &[String],
+    out: &sim::Outcome,
+) -> PyResult<RunData> {
+    let antagonist = sc.antagonist.is_some();
+    let header = trace_header(antagonist);
+    let mut bytes = Vec::with_capacity(out.samples.len() * header.len() * 8);
+    for s in &out.samples {
+        for v in smasim_core::trace::row(s, antagonist) {
+            bytes.extend_from_slice(&v.to_le_bytes());
+        }
+    }
+    let run_warnings = sim::run_warnings(&out.summary);
+    let mut summary = serde_json::to_value(&out.summary)
+        .map_err(|e| lib_err(py, Error::Run(format!("summary: {e}"))))?;
+    if let serde_json::Value::Object(m) = &mut summary {
+        m.insert("name".into(), sc.name.clone().into());
+        m.insert("samples".into(), out.samples.len().into());
+        let all: Vec<String> = load_warnings
+            .iter()
+            .chain(&run_warnings)
+            .cloned()
+            .collect();
+        m.insert("warnings".into(), all.into());
+    }
+    Ok((
+        header,
+        out.samples.len(),
+        PyBytes::new(py, &bytes).unbind(),
+        summary.to_string(),
+    ))
+}
+
+fn sample_row(s: &Sample, antagonist: bool) -> Vec<f64> {
+    smasim_core::trace::row(s, antagonist)
+}
+
+#[pymethods]
+impl NativeScenario {
+    /// The scenario's name (outputs).
+    #[getter]
+    fn name(&self) -> String {
+        self.scenario.name.clone()
+    }
+
+    /// Warnings of the configuration layer.
+    #[getter]
+    fn warnings(&self) -> Vec<String> {
+        self.warnings.clone()
+    }
+
+    /// Whether the scenario has an antagonist (and the trace its three columns).
+    #[getter]
+    fn antagonist(&self) -> bool {
+        self.scenario.antagonist.is_some()
+    }
+
+    /// The simulated duration, s.
+    #[getter]
+    fn duration(&self) -> f64 {
+        self.scenario.simulation.duration
+    }
+
+    /// A numeric configuration value in SI, or None when the key has no numeric value.
+    fn get_number(&self, key: &str) -> Option<f64> {
+        self.config.get_number(key)
+    }
+
+    /// `smasim check`: the derived quantities and warnings, as JSON text.
+    fn check(&self, py: Python<'_>) -> PyResult<String> {
+        let sc = &self.scenario;
+        let rep = py.detach(|| smasim_core::check::check(sc));
+        let mut rep = rep.map_err(|e| lib_err(py, e))?;
+        let mut warnings = self.warnings.clone();
+        warnings.append(&mut rep.warnings);
+        rep.warnings = warnings;
+        json_text("check", &rep).map_err(|e| lib_err(py, e))
+    }
+
+    /// `smasim simulate`: the whole run (GIL released).
+    fn simulate(&self, py: Python<'_>) -> PyResult<RunData> {
+        let sc = &self.scenario;
+        let out = py
+            .detach(|| sim::simulate(sc))
+            .map_err(|e| lib_err(py, e))?;
+        run_data(py, sc, &self.warnings, &out)
+    }
+
+    /// The summary alone (no trace crosses into Python): for Monte Carlo runs and benchmarks.
+    fn simulate_summary(&self, py: Python<'_>) -> PyResult<String> {
+        let sc = &self.scenario;
+        let out = py
+            .detach(|| sim::simulate(sc))
+            .map_err(|e| lib_err(py, e))?;
+        json_text("summary", &out.summary).map_err(|e| lib_err(py, e))
+    }
+
+    /// `smasim curves`: fractions or absolute temperatures (K), an extension range (a, b, n) in m
+    /// from the memorized length (None: 0 to 1.5 × the rest extension, 61 points). JSON text.
+    #[pyo3(signature = (fractions=None, temperatures=None, extension=None))]
+    fn curves(
+        &self,
+        py: Python<'_>,
+        fractions: Option<Vec<f64>>,
+        temperatures: Option<Vec<f64>>,
+        extension: Option<(f64, f64, usize)>,
+    ) -> PyResult<String> {
+        let sc = &self.scenario;
+        let r = py.detach(|| -> Result<String, Error> {
+            let families: Vec<Family> = match (fractions, temperatures) {
+                (Some(_), Some(_)) => {
+                    return Err(input("give fractions or temperatures, not both"))
+                }
+                (_, Some(ts)) => ts
+                    .iter()
+                    .map(|&t| {
+                        smasim_config::check_limits("environment.ambient", t)
+                            .map(|()| Family::Temperature(t))
+                            .map_err(|e| input(format!("temperature {t} K: {e}")))
+                    })
+                    .collect::<Result<_, _>>()?,
+                (f, None) => f
+                    .unwrap_or_else(|| vec![0.0, 0.25, 0.5, 0.75, 1.0])
+                    .iter()
+                    .map(|&x| {
+                        if (0.0..=1.0).contains(&x) {
+                            Ok(Family::Fraction(x))
+                        } else {
+                            Err(input(format!("fraction {x}: expected a number in [0, 1]")))
+                        }
+                    })
+                    .collect::<Result<_, _>>()?,
+            };
+            if families.is_empty() || families.len() > 100 {
+                return Err(input(format!(
+                    "{} curves asked for; from 1 to 100 are drawn",
+                    families.len()
+                )));
+            }
+            let g = &sc.actuator.geometry;
+            let rest = g.rest_length() - g.memorized_length();
+            let l_mem = g.memorized_length();
+            let (a, b, n) = match extension {
+                Some((a, b, n)) => {
+                    if n < 2 || n > 100_000 {
+                        return Err(input(format!(
+                            "extension: {n} points; from 2 to 100000 are accepted"
+                        )));
+                    }
+                    if !(a.is_finite() && b.is_finite()) || b <= a {
+                        return Err(input("extension: the end must be above the start"));
+                    }
+                    if a <= -l_mem || b > l_mem {
+                        return Err(input(format!(
+                            "extension: the range must lie within ({}, {}] m (the memorized length compressed to nothing or doubled)",
+                            -l_mem, l_mem
+                        )));
+                    }
+                    (a, b, n)
+                }
+                None => (0.0, (1.5 * rest).max(1e-6), 61),
+            };
+            let xs = extension_range(a, b, n, Some(rest));
+            let cs = curves_of(sc, &families, &xs);
+            let list: Vec<serde_json::Value> = cs
+                .iter()
+                .map(|c| {
+                    let (xi, t) = match c.family {
+                        Family::Fraction(x) => (Some(x), None),
+                        Family::Temperature(t) => (None, Some(t - 273.15)),
+                    };
+                    serde_json::json!({
+                        "martensite_fraction": xi,
+                        "temperature_C": t,
+                        "points": c.points,
+                    })
+                })
+                .collect();
+            for c in &cs {
+                if c.points.iter().any(|p| {
+                    ![p.displacement_m, p.force_N, p.strain, p.stress_Pa, p.martensite_fraction]
+                        .iter()
+                        .all(|x| x.is_finite())
+                }) {
+                    return Err(Error::Run(
+                        "a curve is not finite over the extension range".into(),
+                    ));
+                }
+            }
+            json_text("curves", &serde_json::json!({ "rest_extension_m": rest, "curves": list }))
+        });
+        r.map_err(|e| lib_err(py, e))
+    }
+
+    /// `smasim sweep`: one or two `KEY=A..B[:N]` specifications, metric names and the stroke (m)
+    /// for `force_at_stroke`. JSON text: the points in row-major order (GIL released; in parallel).
+    #[pyo3(signature = (vary, metrics, stroke=None))]
+    fn sweep(
+        &self,
+        py: Python<'_>,
+        vary: Vec<String>,
+        metrics: Vec<String>,
+        stroke: Option<f64>,
+    ) -> PyResult<String> {
+        use smasim_config::sweep::{parse_vary, sweep, Metric};
+        let config = &self.config;
+        let r = py.detach(|| -> Result<String, Error> {
+            if vary.is_empty() || vary.len() > 2 {
+                return Err(input("vary one or two keys"));
+            }
+            let varies = vary
+                .iter()
+                .map(|v| parse_vary(v))
+                .collect::<Result<Vec<_>, _>>()?;
+            let ms = metrics
+                .iter()
+                .map(|m| Metric::parse(m.trim()))
+                .collect::<Result<Vec<_>, _>>()?;
+            let points = sweep(config, &varies, &ms, stroke, &|| {})?;
+            let keys: Vec<String> = varies.iter().map(|v| v.key.clone()).collect();
+            let names: Vec<&str> = ms.iter().map(|m| m.name()).collect();
+            let pts: Vec<serde_json::Value> = points
+                .iter()
+                .map(|p| {
+                    serde_json::json!({
+                        "values": p.values,
+                        "metrics": p.metrics,
+                        "error": p.error,
+                    })
+                })
+                .collect();
+            json_text(
+                "sweep",
+                &serde_json::json!({ "keys": keys, "metrics": names, "points": pts }),
+            )
+        });
+        r.map_err(|e| lib_err(py, e))
+    }
+
+    /// A stepping simulation of this scenario.
+    fn simulation(&self, py: Python<'_>) -> PyResult<NativeSimulation> {
+        let sc = &self.scenario;
+        let run = py
+            .detach(|| sim::Simulation::new(sc))
+            .map_err(|e| lib_err(py, e))?;
+        Ok(NativeSimulation {
+            run: Mutex::new(Some(run)),
+            antagonist: sc.antagonist.is_some(),
+            scenario: sc.clone(),
+            warnings: self.warnings.clone(),
+        })
+    }
+}
+
+/// The stepping simulation: advance, read, change the input, continue.
+#[pyclass(module = "smasim._smasim", frozen)]
+struct NativeSimulation {
+    run: Mutex<Option<sim::Simulation>>,
+    antagonist: bool,
+    scenario: Scenario,
+    warnings: Vec<String>,
+}
+
+impl NativeSimulation {
+    fn with<R>(
+        &self,
+        py: Python<'_>,
+        f: impl FnOnce(&mut sim::Simulation) -> Result<R, Error> + Send,
+    ) -> PyResult<R>
+    where
+        R: Send,
+    {
+        let r = py.detach(|| {
+            let mut guard = self.run.lock().unwrap_or_else(|p| p.into_inner());
+            match guard.as_mut() {
+                Some(run) => f(run),
+                None => Err(input("the simulation is finished")),
+            }
+        });
+        r.map_err(|e| lib_err(py, e))
+    }
+}
+
+#[pymethods]
+impl NativeSimulation {
+    /// The simulated time reached, s.
+    #[getter]
+    fn time(&self, py: Python<'_>) -> PyResult<f64> {
+        self.with(py, |r| Ok(r.time()))
+    }
+
+    /// The end of the run, s.
+    #[getter]
+    fn duration(&self, py: Python<'_>) -> PyResult<f64> {
+        self.with(py, |r| Ok(r.duration()))
+    }
+
+    /// Advances to `t` (at most the duration); returns the time reached (GIL released).
+    fn advance_to(&self, py: Python<'_>, t: f64) -> PyResult<f64> {
+        self.with(py, |r| r.advance_to(t))
+    }
+
+    /// Holds a constant terminal current on unit `unit` (0 the actuator, 1 the antagonist).
+    #[pyo3(signature = (current, unit=0))]
+    fn set_current(&self, py: Python<'_>, current: f64, unit: usize) -> PyResult<()> {
+        self.with(py, |r| r.set_current(unit, current))
+    }
+
+    /// The present sample as a row of the trace's columns.
+    fn sample(&self, py: Python<'_>) -> PyResult<Vec<f64>> {
+        let a = self.antagonist;
+        self.with(py, move |r| r.sample().map(|s| sample_row(&s, a)))
+    }
+
+    /// Rows written so far.
+    fn rows(&self, py: Python<'_>) -> PyResult<usize> {
+        self.with(py, |r| Ok(r.samples().len()))
+    }
+
+    /// Ends the run where it is: the same data as `NativeScenario.simulate`.
+    fn finish(&self, py: Python<'_>) -> PyResult<RunData> {
+        let taken = {
+            let mut guard = self.run.lock().unwrap_or_else(|p| p.into_inner());
+            guard.take()
+        };
+        let Some(run) = taken else {
+            return Err(lib_err(py, input("the simulation is finished")));
+        };
+        let out = py.detach(|| run.finish()).map_err(|e| lib_err(py, e))?;
+        run_data(py, &self.scenario, &self.warnings, &out)
+    }
+}
+
+fn material(name: &str) -> Result<smasim_core::model::material::Material, Error> {
+    smasim_config::preset(name)
+        .map(|p| p.material)
+        .ok_or_else(|| {
+            input(format!(
+                "material `{name}`: no such preset ({})",
+                smasim_config::PRESET_NAMES.join(", ")
+            ))
+        })
+}
+
+fn medium(name: &str) -> Result<Cooling, Error> {
+    Ok(Cooling::Natural(match name {
+        "air" => Fluid::Air,
+        "water" => Fluid::Water,
+        "oil" => Fluid::Oil,
+        other => {
+            return Err(input(format!(
+                "medium `{other}`: expected air, water or oil"
+            )))
+        }
+    }))
+}
+
+/// `smasim design`: every figure in SI (the Python side parses units). JSON text of designs.json.
+#[pyfunction]
+#[pyo3(signature = (force, stroke, diameter, length, clearance=None, max_strain=None, max_stress=None,
+    min_notch_pitch=None, fiber=None, material_name="flexinol-lt", disk_thickness=None, notches=None,
+    disks=None, angles_deg=None, current=None, max_rise_time=None, medium_name="air", ambient=None,
+    objective="mass", top=10))]
+#[allow(clippy::too_many_arguments)]
+fn design(
+    py: Python<'_>,
+    force: f64,
+    stroke: f64,
+    diameter: f64,
+    length: f64,
+    clearance: Option<f64>,
+    max_strain: Option<f64>,
+    max_stress: Option<f64>,
+    min_notch_pitch: Option<f64>,
+    fiber: Option<Vec<f64>>,
+    material_name: &str,
+    disk_thickness: Option<f64>,
+    notches: Option<(u32, u32)>,
+    disks: Option<(u32, u32)>,
+    angles_deg: Option<Vec<f64>>,
+    current: Option<f64>,
+    max_rise_time: Option<f64>,
+    medium_name: &str,
+    ambient: Option<f64>,
+    objective: &str,
+    top: usize,
+) -> PyResult<String> {
+    let material_name = material_name.to_string();
+    let medium_name = medium_name.to_string();
+    let objective = objective.to_string();
+    let r = py.detach(move || -> Result<String, Error> {
+        let length = within("length", length, 1e-4, 10.0)?;
+        let mut req = Requirement::new(
+            within("force", force, 0.0, 1e6)?,
+            within("stroke", stroke, 1e-9, length)?,
+            within("diameter", diameter, 1e-4, 1.0)?,
+            length,
+        );
+        if let Some(c) = clearance {
+            req.clearance = within("clearance", c, 0.0, req.diameter)?;
+        }
+        if let Some(s) = max_strain {
+            req.max_strain = within("max_strain", s, 1e-6, 0.2)?;
+        }
+        if let Some(s) = max_stress {
+            req.max_stress = Some(within("max_stress", s, 1e3, 1e10)?);
+        }
+        if let Some(p) = min_notch_pitch {
+            req.min_notch_pitch = Some(within("min_notch_pitch", p, 0.0, 10.0)?);
+        }
+        if let Some(t) = max_rise_time {
+            req.max_rise_time = Some(within("max_rise_time", t, 1e-9, 1e6)?);
+        }
+        let material = material(&material_name)?;
+        let cooling = medium(&medium_name)?;
+        let ambient = match ambient {
+            Some(a) => within("ambient", a, 1.0, 1000.0)?,
+            None => 293.15,
+        };
+        if top > 1000 {
+            return Err(input(format!(
+                "top = {top}: at most 1000 designs are reported"
+            )));
+        }
+        let mut space = SearchSpace {
+            top: top.max(1),
+            ..SearchSpace::default()
+        };
+        if let Some(f) = fiber {
+            if f.is_empty() {
+                return Err(input("fiber: give at least one diameter"));
+            }
+            space.fiber_diameters = f
+                .iter()
+                .map(|&d| within("fiber", d, 1e-6, 1e-2))
+                .collect::<Result<_, _>>()?;
+        }
+        if let Some(t) = disk_thickness {
+            space.disk_thickness = within("disk_thickness", t, 0.0, 10.0)?;
+        }
+        for (name, r) in [("notches", notches), ("disks", disks)] {
+            if let Some((a, b)) = r {
+                if a > b {
+                    return Err(input(format!("{name} = ({a}, {b}): expected A ≤ B")));
+                }
+            }
+        }
+        space.notches = notches;
+        space.disks = disks;
+        if let Some(a) = angles_deg {
+            if a.is_empty() || a.iter().any(|x| !x.is_finite()) {
+                return Err(input("angles: give finite angles in degrees"));
+            }
+            space.angles = Angles::degrees(&a);
+        }
+        let objective: Objective = objective.parse().map_err(Error::from)?;
+        let current = match current {
+            Some(c) => Some(within("current", c, 1e-6, 1e4)?),
+            None => None,
+        };
+        let speed_for = |d_f: f64| -> Speed {
+            let i = current.unwrap_or_else(|| {
+                smasim_core::compare::default_current(&material, d_f, ambient, &cooling)
+            });
+            Speed {
+                current_per_fiber: i,
+                ambient,
+                cooling: cooling.clone(),
+            }
+        };
+        if current.is_some() {
+            space.speed = Some(speed_for(space.fiber_diameters[0]));
+        }
+        let mut outcome = search(&material, &req, &space, objective, None).map_err(Error::from)?;
+        let speeds: Vec<(Option<f64>, Option<f64>)> = {
+            use rayon::prelude::*;
+            outcome
+                .designs
+                .par_iter()
+                .map(|d| {
+                    transient::speed(&material, d, &speed_for(d.fiber_diameter_m))
+                        .map(|s| (s.rise_time, s.cooling_time))
+                        .unwrap_or((None, None))
+                })
+                .collect()
+        };
+        for (d, (rise, cool)) in outcome.designs.iter_mut().zip(&speeds) {
+            d.rise_time_s = *rise;
+            d.cooling_time_s = *cool;
+        }
+        outcome.apply_rise_times(&req, |d| d.rise_time_s);
+        json_text("design", &outcome)
+    });
+    r.map_err(|e| lib_err(py, e))
+}
+
+/// `smasim compare`: every figure in SI. JSON text of compare.json's rows.
+#[pyfunction]
+#[pyo3(signature = (diameter, length, stroke, pressure=4e5, current=None, fiber=None,
+    material_name="flexinol-lt", max_stress=Some(172e6), top=2, medium_name="air"))]
+#[allow(clippy::too_many_arguments)]
+fn compare(
+    py: Python<'_>,
+    diameter: f64,
+    length: f64,
+    stroke: f64,
+    pressure: f64,
+    current: Option<f64>,
+    fiber: Option<Vec<f64>>,
+    material_name: &str,
+    max_stress: Option<f64>,
+    top: usize,
+    medium_name: &str,
+) -> PyResult<String> {
+    let material_name = material_name.to_string();
+    let medium_name = medium_name.to_string();
+    let r = py.detach(move || -> Result<String, Error> {
+        let material = material(&material_name)?;
+        let cooling = medium(&medium_name)?;
+        let req = smasim_core::compare::Request {
+            diameter,
+            length,
+            stroke,
+            pressure,
+            fibers: fiber.unwrap_or_else(|| vec![100e-6]),
+            current_per_fiber: current,
+            max_stress,
+            top,
+            speed_ambient: 293.15,
+            cooling,
+        };
+        let cmp = smasim_core::compare::compare(&material, &req)?;
+        json_text("compare", &cmp.rows)
+    });
+    r.map_err(|e| lib_err(py, e))
+}
+
+/// The native module.
+#[pymodule]
+fn _smasim(m: &Bound<'_, PyModule>) -> PyResult<()> {
+    let py = m.py();
+    m.add("SmasimError", py.get_type::<SmasimError>())?;
+    m.add("InputError", py.get_type::<InputError>())?;
+    m.add("ConfigError", py.get_type::<ConfigError>())?;
+    m.add("RunError", py.get_type::<RunError>())?;
+    m.add_class::<NativeScenario>()?;
+    m.add_class::<NativeSimulation>()?;
+    m.add_function(wrap_pyfunction!(build, m)?)?;
+    m.add_function(wrap_pyfunction!(examples, m)?)?;
+    m.add_function(wrap_pyfunction!(example_text, m)?)?;
+    m.add_function(wrap_pyfunction!(parse_quantity, m)?)?;
+    m.add_function(wrap_pyfunction!(format_f64, m)?)?;
+    m.add_function(wrap_pyfunction!(trace_header, m)?)?;
+    m.add_function(wrap_pyfunction!(design, m)?)?;
+    m.add_function(wrap_pyfunction!(compare, m)?)?;
+    m.add("__version__", env!("CARGO_PKG_VERSION"))?;
+    Ok(())
+}
