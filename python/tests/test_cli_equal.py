@@ -1,0 +1,111 @@
+"""Results equal to the command line's for the same configuration, to the last digit of the CSV."""
+
+import csv
+import io
+import json
+import math
+import random
+
+import numpy as np
+import pytest
+
+import smasim
+
+# wall time differs from run to run; every other figure is deterministic
+VOLATILE = {"wall_time_s"}
+
+
+def _summary_equal(py, cli):
+    assert set(py) == set(cli)
+    for k in py:
+        if k not in VOLATILE:
+            assert py[k] == cli[k], k
+
+
+CASES = [
+    ("prototype", []),
+    ("prototype", ["actuator.notches=7", "drive.current=5 A"]),
+    ("fig2-fibre", []),
+    ("flexinol-weight", ["simulation.duration=0.5 s"]),
+]
+
+
+@pytest.mark.parametrize("name,sets", CASES)
+def test_simulate_trace_csv_equals_cli(cli, tmp_path, name, sets):
+    """The trace.csv text from the Python result equals the CLI's byte for byte, and summary.json
+    equals the Python summary (all but the wall time)."""
+    args = ["simulate", "--example", name, "--no-plots", "--out", tmp_path]
+    for s in sets:
+        args += ["--set", s]
+    cli(*args)
+    res = smasim.example(name, set=sets).simulate()
+    cli_csv = (tmp_path / "trace.csv").read_text()
+    assert res.to_csv() == cli_csv
+    # the header is trace.csv's, the arrays hold the CSV's numbers exactly
+    rows = list(csv.reader(io.StringIO(cli_csv)))
+    assert rows[0] == res.columns == list(res.trace)
+    for j, c in enumerate(rows[0]):
+        assert np.array_equal(res.trace[c], np.array([float(r[j]) for r in rows[1:]]))
+    _summary_equal(res.summary, json.loads((tmp_path / "summary.json").read_text()))
+
+
+def test_simulate_from_file_with_set_equals_cli(cli, root, tmp_path):
+    """A file loaded with `set` (dict form) gives the CLI's `CONFIG --set` output."""
+    path = root / "examples" / "prototype.toml"
+    cli("simulate", path, "--set", "drive.current=5.5 A", "--no-plots", "--out", tmp_path)
+    res = smasim.load(path, set={"drive.current": "5.5 A"}).simulate()
+    assert res.name == "prototype"
+    assert res.to_csv() == (tmp_path / "trace.csv").read_text()
+    _summary_equal(res.summary, json.loads((tmp_path / "summary.json").read_text()))
+
+
+def test_check_equals_cli(cli):
+    """check() is `smasim check --json`."""
+    p = cli("check", "--example", "prototype", "--json")
+    assert smasim.example("prototype").check() == json.loads(p.stdout)
+
+
+def test_sweep_equals_cli_csv(cli, tmp_path):
+    """sweep() gives sweep.csv's columns and numbers."""
+    cli("sweep", "--example", "prototype", "--vary", "actuator.notches=6..8:3",
+        "--metric", "max_force,gain", "--out", tmp_path)
+    out = smasim.sweep(smasim.example("prototype"), "actuator.notches=6..8:3", "max_force,gain")
+    rows = list(csv.reader(io.StringIO((tmp_path / "sweep.csv").read_text())))
+    assert rows[0] == list(out)
+    for i, r in enumerate(rows[1:]):
+        for j, k in enumerate(rows[0][:-1]):
+            assert smasim.format_f64(out[k][i]) == r[j]
+        assert (out["error"][i] or "") == r[-1]
+
+
+def test_curves_equals_cli_json(cli):
+    """curves() holds `smasim curves --json`'s points."""
+    p = cli("curves", "--example", "prototype", "--fractions", "0,0.5,1", "--json",
+            "--out", "target/py-curves")
+    want = json.loads(p.stdout)["curves"]
+    got = smasim.curves(smasim.example("prototype"), fractions=[0, 0.5, 1])
+    assert len(got) == len(want)
+    for g, w in zip(got, want):
+        assert g["curve_fraction"] == w["martensite_fraction"]
+        for k in ("displacement_m", "force_N", "strain", "stress_Pa", "martensite_fraction"):
+            assert g[k].tolist() == [pt[k] for pt in w["points"]]
+
+
+def test_compare_equals_cli_json(cli):
+    """compare() is `smasim compare --json`."""
+    p = cli("compare", "--diameter", "6 mm", "--length", "13 mm", "--stroke", "3 mm", "--json",
+            "--out", "target/py-compare")
+    got = smasim.compare(diameter="6 mm", length="13 mm", stroke="3 mm")
+    assert got == json.loads(p.stdout)
+
+
+def test_format_f64_matches_the_library():
+    """The pure-Python CSV number format is the library's, digit for digit."""
+    rng = random.Random(12)
+    values = [0.0, -0.0, 1.0, -2.5, 1e-4, 9.99e-5, 1e15, 9.999e14, 1.5e-9, 200e6, 1e300, 5e-324,
+              0.1 + 0.2, 123456789.125, -1e-7, 3e22]
+    for _ in range(5000):
+        values.append(rng.uniform(-1, 1) * 10 ** rng.uniform(-30, 30))
+    for v in values:
+        assert smasim.format_f64(v) == smasim._smasim.format_f64(v), v
+        assert float(smasim.format_f64(v)) == v or (v == 0 and math.copysign(1, v) < 0)
