@@ -30,6 +30,7 @@ from __future__ import annotations
 
 import math
 import os
+from decimal import ROUND_HALF_UP, Decimal
 from pathlib import Path
 from typing import Any, Dict, Iterable, List, Mapping, Optional, Sequence, Tuple, Union
 
@@ -205,30 +206,36 @@ def _int_range(value: Union[str, Tuple[int, int], None], name: str) -> Optional[
     return (int(a), int(b))
 
 
+def _shortest(a: float) -> Decimal:
+    """The shortest decimal that reads back to `a` (> 0), ties between two such decimals broken
+    away from zero as the Rust library's formatting breaks them (Python's repr breaks them to even)."""
+    r = Decimal(repr(a)).normalize()
+    n = len(r.as_tuple().digits)
+    exact = Decimal(a)
+    if len(exact.normalize().as_tuple().digits) != n + 1:
+        return r  # not a tie: repr's digits are the closest
+    q = exact.quantize(Decimal(1).scaleb(exact.adjusted() - n + 1), rounding=ROUND_HALF_UP).normalize()
+    return q if len(q.as_tuple().digits) <= n and float(q) == a else r
+
+
 def format_f64(v: float) -> str:
     """A number as the command line's CSV files write it: the shortest digits that read back to the
     same float, positional for 1e-4 <= |v| < 1e15 and in exponent form (``1.5e-9``) otherwise."""
     f = float(v)
     a = abs(f)
-    if a == 0.0 or 1e-4 <= a < 1e15:
-        s = repr(f)
-        if s.endswith(".0"):
-            s = s[:-2]
-        return s
-    m, _, e = ("%r" % f).partition("e")
-    if not e:  # repr chose positional; take the exponent form of its digits
-        m, _, e = ("%.17e" % f).partition("e")
-        # shortest digits: find the fewest that round-trip
-        for digits in range(0, 17):
-            cand = "%.*e" % (digits, f)
-            if float(cand) == f:
-                m, _, e = cand.partition("e")
-                break
-    if m.endswith(".0"):
-        m = m[:-2]
-    if "." in m:
-        m = m.rstrip("0").rstrip(".")
-    return f"{m}e{int(e)}"
+    sign = "-" if math.copysign(1.0, f) < 0 else ""
+    if a == 0.0:
+        return sign + "0"
+    if math.isinf(a) or math.isnan(a):
+        return "NaN" if math.isnan(a) else sign + "inf"
+    d = _shortest(a)
+    if 1e-4 <= a < 1e15:
+        return sign + format(d, "f")
+    t = d.as_tuple()
+    digits = "".join(map(str, t.digits))
+    exp = t.exponent + len(digits) - 1
+    mant = digits[0] + ("." + digits[1:] if len(digits) > 1 else "")
+    return f"{sign}{mant}e{exp}"
 
 
 # ----------------------------------------------------------------------------------------------

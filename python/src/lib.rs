@@ -226,11 +226,7 @@ fn run_data(
     if let serde_json::Value::Object(m) = &mut summary {
         m.insert("name".into(), sc.name.clone().into());
         m.insert("samples".into(), out.samples.len().into());
-        let all: Vec<String> = load_warnings
-            .iter()
-            .chain(&run_warnings)
-            .cloned()
-            .collect();
+        let all: Vec<String> = load_warnings.iter().chain(&run_warnings).cloned().collect();
         m.insert("warnings".into(), all.into());
     }
     Ok((
@@ -305,6 +301,20 @@ impl NativeScenario {
         json_text("summary", &out.summary).map_err(|e| lib_err(py, e))
     }
 
+    /// Benchmark: seconds of `n` runs of the Rust call `smasim_core::sim::simulate` (GIL released),
+    /// with nothing crossing into Python.
+    fn time_simulate(&self, py: Python<'_>, n: usize) -> PyResult<f64> {
+        let sc = &self.scenario;
+        let r = py.detach(|| -> Result<f64, Error> {
+            let start = std::time::Instant::now();
+            for _ in 0..n {
+                std::hint::black_box(sim::simulate(std::hint::black_box(sc))?);
+            }
+            Ok(start.elapsed().as_secs_f64())
+        });
+        r.map_err(|e| lib_err(py, e))
+    }
+
     /// `smasim curves`: fractions or absolute temperatures (K), an extension range (a, b, n) in m
     /// from the memorized length (None: 0 to 1.5 × the rest extension, 61 points). JSON text.
     #[pyo3(signature = (fractions=None, temperatures=None, extension=None))]
@@ -352,7 +362,7 @@ impl NativeScenario {
             let l_mem = g.memorized_length();
             let (a, b, n) = match extension {
                 Some((a, b, n)) => {
-                    if n < 2 || n > 100_000 {
+                    if !(2..=100_000).contains(&n) {
                         return Err(input(format!(
                             "extension: {n} points; from 2 to 100000 are accepted"
                         )));

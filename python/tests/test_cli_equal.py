@@ -106,6 +106,9 @@ def test_format_f64_matches_the_library():
               0.1 + 0.2, 123456789.125, -1e-7, 3e22]
     for _ in range(5000):
         values.append(rng.uniform(-1, 1) * 10 ** rng.uniform(-30, 30))
+        # dyadic values: where two shortest decimals tie (Rust breaks ties away from zero)
+        values.append(rng.randint(-2**53, 2**53) / 2 ** rng.randint(0, 60))
+    values.append(-259795982536565.125)
     for v in values:
         assert smasim.format_f64(v) == smasim._smasim.format_f64(v), v
         assert float(smasim.format_f64(v)) == v or (v == 0 and math.copysign(1, v) < 0)

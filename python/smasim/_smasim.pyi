@@ -1,0 +1,106 @@
+"""Type stubs of the native module smasim._smasim (pyo3). Use the `smasim` package, which wraps it."""
+
+from os import PathLike
+from typing import List, Optional, Sequence, Tuple, Union
+
+__version__: str
+
+class SmasimError(Exception):
+    """Base class of every error smasim raises."""
+    message: str
+
+class InputError(SmasimError):
+    """Bad input: a malformed or impossible value (the command line's exit status 2)."""
+
+class ConfigError(InputError):
+    """A configuration error: where (file and line, or the `--set` that gave it), which key, what."""
+    file: str
+    line: Optional[int]
+    key: Optional[str]
+    message: str
+
+class RunError(SmasimError):
+    """The run itself failed: no equilibrium, no convergence, overheating, no feasible design."""
+
+RunData = Tuple[List[str], int, bytes, str]
+
+class NativeScenario:
+    @property
+    def name(self) -> str: ...
+    @property
+    def warnings(self) -> List[str]: ...
+    @property
+    def antagonist(self) -> bool: ...
+    @property
+    def duration(self) -> float: ...
+    def get_number(self, key: str) -> Optional[float]: ...
+    def check(self) -> str: ...
+    def simulate(self) -> RunData: ...
+    def simulate_summary(self) -> str: ...
+    def time_simulate(self, n: int) -> float: ...
+    def curves(
+        self,
+        fractions: Optional[Sequence[float]] = None,
+        temperatures: Optional[Sequence[float]] = None,
+        extension: Optional[Tuple[float, float, int]] = None,
+    ) -> str: ...
+    def sweep(self, vary: Sequence[str], metrics: Sequence[str], stroke: Optional[float] = None) -> str: ...
+    def simulation(self) -> NativeSimulation: ...
+
+class NativeSimulation:
+    @property
+    def time(self) -> float: ...
+    @property
+    def duration(self) -> float: ...
+    def advance_to(self, t: float) -> float: ...
+    def set_current(self, current: float, unit: int = 0) -> None: ...
+    def sample(self) -> List[float]: ...
+    def rows(self) -> int: ...
+    def finish(self) -> RunData: ...
+
+def build(
+    name: str,
+    text: str,
+    base_dir: Optional[Union[str, PathLike]],
+    sets: Sequence[str],
+    scenario_name: str,
+) -> NativeScenario: ...
+def examples() -> List[Tuple[str, str]]: ...
+def example_text(name: str) -> str: ...
+def parse_quantity(text: str, dim: str) -> float: ...
+def format_f64(v: float) -> str: ...
+def trace_header(antagonist: bool) -> List[str]: ...
+def design(
+    force: float,
+    stroke: float,
+    diameter: float,
+    length: float,
+    clearance: Optional[float] = None,
+    max_strain: Optional[float] = None,
+    max_stress: Optional[float] = None,
+    min_notch_pitch: Optional[float] = None,
+    fiber: Optional[Sequence[float]] = None,
+    material_name: str = "flexinol-lt",
+    disk_thickness: Optional[float] = None,
+    notches: Optional[Tuple[int, int]] = None,
+    disks: Optional[Tuple[int, int]] = None,
+    angles_deg: Optional[Sequence[float]] = None,
+    current: Optional[float] = None,
+    max_rise_time: Optional[float] = None,
+    medium_name: str = "air",
+    ambient: Optional[float] = None,
+    objective: str = "mass",
+    top: int = 10,
+) -> str: ...
+def compare(
+    diameter: float,
+    length: float,
+    stroke: float,
+    pressure: float = 4e5,
+    current: Optional[float] = None,
+    fiber: Optional[Sequence[float]] = None,
+    material_name: str = "flexinol-lt",
+    max_stress: Optional[float] = 172e6,
+    top: int = 2,
+    medium_name: str = "air",
+) -> str: ...
