@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # The Python package's CI, from the repository root on a fresh machine: a virtual environment with
-# maturin, NumPy, pandas and pytest (minimum versions pinned), `pip install ./python` (a release
+# maturin, NumPy, pandas, matplotlib (for the examples) and pytest (minimum versions pinned), `pip install ./python` (a release
 # build of the extension), the command line (release, for the tests that compare against it), then
 # the pytest suite. Needs python3 (>= 3.9, with venv) and the Rust toolchain.
 set -euo pipefail
@@ -11,7 +11,7 @@ venv="${SMASIM_VENV:-$target/python-venv}"
 python3 --version
 python3 -m venv "$venv"
 "$venv/bin/python" -m pip install --quiet --disable-pip-version-check \
-    "pip>=23" "maturin>=1.5,<2" "numpy>=1.21" "pandas>=1.3" "pytest>=7"
+    "pip>=23" "maturin>=1.5,<2" "numpy>=1.21" "pandas>=1.3" "matplotlib>=3.5" "pytest>=7"
 # the command line the results are compared with (already built when .ci/run ran before)
 cargo build --release --locked --bin smasim
 export SMASIM_CLI="$PWD/$target/release/smasim"
