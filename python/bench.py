@@ -17,21 +17,23 @@ import sys
 import time
 from concurrent.futures import ProcessPoolExecutor, ThreadPoolExecutor
 
-import smasim
+# this script lives beside the package's source (python/smasim, without its native module): import
+# the installed package instead
+_HERE = os.path.dirname(os.path.abspath(__file__))
+sys.path = [p for p in sys.path if os.path.abspath(p or os.curdir) != _HERE]
+
+import smasim  # noqa: E402
 
 sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", "examples", "python"))
 from monte_carlo import draw, run_one  # noqa: E402
 
 
-def per_call(f, repeat, number):
-    """Median seconds per call over `repeat` batches of `number` calls."""
-    times = []
-    for _ in range(repeat):
-        t = time.perf_counter()
-        for _ in range(number):
-            f()
-        times.append((time.perf_counter() - t) / number)
-    return statistics.median(times)
+def batch(f, number):
+    """Seconds per call of `number` calls."""
+    t = time.perf_counter()
+    for _ in range(number):
+        f()
+    return (time.perf_counter() - t) / number
 
 
 def main():
@@ -43,15 +45,25 @@ def main():
     sc = smasim.example("prototype")
     sc.simulate()  # warm up
     native = sc._native
-    rust = statistics.median(native.time_simulate(50) / 50 for _ in range(7))
-    full = per_call(sc.simulate, 7, 50)
-    summ = per_call(sc.summary, 7, 50)
-    build = per_call(lambda: smasim.example("prototype"), 7, 50)
-    print(f"prototype pulse ({len(sc.simulate())} rows), median per call:")
-    print(f"  Rust smasim_core::sim::simulate     {rust * 1e3:8.3f} ms")
-    print(f"  Python scenario.simulate()          {full * 1e3:8.3f} ms  (+{(full - rust) * 1e6:.0f} µs, {100 * (full / rust - 1):.1f} %)")
-    print(f"  Python scenario.summary()           {summ * 1e3:8.3f} ms  (+{(summ - rust) * 1e6:.0f} µs, {100 * (summ / rust - 1):.1f} %)")
-    print(f"  smasim.example('prototype') (build) {build * 1e3:8.3f} ms")
+    # interleaved batches (the machine may be shared): the best and the median batch of each
+    k, repeat = 50, 15
+    times = {"rust": [], "simulate": [], "summary": [], "build": []}
+    for _ in range(repeat):
+        times["rust"].append(native.time_simulate(k) / k)
+        times["simulate"].append(batch(sc.simulate, k))
+        times["summary"].append(batch(sc.summary, k))
+        times["build"].append(batch(lambda: smasim.example("prototype"), k))
+    best = {key: min(v) for key, v in times.items()}
+    med = {key: statistics.median(v) for key, v in times.items()}
+    rust = best["rust"]
+    print(f"prototype pulse ({len(sc.simulate())} rows × {len(sc.simulate().columns)} columns), "
+          f"per call, best (median) of {repeat} batches of {k}:")
+    print(f"  Rust smasim_core::sim::simulate     {rust * 1e3:7.3f} ms ({med['rust'] * 1e3:.3f})")
+    for key, label in (("simulate", "Python scenario.simulate()"), ("summary", "Python scenario.summary()")):
+        v = best[key]
+        print(f"  {label:<35} {v * 1e3:7.3f} ms ({med[key] * 1e3:.3f})  overhead {(v - rust) * 1e6:+.0f} µs "
+              f"({100 * (v / rust - 1):+.1f} %)")
+    print(f"  smasim.example('prototype') (build) {best['build'] * 1e3:7.3f} ms ({med['build'] * 1e3:.3f})")
 
     n, w = args.runs, args.workers
     jobs = draw(n, seed=1)
