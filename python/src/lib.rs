@@ -214,12 +214,19 @@ fn run_data(
 ) -> PyResult<RunData> {
     let antagonist = sc.antagonist.is_some();
     let header = trace_header(antagonist);
-    let mut bytes = Vec::with_capacity(out.samples.len() * header.len() * 8);
-    for s in &out.samples {
-        for v in smasim_core::trace::row(s, antagonist) {
-            bytes.extend_from_slice(&v.to_le_bytes());
+    let width = header.len();
+    // written straight into the Python bytes object, row by row
+    let bytes = PyBytes::new_with(py, out.samples.len() * width * 8, |buf| {
+        for (s, chunk) in out.samples.iter().zip(buf.chunks_exact_mut(width * 8)) {
+            for (v, b) in smasim_core::trace::row(s, antagonist)
+                .iter()
+                .zip(chunk.chunks_exact_mut(8))
+            {
+                b.copy_from_slice(&v.to_le_bytes());
+            }
         }
-    }
+        Ok(())
+    })?;
     let run_warnings = sim::run_warnings(&out.summary);
     let mut summary = serde_json::to_value(&out.summary)
         .map_err(|e| lib_err(py, Error::Run(format!("summary: {e}"))))?;
@@ -232,7 +239,7 @@ fn run_data(
     Ok((
         header,
         out.samples.len(),
-        PyBytes::new(py, &bytes).unbind(),
+        bytes.unbind(),
         summary.to_string(),
     ))
 }
