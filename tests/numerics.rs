@@ -487,3 +487,13 @@ fn a_temperature_controller_closes_the_loop_on_the_stepping_api() {
     }
     assert!(reached, "the wire reaches the band");
 }
+
+#[test]
+fn a_scenario_built_in_code_is_validated_before_it_runs() {
+    // A_f below A_s, set in code past the configuration layer: the run refuses it, naming the field
+    let mut sc = prototype_scenario();
+    sc.material.austenite_finish = sc.material.austenite_start - 1.0;
+    let err = simulate(&sc).expect_err("refused");
+    assert_eq!(err.exit_code(), 2);
+    assert!(err.to_string().contains("austenite"), "{err}");
+}

@@ -75,7 +75,7 @@ fn thermal_closed_form_with_entered_constants() {
         a: 1.1,
     });
     // a test of the integrator against eq. 3, far beyond any physical temperature
-    sc.simulation.max_temperature = f64::INFINITY;
+    sc.simulation.max_temperature = 1e6;
     let out = simulate(&sc).unwrap();
     for s in out.samples.iter().skip(1) {
         let exact = AMB + 2970.0 / 1.1 * (1.0 - (-1.1 * s.time).exp());

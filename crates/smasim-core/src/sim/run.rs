@@ -110,10 +110,12 @@ pub struct Simulation {
 }
 
 impl Simulation {
-    /// Builds the system and solves the initial state (the first trace row is written when the run
-    /// first moves, with the input set by then).
+    /// Validates the scenario (`Scenario::validate`), builds the system and solves the initial state
+    /// (the first trace row is written when the run first moves, with the input set by then).
     pub fn new(sc: &Scenario) -> Result<Self> {
         let started = Clock::now();
+        // the physical checks hold for a scenario built in code as for one from a file
+        sc.validate()?;
         let mut sys = System::new(sc)?;
         let y0 = sys.initial_state()?;
         let duration = sc.simulation.duration;
