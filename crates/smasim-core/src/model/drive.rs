@@ -84,11 +84,7 @@ impl Drive {
     /// segment from either edge, so rounding in t or in the breakpoints can never pick the neighbouring
     /// piece; a table's straight line is then evaluated at t itself.
     pub fn current_in(&self, t: f64, a: f64, b: f64) -> f64 {
-        let mid = if b.is_finite() {
-            0.5 * (a + b)
-        } else {
-            a + 1.0
-        };
+        let mid = segment_mid(a, b);
         match self {
             Drive::Table { points } => interpolate_on_piece(points, t, mid),
             _ => self.current(mid),
@@ -101,21 +97,9 @@ impl Drive {
         let Drive::Table { points } = self else {
             return 0.0;
         };
-        let mid = if b.is_finite() {
-            0.5 * (a + b)
-        } else {
-            a + 1.0
-        };
-        if points.len() < 2 || mid <= points[0].0 || mid >= points[points.len() - 1].0 {
-            return 0.0;
-        }
-        let k = points.partition_point(|p| p.0 <= mid);
-        let (t0, i0) = points[k - 1];
-        let (t1, i1) = points[k];
-        if t1 > t0 {
-            (i1 - i0) / (t1 - t0)
-        } else {
-            0.0
+        match piece(points, segment_mid(a, b)) {
+            Some(((t0, i0), (t1, i1))) if t1 > t0 => (i1 - i0) / (t1 - t0),
+            _ => 0.0,
         }
     }
 
@@ -248,16 +232,34 @@ impl Drive {
 
 /// The straight piece of the table that holds `mid`, evaluated at t (held flat outside the knots).
 fn interpolate_on_piece(points: &[(f64, f64)], t: f64, mid: f64) -> f64 {
+    match piece(points, mid) {
+        None => interpolate(points, mid),
+        Some(((t0, i0), (t1, i1))) => {
+            if t1 <= t0 {
+                i1
+            } else {
+                i0 + (i1 - i0) * (t - t0) / (t1 - t0)
+            }
+        }
+    }
+}
+
+/// The knots around `mid` strictly inside the table's span, or None outside it.
+fn piece(points: &[(f64, f64)], mid: f64) -> Option<((f64, f64), (f64, f64))> {
     if points.len() < 2 || mid <= points[0].0 || mid >= points[points.len() - 1].0 {
-        return interpolate(points, mid);
+        return None;
     }
     let k = points.partition_point(|p| p.0 <= mid);
-    let (t0, i0) = points[k - 1];
-    let (t1, i1) = points[k];
-    if t1 <= t0 {
-        return i1;
+    Some((points[k - 1], points[k]))
+}
+
+/// The midpoint of a segment (a, b), or a point inside it when it has no end.
+fn segment_mid(a: f64, b: f64) -> f64 {
+    if b.is_finite() {
+        0.5 * (a + b)
+    } else {
+        a + 1.0
     }
-    i0 + (i1 - i0) * (t - t0) / (t1 - t0)
 }
 
 /// Piecewise-linear interpolation through sorted (x, y) points, held flat outside them.
