@@ -165,3 +165,100 @@ output_interval = "10 ms"
         out.summary.electrical_energy_error
     );
 }
+
+/// The constant-resistance wire with its drive replaced by configuration text.
+fn wire_with_drive(drive: &str, sets: &[&str]) -> Result<Scenario, smasim::config::ConfigError> {
+    let text = CONSTANT_R_WIRE.replace(
+        "kind = \"pwm\"\ncurrent = \"0.2 A\"\nperiod = \"1 ms\"\nduty = \"50 %\"",
+        drive,
+    );
+    let mut cfg = Config::from_str("supply.toml", &text, None)?;
+    for s in sets {
+        cfg.set(s)?;
+    }
+    Ok(cfg.build()?.scenario)
+}
+
+#[test]
+fn configuration_keys_for_voltage_power_and_limits() {
+    let r = constant_r_ohm();
+    // drive.voltage behind drive.source_resistance, PWM: E = duty (V/(R_s + R))² R t
+    let sc = wire_with_drive(
+        "kind = \"pwm\"\nvoltage = \"0.6 V\"\nsource_resistance = \"1.5 ohm\"\nperiod = \"1 ms\"\nduty = \"50 %\"",
+        &[],
+    )
+    .unwrap();
+    let i = 0.6 / (1.5 + r);
+    let out = simulate(&sc).unwrap();
+    close(
+        out.summary.energy_J,
+        0.5 * i * i * r * 10.0,
+        1e-9,
+        "voltage PWM energy",
+    );
+    // drive.power, constant: E = P t
+    let sc = wire_with_drive("kind = \"constant\"\npower = \"250 mW\"", &[]).unwrap();
+    close(
+        simulate(&sc).unwrap().summary.energy_J,
+        2.5,
+        1e-9,
+        "power energy",
+    );
+    // a table of voltages, and the current limit
+    let sc = wire_with_drive(
+        "kind = \"table\"\nsource = \"voltage\"\npoints = [[0, 10], [10, 10]]\nmax_current = \"300 mA\"",
+        &[],
+    )
+    .unwrap();
+    assert_eq!(
+        sc.supply,
+        Supply {
+            source: Source::Voltage {
+                source_resistance: 0.0
+            },
+            max_current: 0.3,
+            max_voltage: f64::INFINITY,
+        }
+    );
+    close(
+        simulate(&sc).unwrap().summary.energy_J,
+        0.09 * r * 10.0,
+        1e-9,
+        "limited energy",
+    );
+    // bad combinations name the key
+    for (drive, key) in [
+        (
+            "kind = \"constant\"\ncurrent = \"1 A\"\nvoltage = \"1 V\"",
+            "drive.voltage",
+        ),
+        ("kind = \"constant\"", "drive.current"),
+        (
+            "kind = \"constant\"\ncurrent = \"1 A\"\nsource_resistance = \"1 ohm\"",
+            "drive.source_resistance",
+        ),
+        ("kind = \"constant\"\nvoltage = \"1 A\"", "drive.voltage"),
+        ("kind = \"off\"\nmax_current = \"1 A\"", "drive.max_current"),
+        (
+            "kind = \"constant\"\ncurrent = \"1 A\"\nmax_voltage = \"-1 V\"",
+            "drive.max_voltage",
+        ),
+    ] {
+        let err = wire_with_drive(drive, &[]).expect_err(drive);
+        assert_eq!(err.key.as_deref(), Some(key), "{drive}: {err}");
+    }
+}
+
+#[test]
+fn check_rates_a_voltage_drive_by_the_current_it_delivers() {
+    // 5 V into the cold 2.1 Ω wire is 2.38 A, above the 250 µm wire's 1.05 A rating
+    let sc = wire_with_drive("kind = \"constant\"\nvoltage = \"5 V\"", &[]).unwrap();
+    let rep = smasim::check::check(&sc).unwrap();
+    let i = 5.0 / constant_r_ohm();
+    close(rep.rating_current_per_fiber_A, i, 1e-9, "rating current");
+    assert!(
+        rep.warnings.iter().any(|w| w.contains("still air")),
+        "{:?}",
+        rep.warnings
+    );
+}

@@ -185,19 +185,21 @@ pub fn check(sc: &Scenario) -> Result<CheckReport> {
     let hot = spec.mechanics(&law, rest, 0.0);
     let strain = kin.strain;
     let (c, a, h) = thermal_constants(sc, spec);
-    let i_peak = peak_current(&sc.drive);
+    let r_cold =
+        spec.terminal_resistance(spec.fiber_resistance(m, 1.0, sc.environment.ambient, strain));
+    // the current the supply delivers into the cold wire (a voltage or power drive, limits)
+    let drive = sc.supply.current_drive(&sc.drive, r_cold);
+    let i_peak = peak_current(&drive);
     let i_f = i_peak / spec.paths as f64;
     let rise = c * i_f * i_f / a;
     // the temperature rise the drive itself can reach: steady for a constant current, the duty-averaged
     // steady value for a pulse train, the end of the pulse for a single pulse (eq. 3), C i²/a otherwise
-    let reachable = match &sc.drive {
+    let reachable = match &drive {
         Drive::Off => 0.0,
         Drive::Pulse { width, .. } => rise * (1.0 - (-a * width).exp()),
         Drive::Pwm { duty, .. } => rise * duty,
         _ => rise,
     };
-    let r_cold =
-        spec.terminal_resistance(spec.fiber_resistance(m, 1.0, sc.environment.ambient, strain));
     let r_hot =
         spec.terminal_resistance(spec.fiber_resistance(m, 0.0, sc.environment.ambient, strain));
     let mut sys = System::new(sc)?;
@@ -239,7 +241,7 @@ pub fn check(sc: &Scenario) -> Result<CheckReport> {
         ));
     }
     if i_peak > 0.0 {
-        let steady = matches!(sc.drive, Drive::Constant { .. } | Drive::Pwm { .. });
+        let steady = matches!(drive, Drive::Constant { .. } | Drive::Pwm { .. });
         if steady && !(1.0..=500.0).contains(&reachable) {
             warnings.push(format!(
                 "the drive ({i_peak:.3} A) settles at C i²/a = {reachable:.3} K above ambient, outside 1–500 K"
@@ -252,11 +254,23 @@ pub fn check(sc: &Scenario) -> Result<CheckReport> {
             ));
         }
     }
-    if let Some(w) = rated_current_warning(&sc.drive, spec, "") {
+    if let Some(w) = rated_current_warning(&drive, spec, "") {
         warnings.push(w);
     }
     if let Some(a) = &sc.antagonist {
-        if let Some(w) = rated_current_warning(&a.drive, &a.actuator, " of the antagonist") {
+        let aspec = &a.actuator;
+        let astrain = aspec
+            .geometry
+            .kinematics(aspec.geometry.rest_length())
+            .strain;
+        let ar = aspec.terminal_resistance(aspec.fiber_resistance(
+            m,
+            1.0,
+            sc.environment.ambient,
+            astrain,
+        ));
+        let adrive = a.supply.current_drive(&a.drive, ar);
+        if let Some(w) = rated_current_warning(&adrive, aspec, " of the antagonist") {
             warnings.push(w);
         }
     }
@@ -305,7 +319,7 @@ pub fn check(sc: &Scenario) -> Result<CheckReport> {
         heat_transfer_W_per_m2K: h.is_finite().then_some(h),
         drive_peak_current_A: i_peak,
         rated_current_per_fiber_A: rated_current(g.fiber_diameter()),
-        rating_current_per_fiber_A: rating_current(&sc.drive, spec.paths),
+        rating_current_per_fiber_A: rating_current(&drive, spec.paths),
         steady_rise_K: rise,
         drive_rise_K: reachable,
         cold_stress_Pa: cold.stress,

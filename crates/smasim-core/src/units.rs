@@ -147,10 +147,16 @@ pub enum Dimension {
     Mass,
     /// N·s/m (a viscous damper on the output).
     Damping,
+    /// V.
+    Voltage,
+    /// Ω.
+    Resistance,
+    /// W.
+    Power,
 }
 
 /// Every dimension, for looking up the name of what a user wrote.
-const ALL: [Dimension; 23] = [
+const ALL: [Dimension; 26] = [
     Dimension::Dimensionless,
     Dimension::Length,
     Dimension::Angle,
@@ -174,6 +180,9 @@ const ALL: [Dimension; 23] = [
     Dimension::Rate,
     Dimension::Mass,
     Dimension::Damping,
+    Dimension::Voltage,
+    Dimension::Resistance,
+    Dimension::Power,
 ];
 
 impl Dimension {
@@ -203,6 +212,9 @@ impl Dimension {
             Rate => Dims::new(0, 0, -1, 0, 0, 0),
             Mass => Dims::new(0, 1, 0, 0, 0, 0),
             Damping => Dims::new(0, 1, -1, 0, 0, 0),
+            Voltage => Dims::new(2, 1, -3, -1, 0, 0),
+            Resistance => Dims::new(2, 1, -3, -2, 0, 0),
+            Power => Dims::new(2, 1, -3, 0, 0, 0),
         }
     }
 
@@ -233,6 +245,9 @@ impl Dimension {
             Rate => "a rate",
             Mass => "a mass",
             Damping => "a damping coefficient",
+            Voltage => "a voltage",
+            Resistance => "a resistance",
+            Power => "a power",
         }
     }
 
@@ -262,6 +277,9 @@ impl Dimension {
             Rate => "1/s",
             Mass => "kg",
             Damping => "N*s/m",
+            Voltage => "V",
+            Resistance => "ohm",
+            Power => "W",
         }
     }
 
@@ -292,6 +310,9 @@ impl Dimension {
             Rate => "1.1 1/s",
             Mass => "20 g",
             Damping => "0.5 N*s/m",
+            Voltage => "5 V",
+            Resistance => "0.5 ohm",
+            Power => "2 W",
         }
     }
 }
@@ -1024,6 +1045,9 @@ pub fn format_quantity(value: f64, dim: Dimension) -> String {
         Mass if value.abs() < 1.0 => (value * 1e3, "g"),
         Mass => (value, "kg"),
         Damping => (value, "N*s/m"),
+        Voltage => (value, "V"),
+        Resistance => (value, "Ω"),
+        Power => (value, "W"),
     };
     if unit.is_empty() {
         fmt_num(v)
@@ -1160,6 +1184,11 @@ mod tests {
         assert!(close(si("20 g", Mass), 0.02));
         assert!(close(si("0.5 N*s/m", Damping), 0.5));
         assert!(close(si("500 N*ms/m", Damping), 0.5));
+        assert!(close(si("5 V", Voltage), 5.0));
+        assert!(close(si("500 mV", Voltage), 0.5));
+        assert!(close(si("0.5 ohm", Resistance), 0.5));
+        assert!(close(si("2 W", Power), 2.0));
+        assert!(close(si("1 A*ohm", Voltage), 1.0));
         assert!(close(si("4 bar", Pressure), 4e5));
         assert!(close(si("35.9 GPa", Pressure), 3.59e10));
         assert!(close(si("4 N", Force), 4.0));

@@ -8,7 +8,7 @@ use super::{key_doc, suggest, Config, ConfigError, Raw};
 use crate::error::Invalid;
 use crate::model::actuator::ActuatorSpec;
 use crate::model::constitutive::Sublayers;
-use crate::model::drive::Drive;
+use crate::model::drive::{Drive, Source, Supply};
 use crate::model::geometry::{Geometry, GeometryError, Memory, Wire, Woven};
 use crate::model::load::{CellSprings, Inertia, Load};
 use crate::model::material::{self, Material};
@@ -386,11 +386,15 @@ pub(crate) fn build(cfg: &Config) -> Result<Built, ConfigError> {
     let load = b.load(load_kind)?;
     let inertia = b.inertia()?;
     let drive = b.drive("drive")?;
+    let supply = b.supply("drive", &drive)?;
     let antagonist = if load_kind == "antagonist" {
+        let actuator = b.actuator(Side::Antagonist, &material)?;
+        let drive = b.drive("antagonist_drive")?;
+        let supply = b.supply("antagonist_drive", &drive)?;
         Some(Antagonist {
-            actuator: b.actuator(Side::Antagonist, &material)?,
-            drive: b.drive("antagonist_drive")?,
-            supply: Default::default(),
+            actuator,
+            drive,
+            supply,
         })
     } else {
         None
@@ -410,7 +414,7 @@ pub(crate) fn build(cfg: &Config) -> Result<Built, ConfigError> {
         inertia,
         antagonist,
         drive,
-        supply: Default::default(),
+        supply,
         simulation,
     };
     // every part was checked where it was built; this adds the checks across parts
@@ -1096,10 +1100,10 @@ impl<'a> B<'a> {
         let ctx = format!("for {kind_key} = \"{kind}\"");
         let drive = match kind {
             "constant" => Drive::Constant {
-                current: self.q_req(&key("current"), &ctx)?,
+                current: self.amplitude(table, &ctx)?,
             },
             "pulse" => {
-                let current = self.q_req(&key("current"), &ctx)?;
+                let current = self.amplitude(table, &ctx)?;
                 let width = self.q_req(&key("width"), &ctx)?;
                 let start = self.q_or(&key("start"), 0.0)?;
                 Drive::Pulse {
@@ -1109,7 +1113,7 @@ impl<'a> B<'a> {
                 }
             }
             "pwm" => {
-                let current = self.q_req(&key("current"), &ctx)?;
+                let current = self.amplitude(table, &ctx)?;
                 let period = self.q_req(&key("period"), &ctx)?;
                 let duty = self.q_req(&key("duty"), &ctx)?;
                 let count = self.int(&key("count"))?.map(|c| c as u32);
@@ -1169,6 +1173,67 @@ impl<'a> B<'a> {
             .validate()
             .map_err(|e| self.located(&e, |f| format!("{table}.{f}")))?;
         Ok(drive)
+    }
+
+    /// The waveform's amplitude for constant, pulse and pwm: exactly one of `current`, `voltage` or
+    /// `power` (A, V or W; the supply says which).
+    fn amplitude(&mut self, table: &str, ctx: &str) -> Result<f64, ConfigError> {
+        let set: Vec<String> = ["current", "voltage", "power"]
+            .iter()
+            .map(|n| format!("{table}.{n}"))
+            .filter(|k| self.is_set(k))
+            .collect();
+        match set.as_slice() {
+            [k] => self.q_req(k, ctx),
+            [] => Err(self.err(
+                &format!("{table}.current"),
+                format!("is required {ctx} (or {table}.voltage, or {table}.power)"),
+            )),
+            [a, b, ..] => Err(self.err(
+                b,
+                format!(
+                    "{a} is set too: give one of {table}.current, {table}.voltage or {table}.power"
+                ),
+            )),
+        }
+    }
+
+    /// What the drive's waveform prescribes and the driver's limits, from `{table}.voltage`,
+    /// `.power`, `.source` (tables), `.source_resistance`, `.max_current` and `.max_voltage`.
+    fn supply(&mut self, table: &str, drive: &Drive) -> Result<Supply, ConfigError> {
+        let key = |n: &str| format!("{table}.{n}");
+        let source_name = if matches!(drive, Drive::Table { .. }) {
+            self.text(&key("source"))?
+        } else if self.is_set(&key("voltage")) {
+            "voltage"
+        } else if self.is_set(&key("power")) {
+            "power"
+        } else {
+            "current"
+        };
+        let rk = key("source_resistance");
+        if self.is_set(&rk) && source_name != "voltage" {
+            return Err(self.err(
+                &rk,
+                format!("applies only to a voltage drive ({table}.voltage, or {table}.source = \"voltage\")"),
+            ));
+        }
+        let source = match source_name {
+            "voltage" => Source::Voltage {
+                source_resistance: self.q_or(&rk, 0.0)?,
+            },
+            "power" => Source::Power,
+            _ => Source::Current,
+        };
+        let supply = Supply {
+            source,
+            max_current: self.q_or(&key("max_current"), f64::INFINITY)?,
+            max_voltage: self.q_or(&key("max_voltage"), f64::INFINITY)?,
+        };
+        supply
+            .validate()
+            .map_err(|e| self.located(&e, |f| format!("{table}.{f}")))?;
+        Ok(supply)
     }
 
     /// Refuses a pulse train with more than [`MAX_DRIVE_EDGES`] edges within the duration: each

@@ -89,6 +89,7 @@ pub(crate) const MEDIA: &[&str] = &["air", "water", "oil"];
 pub(crate) const LOAD_KINDS: &[&str] = &["none", "force", "spring", "antagonist", "blocked"];
 pub(crate) const DRIVE_KINDS: &[&str] = &["off", "constant", "pulse", "pwm", "table", "csv"];
 pub(crate) const KINETICS: &[&str] = &["ikuta", "tanaka"];
+pub(crate) const SOURCES: &[&str] = &["current", "voltage", "power"];
 pub(crate) const SUBLAYERS: &[&str] = &["parallel", "series"];
 
 /// The material fields that `[material]` overrides and preset files set, with their dimensions
@@ -406,8 +407,44 @@ const BASE: &[KeyDoc] = &[
         "drive.current",
         Quantity(D::Current),
         "",
-        "Required for constant, pulse and pwm: total terminal current I (any sign; each fibre carries I/P).",
+        "For constant, pulse and pwm, one of current, voltage or power: total terminal current I (any sign; each fibre carries I/P).",
     ).for_kinds(&["constant", "pulse", "pwm"]).within(0.0, 1e4),
+    k(
+        "drive.voltage",
+        Quantity(D::Voltage),
+        "",
+        "For constant, pulse and pwm, instead of current: a source voltage V behind drive.source_resistance, so the current V/(R_s + R(t)) follows the wire's resistance.",
+    ).for_kinds(&["constant", "pulse", "pwm"]).within(0.0, 1e5),
+    k(
+        "drive.power",
+        Quantity(D::Power),
+        "",
+        "For constant, pulse and pwm, instead of current: the electrical power P into the actuator (I = √(P/R(t))).",
+    ).for_kinds(&["constant", "pulse", "pwm"]).within(0.0, 1e6),
+    k(
+        "drive.source",
+        Text(SOURCES),
+        "current",
+        "For table and csv: what the points' second column is (current in A, voltage in V behind drive.source_resistance, or power in W).",
+    ).for_kinds(&["table", "csv"]),
+    k(
+        "drive.source_resistance",
+        Quantity(D::Resistance),
+        "0",
+        "With a voltage: the source resistance R_s in series with the actuator (≥ 0).",
+    ).for_kinds(&["constant", "pulse", "pwm", "table", "csv"]).within(0.0, 1e6),
+    k(
+        "drive.max_current",
+        Quantity(D::Current),
+        "none",
+        "The driver's current limit |I| (> 0); unlimited by default.",
+    ).for_kinds(&["constant", "pulse", "pwm", "table", "csv"]).within(1e-9, 1e4),
+    k(
+        "drive.max_voltage",
+        Quantity(D::Voltage),
+        "none",
+        "The driver's compliance |I R| across the actuator (> 0); unlimited by default.",
+    ).for_kinds(&["constant", "pulse", "pwm", "table", "csv"]).within(1e-9, 1e5),
     k(
         "drive.width",
         Quantity(D::Time),

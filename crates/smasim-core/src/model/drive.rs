@@ -196,17 +196,23 @@ impl Drive {
     /// The same waveform with every current multiplied by `factor` (times unchanged): i'(t) = k i(t).
     /// A drive given per fibre becomes the terminal drive of `factor` parallel paths. Off stays off.
     pub fn scaled(&self, factor: f64) -> Drive {
+        self.map_values(|i| i * factor)
+    }
+
+    /// The same waveform with every value v replaced by f(v) (times unchanged); a table maps its
+    /// knots, so this is exact for f linear and for a piecewise-constant waveform. Off stays off.
+    pub fn map_values(&self, f: impl Fn(f64) -> f64) -> Drive {
         match self {
             Drive::Off => Drive::Off,
             Drive::Constant { current } => Drive::Constant {
-                current: current * factor,
+                current: f(*current),
             },
             Drive::Pulse {
                 current,
                 width,
                 start,
             } => Drive::Pulse {
-                current: current * factor,
+                current: f(*current),
                 width: *width,
                 start: *start,
             },
@@ -217,16 +223,28 @@ impl Drive {
                 count,
                 start,
             } => Drive::Pwm {
-                current: current * factor,
+                current: f(*current),
                 period: *period,
                 duty: *duty,
                 count: *count,
                 start: *start,
             },
             Drive::Table { points } => Drive::Table {
-                points: points.iter().map(|&(t, i)| (t, i * factor)).collect(),
+                points: points.iter().map(|&(t, i)| (t, f(i))).collect(),
             },
         }
+    }
+}
+
+impl Supply {
+    /// The current drive this supply would deliver into a constant terminal resistance r (Ω): the
+    /// waveform mapped through [`Supply::current`] (for `check`'s ratings and estimates, taken at the
+    /// cold resistance; a prescribed temperature delivers none).
+    pub fn current_drive(&self, drive: &Drive, r: f64) -> Drive {
+        if self.is_plain_current() {
+            return drive.clone();
+        }
+        drive.map_values(|w| self.current(w, r))
     }
 }
 
