@@ -6,7 +6,7 @@ use crate::model::actuator::ActuatorSpec;
 use crate::model::constitutive::Constitutive;
 use crate::model::drive::Drive;
 use crate::model::geometry::Geometry;
-use crate::model::thermal::ZERO_CELSIUS;
+use crate::model::thermal::{lumped_constants, ZERO_CELSIUS};
 use crate::scenario::Scenario;
 use crate::sim::System;
 
@@ -154,23 +154,22 @@ pub fn peak_current(drive: &Drive) -> f64 {
     }
 }
 
-/// C = R/(m c_p) and a = h A/(m c_p) of one fibre segment at rest, cold (LGH97 eq. 4, PHYSICS §1).
+/// C and a of one fibre segment at rest, cold (martensite at the ambient, stretched to its rest
+/// strain; h at a 90 °C surface), by [`lumped_constants`] (LGH97 eq. 4, PHYSICS §1), and that h.
 pub fn thermal_constants(sc: &Scenario, spec: &ActuatorSpec) -> (f64, f64, f64) {
     let m = &sc.material;
-    let mcp = spec.fiber_segment_mass(m) * m.specific_heat;
     if let Some(l) = sc.environment.lumped {
         return (l.c, l.a, f64::NAN);
     }
     let strain = spec.geometry.kinematics(spec.geometry.rest_length()).strain;
-    let r = spec.fiber_resistance(m, 1.0, sc.environment.ambient, strain);
     let env = &sc.environment;
-    let h = env.cooling.effective_h(
-        THERMAL_REFERENCE_TEMPERATURE,
-        env.ambient,
-        spec.geometry.fiber_diameter(),
-        m.emissivity,
-    );
-    (r / mcp, h * spec.fiber_surface(strain) / mcp, h)
+    let d = spec.geometry.fiber_diameter();
+    let h = env
+        .cooling
+        .effective_h(THERMAL_REFERENCE_TEMPERATURE, env.ambient, d, m.emissivity);
+    let rho_e = m.resistivity(1.0, env.ambient);
+    let (c, a) = lumped_constants(rho_e, h, m.density, m.specific_heat, d, strain);
+    (c, a, h)
 }
 
 /// Computes every derived quantity and warning of a scenario.

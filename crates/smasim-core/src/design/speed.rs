@@ -37,16 +37,21 @@ pub fn rise_time_lower_bound(m: &Material, fiber_diameter: f64, speed: &Speed) -
 /// Heating constants of one fibre: C = ρ_e/(ρ c_p s²), K/(A²·s), and a = 4 h/(ρ c_p d), 1/s, with
 /// ρ_e at ξ = ½ and h (radiation included) at a 90 °C surface as `check` quotes it [PHYSICS §1].
 pub fn heating_constants(m: &Material, fiber_diameter: f64, speed: &Speed) -> (f64, f64) {
-    let s = PI * fiber_diameter * fiber_diameter / 4.0;
     let rho_e = m.resistivity(0.5, 0.5 * (speed.ambient + m.austenite_finish));
-    let rcp = m.density * m.specific_heat;
     let h = speed.cooling.effective_h(
         THERMAL_REFERENCE_TEMPERATURE,
         speed.ambient,
         fiber_diameter,
         m.emissivity,
     );
-    (rho_e / (rcp * s * s), 4.0 * h / (rcp * fiber_diameter))
+    crate::model::thermal::lumped_constants(
+        rho_e,
+        h,
+        m.density,
+        m.specific_heat,
+        fiber_diameter,
+        0.0,
+    )
 }
 
 /// Heating-time estimate to A_f + σ/C_A from T∞, with the latent heat counted as an extra ΔH/c_p:

@@ -117,6 +117,28 @@ impl Cooling {
     }
 }
 
+/// The paper's lumped constants of one fibre (LGH97 eq. 4) at a resistivity ρ_e (Ω·m), a heat-transfer
+/// coefficient h (W/(m²·K)) and a fibre strain ε: C = ρ_e (1+ε)²/(ρ c_p s²) in K/(A²·s) and
+/// a = 4 h √(1+ε)/(ρ c_p d) in 1/s, with s = π d²/4 (the stretched resistance R = ρ_e l_A (1+ε)²/s and
+/// surface π d l_A √(1+ε) over the heat capacity ρ s l_A c_p) [PHYSICS §1]. The one definition `check`
+/// and the design's speed estimates use, each at its own ρ_e, h and ε.
+pub fn lumped_constants(
+    resistivity: f64,
+    h: f64,
+    density: f64,
+    specific_heat: f64,
+    fiber_diameter: f64,
+    strain: f64,
+) -> (f64, f64) {
+    let s = std::f64::consts::PI * fiber_diameter * fiber_diameter / 4.0;
+    let rcp = density * specific_heat;
+    let stretch = 1.0 + strain.max(0.0);
+    (
+        resistivity * stretch * stretch / (rcp * s * s),
+        4.0 * h * stretch.sqrt() / (rcp * fiber_diameter),
+    )
+}
+
 /// Net radiation flux e σ_SB (T⁴ − T∞⁴), W/m² [lit].
 #[inline]
 pub fn radiation_flux(surface: f64, ambient: f64, emissivity: f64) -> f64 {
