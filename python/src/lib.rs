@@ -163,12 +163,7 @@ fn example_text(py: Python<'_>, name: &str) -> PyResult<String> {
 /// 1e-4 ≤ |v| < 1e15, exponent form otherwise).
 #[pyfunction]
 fn format_f64(v: f64) -> String {
-    let a = v.abs();
-    if a == 0.0 || (1e-4..1e15).contains(&a) {
-        format!("{v}")
-    } else {
-        format!("{v:e}")
-    }
+    smasim_core::trace::format_f64(v)
 }
 
 /// The trace's column names (those of trace.csv).

@@ -62,3 +62,16 @@ pub fn row(s: &Sample, antagonist: bool) -> Vec<f64> {
     }
     r
 }
+
+/// Formats a finite `f64` so that parsing the text gives back the same number: the shortest
+/// round-trip digits, positional for ordinary magnitudes and in exponent form (`1.5e-9`) for very
+/// small or very large ones so that a column of pascals or strains stays short. Every CSV the
+/// command line writes, and the Python package's, formats numbers with it.
+pub fn format_f64(v: f64) -> String {
+    let a = v.abs();
+    if a == 0.0 || (1e-4..1e15).contains(&a) {
+        format!("{v}")
+    } else {
+        format!("{v:e}")
+    }
+}

@@ -2,7 +2,7 @@
 //! and CSV/JSON written whole, as a set, or not at all.
 // the core's modules under their own names, as the output code refers to them
 #[allow(unused_imports)]
-use smasim_core::{compare, error, model, scenario, sim, units};
+use smasim_core::{compare, error, model, scenario, sim, trace, units};
 #[allow(unused_imports)]
 use smasim_core::{Error, Result};
 

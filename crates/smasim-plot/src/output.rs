@@ -155,17 +155,7 @@ fn non_finite(path: &Path, v: f64, column: &str, row: usize) -> Error {
     ))
 }
 
-/// Formats a finite `f64` so that parsing the text gives back the same number: the shortest
-/// round-trip digits, positional for ordinary magnitudes and in exponent form (`1.5e-9`) for very
-/// small or very large ones so that a column of pascals or strains stays short.
-pub fn format_f64(v: f64) -> String {
-    let a = v.abs();
-    if a == 0.0 || (1e-4..1e15).contains(&a) {
-        format!("{v}")
-    } else {
-        format!("{v:e}")
-    }
-}
+pub use crate::trace::format_f64;
 
 /// Writes a CSV file of numbers with the given header. Every row must have one value per column and
 /// every value must be finite: a NaN or infinity is refused (`Error::Run` naming the column and row)
