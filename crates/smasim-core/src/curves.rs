@@ -2,6 +2,7 @@
 //! (LGH97 Figs. 7, 10, 11). Displacement is the extension from the memorized (zero-strain) length.
 
 use crate::model::constitutive::Constitutive;
+use crate::model::material::Material;
 use crate::model::phase::Kinetics;
 use crate::scenario::Scenario;
 
@@ -87,16 +88,23 @@ pub fn extension_range(a: f64, b: f64, n: usize, include: Option<f64>) -> Vec<f6
     v
 }
 
-/// Fraction on the major heating branch at temperature T and strain ε, solving ξ = F_A(T − SS(ε, ξ)/C_A)
-/// by Brent's method (roots crate) on [0, 1]; the residual is monotone in ξ (PHYSICS §3).
+/// Fraction on the major heating branch at temperature T and strain ε, solving ξ = F_A(u_A(T, SS(ε, ξ)))
+/// (u_A = T − (σ − σ_ref)/C_A with one slope, PHYSICS §2.1) by Brent's method (roots crate) on [0, 1];
+/// the residual is monotone in ξ (PHYSICS §3).
 pub fn fraction_at_temperature(
     law: &Constitutive,
     kin: &Kinetics,
-    ca: f64,
+    material: &Material,
     temp: f64,
     strain: f64,
 ) -> f64 {
-    let r = |xi: f64| xi - kin.heating_branch(temp - law.stress(strain, xi).stress / ca);
+    let r = |xi: f64| {
+        xi - kin.heating_branch(
+            material
+                .effective_temperatures(temp, law.stress(strain, xi).stress)
+                .0,
+        )
+    };
     if r(0.0) >= 0.0 {
         return 0.0;
     }
@@ -127,14 +135,9 @@ pub fn curves(sc: &Scenario, families: &[Family], extensions: &[f64]) -> Vec<Cur
                     let strain = spec.geometry.kinematics(length).strain;
                     let xi = match family {
                         Family::Fraction(xi) => xi,
-                        Family::Temperature(t) => fraction_at_temperature(
-                            &law,
-                            &kin,
-                            sc.material.stress_slope_austenite,
-                            // the quoted temperatures hold at σ_ref: T − (σ − σ_ref)/C_A
-                            t + sc.material.reference_stress / sc.material.stress_slope_austenite,
-                            strain,
-                        ),
+                        Family::Temperature(t) => {
+                            fraction_at_temperature(&law, &kin, &sc.material, t, strain)
+                        }
                     };
                     let m = spec.mechanics(&law, length, xi);
                     CurvePoint {

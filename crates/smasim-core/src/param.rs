@@ -68,10 +68,14 @@ params! {
     MartensiteStart => "material.martensite_start", Temperature;
     /// Martensite finish M_f, K.
     MartensiteFinish => "material.martensite_finish", Temperature;
-    /// Clausius–Clapeyron slope C_A, Pa/K.
+    /// Clausius–Clapeyron slope of A_s, C_A, Pa/K.
     StressSlopeAustenite => "material.stress_slope_austenite", StressSlope;
-    /// Clausius–Clapeyron slope C_M, Pa/K.
+    /// Clausius–Clapeyron slope of M_f, C_M, Pa/K.
     StressSlopeMartensite => "material.stress_slope_martensite", StressSlope;
+    /// Stress slope of A_f, C_Af, Pa/K.
+    StressSlopeAusteniteFinish => "material.stress_slope_austenite_finish", StressSlope;
+    /// Stress slope of M_s, C_Ms, Pa/K.
+    StressSlopeMartensiteStart => "material.stress_slope_martensite_start", StressSlope;
     /// Young's modulus of austenite E_A, Pa.
     AusteniteModulus => "material.austenite_modulus", Pressure;
     /// Twinned martensite modulus E_M, Pa.

@@ -793,6 +793,18 @@ impl<'a> B<'a> {
             }
         }
         let k = |f: &str| format!("material.{f}");
+        // one slope given for a phase moves its whole band (PHYSICS §2.1)
+        for (phase, other) in [
+            ("stress_slope_austenite", "stress_slope_austenite_finish"),
+            ("stress_slope_martensite", "stress_slope_martensite_start"),
+        ] {
+            if self.is_set(&k(phase)) && !self.is_set(&k(other)) {
+                let v = m.field(phase).unwrap_or(f64::NAN);
+                if let Some(f) = m.field_mut(other) {
+                    *f = v;
+                }
+            }
+        }
         m.validate().map_err(|e| self.located(&e, k))?;
         let c = |t: f64| format_quantity(t, Dimension::Temperature);
         if m.martensite_modulus > m.austenite_modulus {

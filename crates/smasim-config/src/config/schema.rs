@@ -202,13 +202,25 @@ const BASE: &[KeyDoc] = &[
         "material.stress_slope_austenite",
         Quantity(D::StressSlope),
         FROM_PRESET,
-        "Clausius–Clapeyron slope C_A (> 0): a stress σ moves A_s and A_f up by σ/C_A.",
+        "Clausius–Clapeyron slope C_A (> 0): a stress σ moves A_s up by σ/C_A, and A_f too unless stress_slope_austenite_finish is given (setting this key alone moves the whole heating band).",
     ).within(1e3, 1e10),
     k(
         "material.stress_slope_martensite",
         Quantity(D::StressSlope),
         FROM_PRESET,
-        "Clausius–Clapeyron slope C_M (> 0): a stress σ moves M_s and M_f up by σ/C_M.",
+        "Clausius–Clapeyron slope C_M (> 0): a stress σ moves M_f up by σ/C_M, and M_s too unless stress_slope_martensite_start is given (setting this key alone moves the whole cooling band).",
+    ).within(1e3, 1e10),
+    k(
+        "material.stress_slope_austenite_finish",
+        Quantity(D::StressSlope),
+        FROM_PRESET,
+        "Stress slope C_Af (> 0) of the austenite finish: A_f moves up by σ/C_Af; below C_A the heating band widens with stress, as measured wire's does.",
+    ).within(1e3, 1e10),
+    k(
+        "material.stress_slope_martensite_start",
+        Quantity(D::StressSlope),
+        FROM_PRESET,
+        "Stress slope C_Ms (> 0) of the martensite start: M_s moves up by σ/C_Ms; below C_M the cooling band widens with stress.",
     ).within(1e3, 1e10),
     k(
         "material.austenite_modulus",

@@ -65,8 +65,7 @@ pub fn heating_time_estimate(
 ) -> f64 {
     let (c, a) = constants;
     // A_f at the stress, the quoted temperatures holding at σ_ref [PHYSICS §2]
-    let target =
-        m.austenite_finish + (stress.max(0.0) - m.reference_stress) / m.stress_slope_austenite;
+    let target = m.austenite_temperature(m.austenite_finish, stress.max(0.0));
     let dt = (target - speed.ambient).max(0.0) + m.latent_heat / m.specific_heat;
     let i = speed.current_per_fiber;
     let x = a * dt / (c * i * i);

@@ -88,9 +88,7 @@ pub fn cold_fiber_resistance(m: &Material, spec: &ActuatorSpec, speed: &Speed) -
     let mut sigma = 0.0;
     for _ in 0..4 {
         sigma = spec.mechanics(&law, rest, xi).stress;
-        xi = kin.cooling_branch(
-            speed.ambient - (sigma - m.reference_stress) / m.stress_slope_martensite,
-        );
+        xi = kin.cooling_branch(m.effective_temperatures(speed.ambient, sigma).1);
     }
     let share = if speed.model.sublayers == Sublayers::Transformation {
         law.orientation_share(sigma, xi, law.formed_strain(sigma, xi))

@@ -496,7 +496,7 @@ fn size(
 /// The cold fraction at rest stress σ as a run starts, ξ_c = F_M(T∞ − (σ − σ_ref)/C_M) on the major
 /// cooling branch [PHYSICS §2].
 fn cold_fraction(m: &Material, req: &WireRequirement, kin: &Kinetics, sigma: f64) -> f64 {
-    kin.cooling_branch(req.ambient - (sigma - m.reference_stress) / m.stress_slope_martensite)
+    kin.cooling_branch(m.effective_temperatures(req.ambient, sigma).1)
 }
 
 /// The actuator of a sized candidate.

@@ -82,10 +82,16 @@ material! {
     martensite_start: Temperature, Positive;
     /// Martensite finish temperature M_f at zero stress, K.
     martensite_finish: Temperature, Positive;
-    /// Clausius–Clapeyron stress slope of the austenite transformation C_A, Pa/K.
+    /// Clausius–Clapeyron stress slope of the austenite start A_s (and, by default, finish) C_A, Pa/K.
     stress_slope_austenite: StressSlope, Positive;
-    /// Clausius–Clapeyron stress slope of the martensite transformation C_M, Pa/K.
+    /// Clausius–Clapeyron stress slope of the martensite finish M_f (and, by default, start) C_M, Pa/K.
     stress_slope_martensite: StressSlope, Positive;
+    /// Stress slope of the austenite finish C_Af, Pa/K: A_f(σ) = A_f + (σ − σ_ref)/C_Af; below C_A
+    /// the heating band widens with stress [PHYSICS §2.1].
+    stress_slope_austenite_finish: StressSlope, Positive;
+    /// Stress slope of the martensite start C_Ms, Pa/K: M_s(σ) = M_s + (σ − σ_ref)/C_Ms; below C_M
+    /// the cooling band widens with stress [PHYSICS §2.1].
+    stress_slope_martensite_start: StressSlope, Positive;
     /// Young's modulus of austenite E_A, Pa.
     austenite_modulus: Pressure, Positive;
     /// Initial (twinned) Young's modulus of martensite E_M, Pa.
@@ -147,7 +153,124 @@ impl Material {
     }
 }
 
+/// Highest fibre stress the stress-dependent bands are evaluated at, Pa: above it the boundaries
+/// stay where they are at this stress (NiTi wire breaks near 1.4 GPa) [PHYSICS §2.1].
+pub const BAND_STRESS_LIMIT: f64 = 2e9;
+
+/// One phase's transformation band at stress σ: lower and upper boundary temperatures and their
+/// stress slopes, and the zero-stress (σ_ref) band the kinetics are written on.
+struct Band {
+    low: f64,
+    high: f64,
+    slope_low: f64,
+    slope_high: f64,
+}
+
+impl Band {
+    /// u = lo + (hi − lo) (T − lo(σ))/(hi(σ) − lo(σ)) with X(σ) = X + s/C_X, s = σ − σ_ref: the
+    /// temperature mapped linearly from the band at σ onto the band at σ_ref, K; with one slope this
+    /// is T − s/C (evaluated as such, unclamped) [PHYSICS §2.1]. `s` is the shift, `sc` the shift of
+    /// the stress clamped at [`BAND_STRESS_LIMIT`]. Returns (u, ∂u/∂T, ∂u/∂σ).
+    #[inline]
+    fn map(&self, t: f64, s: f64, sc: f64) -> (f64, f64, f64) {
+        if self.slope_low == self.slope_high {
+            return (t - s / self.slope_low, 1.0, -1.0 / self.slope_low);
+        }
+        let a = 1.0 / self.slope_low;
+        let b = 1.0 / self.slope_high - a;
+        let w0 = self.high - self.low;
+        let w = w0 + sc * b;
+        let z = (t - self.low - sc * a) / w;
+        let g = w0 / w;
+        let clamped = sc < s;
+        (self.low + w0 * z, g, if clamped { 0.0 } else { -g * (a + z * b) })
+    }
+
+    /// The temperature T at which the mapped temperature is u at stress shift s (the inverse of
+    /// [`Band::map`] in T), K.
+    #[inline]
+    fn unmap(&self, u: f64, s: f64, sc: f64) -> f64 {
+        if self.slope_low == self.slope_high {
+            return u + s / self.slope_low;
+        }
+        let a = 1.0 / self.slope_low;
+        let b = 1.0 / self.slope_high - a;
+        let w0 = self.high - self.low;
+        self.low + sc * a + (w0 + sc * b) * (u - self.low) / w0
+    }
+}
+
 impl Material {
+    fn band(&self, austenite: bool) -> Band {
+        if austenite {
+            Band {
+                low: self.austenite_start,
+                high: self.austenite_finish,
+                slope_low: self.stress_slope_austenite,
+                slope_high: self.stress_slope_austenite_finish,
+            }
+        } else {
+            Band {
+                low: self.martensite_finish,
+                high: self.martensite_start,
+                slope_low: self.stress_slope_martensite,
+                slope_high: self.stress_slope_martensite_start,
+            }
+        }
+    }
+
+    /// The stress shifts (σ − σ_ref, min(σ, σ_lim) − σ_ref) of the bands, Pa.
+    #[inline]
+    fn band_shift(&self, stress: f64) -> (f64, f64) {
+        (
+            stress - self.reference_stress,
+            stress.min(BAND_STRESS_LIMIT) - self.reference_stress,
+        )
+    }
+
+    /// Whether each phase has one stress slope (C_Af = C_A and C_Ms = C_M): the bands shift rigidly.
+    #[inline]
+    pub fn rigid_bands(&self) -> bool {
+        self.stress_slope_austenite == self.stress_slope_austenite_finish
+            && self.stress_slope_martensite == self.stress_slope_martensite_start
+    }
+
+    /// Effective temperatures (u_A, u_M) of a fibre at temperature T and stress σ, K: each band at σ
+    /// mapped onto the quoted one, u = T − (σ − σ_ref)/C with one slope per phase [PHYSICS §2.1].
+    #[inline]
+    pub fn effective_temperatures(&self, temperature: f64, stress: f64) -> (f64, f64) {
+        let (s, sc) = self.band_shift(stress);
+        (
+            self.band(true).map(temperature, s, sc).0,
+            self.band(false).map(temperature, s, sc).0,
+        )
+    }
+
+    /// The effective temperatures with their partial derivatives:
+    /// [(u_A, ∂u_A/∂T, ∂u_A/∂σ), (u_M, ∂u_M/∂T, ∂u_M/∂σ)] (K, 1, K/Pa) [PHYSICS §2.1].
+    #[inline]
+    pub fn effective_gradients(&self, temperature: f64, stress: f64) -> [(f64, f64, f64); 2] {
+        let (s, sc) = self.band_shift(stress);
+        [
+            self.band(true).map(temperature, s, sc),
+            self.band(false).map(temperature, s, sc),
+        ]
+    }
+
+    /// The temperature at which a fibre at stress σ has the effective austenite temperature u, K
+    /// (A_f at σ for u = A_f) [PHYSICS §2.1].
+    pub fn austenite_temperature(&self, u: f64, stress: f64) -> f64 {
+        let (s, sc) = self.band_shift(stress);
+        self.band(true).unmap(u, s, sc)
+    }
+
+    /// The temperature at which a fibre at stress σ has the effective martensite temperature u, K
+    /// (M_s at σ for u = M_s) [PHYSICS §2.1].
+    pub fn martensite_temperature(&self, u: f64, stress: f64) -> f64 {
+        let (s, sc) = self.band_shift(stress);
+        self.band(false).unmap(u, s, sc)
+    }
+
     /// Checks that the material is physical: every value finite; densities, heats, resistivities,
     /// absolute temperatures, slopes and moduli positive (the latent heat and plateau slope may be
     /// 0); emissivity in [0, 1]; transformation strain in (0, 20 %); A_f > A_s and M_s > M_f.
@@ -216,6 +339,30 @@ impl Material {
                 ),
             ));
         }
+        for (austenite, field, related) in [
+            (true, "stress_slope_austenite_finish", "stress_slope_austenite"),
+            (false, "stress_slope_martensite_start", "stress_slope_martensite"),
+        ] {
+            let b = self.band(austenite);
+            for stress in [0.0, BAND_STRESS_LIMIT] {
+                let s = stress - self.reference_stress;
+                let width = (b.high + s / b.slope_high) - (b.low + s / b.slope_low);
+                if width.is_nan() || width <= 0.0 {
+                    return Err(Invalid::message(
+                        P,
+                        field,
+                        Some(related),
+                        self.field(field).unwrap_or(f64::NAN),
+                        format!(
+                            "{field} and {related} close the {} band at {}: its finish must stay above its start for stresses from 0 to {}",
+                            if austenite { "heating" } else { "cooling" },
+                            format_quantity(stress, Dimension::Pressure),
+                            format_quantity(BAND_STRESS_LIMIT, Dimension::Pressure)
+                        ),
+                    ));
+                }
+            }
+        }
         Ok(())
     }
 }
@@ -242,6 +389,8 @@ mod tests {
             ("martensite_finish", ZERO_CELSIUS + 42.0),
             ("stress_slope_austenite", 10.3e6),
             ("stress_slope_martensite", 10.3e6),
+            ("stress_slope_austenite_finish", 10.3e6),
+            ("stress_slope_martensite_start", 10.3e6),
             ("austenite_modulus", 35.9e9),
             ("martensite_modulus", 20.5e9),
             ("detwinning_stress", 50e6),
@@ -303,5 +452,62 @@ mod tests {
             assert_eq!(m.field(f), Some(i as f64), "{f}");
         }
         assert_eq!(m.field("name"), None);
+    }
+
+    #[test]
+    fn one_slope_per_phase_is_the_plain_shift_and_boundaries_map_onto_the_quoted_band() {
+        let m = flexinol();
+        for (t, sigma) in [(330.0, 0.0), (350.0, 172e6), (290.0, 50e6)] {
+            let (ua, um) = m.effective_temperatures(t, sigma);
+            assert_eq!(ua, t - sigma / 10.3e6);
+            assert_eq!(um, t - sigma / 10.3e6);
+        }
+        // a widening heating band: A_s moves by σ/10 MPa/K, A_f by σ/6 MPa/K
+        let mut w = m.clone();
+        w.stress_slope_austenite = 10e6;
+        w.stress_slope_austenite_finish = 6e6;
+        w.stress_slope_martensite = 9e6;
+        w.stress_slope_martensite_start = 6.5e6;
+        assert_eq!(w.validate(), Ok(()));
+        let sigma = 150e6;
+        let a_s = w.austenite_start + sigma / 10e6;
+        let a_f = w.austenite_finish + sigma / 6e6;
+        let (ua, _) = w.effective_temperatures(a_s, sigma);
+        assert!((ua - w.austenite_start).abs() < 1e-9, "{ua}");
+        let (ua, _) = w.effective_temperatures(a_f, sigma);
+        assert!((ua - w.austenite_finish).abs() < 1e-9, "{ua}");
+        let m_s = w.martensite_start + sigma / 6.5e6;
+        let m_f = w.martensite_finish + sigma / 9e6;
+        assert!((w.effective_temperatures(m_s, sigma).1 - w.martensite_start).abs() < 1e-9);
+        assert!((w.effective_temperatures(m_f, sigma).1 - w.martensite_finish).abs() < 1e-9);
+        // the inverse
+        assert!((w.austenite_temperature(w.austenite_finish, sigma) - a_f).abs() < 1e-9);
+        assert!((w.martensite_temperature(w.martensite_start, sigma) - m_s).abs() < 1e-9);
+        // the gradients against central differences
+        let (t, s) = (360.0, 120e6);
+        let g = w.effective_gradients(t, s);
+        for (k, (u, du_dt, du_ds)) in g.iter().enumerate() {
+            let f = |t: f64, s: f64| {
+                let e = w.effective_temperatures(t, s);
+                if k == 0 {
+                    e.0
+                } else {
+                    e.1
+                }
+            };
+            assert_eq!(*u, f(t, s));
+            let ft = (f(t + 1e-3, s) - f(t - 1e-3, s)) / 2e-3;
+            let fs = (f(t, s + 1e3) - f(t, s - 1e3)) / 2e3;
+            assert!((du_dt - ft).abs() < 1e-7 * ft.abs(), "{du_dt} {ft}");
+            assert!((du_ds - fs).abs() < 1e-6 * fs.abs(), "{du_ds} {fs}");
+        }
+        // a band that closes below the stress limit is refused
+        let mut bad = m;
+        bad.stress_slope_austenite_finish = 20e6;
+        bad.stress_slope_austenite = 5e6;
+        assert_eq!(
+            bad.validate().unwrap_err().field,
+            "stress_slope_austenite_finish"
+        );
     }
 }

@@ -656,6 +656,8 @@ mod tests {
             martensite_finish: 42.0 + C0,
             stress_slope_austenite: 10.3e6,
             stress_slope_martensite: 10.3e6,
+            stress_slope_austenite_finish: 10.3e6,
+            stress_slope_martensite_start: 10.3e6,
             austenite_modulus: 35.9e9,
             martensite_modulus: 20.5e9,
             detwinning_stress: 50e6,

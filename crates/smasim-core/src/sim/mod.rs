@@ -231,12 +231,6 @@ impl System {
         self.law.sublayers() == Sublayers::Transformation
     }
 
-    /// The stress shift of the effective temperatures, σ − σ_ref (Pa) [PHYSICS §2].
-    #[inline]
-    fn shifted(&self, stress: f64) -> f64 {
-        stress - self.material.reference_stress
-    }
-
     /// Joule heating and losses of one fibre segment of unit k [PHYSICS §1]:
     /// P = i² R(ξ, T, ε), Q = q(T) π d_f l_A √(1+ε); or, with the paper's constants, m c_p (C i², a (T − T∞)).
     pub(crate) fn heat(&self, k: usize, t: f64, temp: f64, xi: f64, m: &Mechanics) -> Heat {
@@ -280,9 +274,9 @@ impl System {
             let eq = self.equilibrium(xi[0], xi[1])?;
             for (k, x) in xi.iter_mut().enumerate().take(self.units.len()) {
                 let s = eq.unit(k).map(|m| m.stress).unwrap_or(0.0);
-                *x = self.kinetics.cooling_branch(
-                    start[k] - self.shifted(s) / self.material.stress_slope_martensite,
-                );
+                *x = self
+                    .kinetics
+                    .cooling_branch(self.material.effective_temperatures(start[k], s).1);
             }
         }
         if self.transformation_law() {
@@ -301,15 +295,12 @@ impl System {
         // the run starts at rest in the static balance, with or without a mass on the output
         let eq = self.equilibrium(xi[0], xi[1])?;
         let length = eq.length;
-        let (ca, cm) = (
-            self.material.stress_slope_austenite,
-            self.material.stress_slope_martensite,
-        );
         // each unit arrived at its state on the major cooling branch: nothing remembered yet
         self.memory = (0..self.units.len())
             .map(|k| {
-                let s = self.shifted(eq.unit(k).map(|m| m.stress).unwrap_or(0.0));
-                ReturnMemory::new(&self.kinetics, start[k] - s / ca, start[k] - s / cm, xi[k])
+                let s = eq.unit(k).map(|m| m.stress).unwrap_or(0.0);
+                let (u_a, u_m) = self.material.effective_temperatures(start[k], s);
+                ReturnMemory::new(&self.kinetics, u_a, u_m, xi[k])
             })
             .collect();
         let mut y = state::initial(start, xi, length);

@@ -36,6 +36,9 @@ impl System {
         let mat = &self.material;
         let (ca, cm) = (mat.stress_slope_austenite, mat.stress_slope_martensite);
         let sigma_ref = mat.reference_stress;
+        // one slope per phase: u_X = T − (σ − σ_ref)/C_X, written as before widening bands existed
+        // so the paper's runs keep their last bits; otherwise the mapped bands' gradients
+        let rigid = mat.rigid_bands();
         // dL/dt = Σ_k w_k ξ̇_k, with w by the direction of ξ̇_k (0: forming, 1: reverting)
         let w = |dg: [f64; 2]| {
             if eq.stiffness > 0.0 {
@@ -55,9 +58,16 @@ impl System {
         let mut s_vel = [0.0; 2];
         for j in 0..n {
             let m = mech[j].as_ref().expect("unit mechanics");
-            // the quoted temperatures hold at σ_ref: u_X = T − (σ − σ_ref)/C_X [PHYSICS §2]
-            let sigma = m.stress - sigma_ref;
-            let (u_a, u_m) = (temp[j] - sigma / ca, temp[j] - sigma / cm);
+            // the quoted temperatures hold at σ_ref: u_X = T − (σ − σ_ref)/C_X [PHYSICS §2]; with
+            // stress-dependent bands u̇_X = ∂u_X/∂T Ṫ + ∂u_X/∂σ σ̇ [PHYSICS §2.1]
+            let (u_a, u_m, ga, gm) = if rigid {
+                let sigma = m.stress - sigma_ref;
+                let (u_a, u_m) = (temp[j] - sigma / ca, temp[j] - sigma / cm);
+                (u_a, u_m, None, None)
+            } else {
+                let [a, mm] = mat.effective_gradients(temp[j], m.stress);
+                (a.0, mm.0, Some((a.1, a.2)), Some((mm.1, mm.2)))
+            };
             self.probe.1[j] = (u_a, u_m);
             let r = match self.memory.get(j) {
                 Some(memory) => self.kinetics.rates_with(u_a, u_m, xi[j], memory),
@@ -69,8 +79,16 @@ impl System {
             let sign = if j == 0 { 1.0 } else { -1.0 };
             let s_len = m.dstress_dstrain * m.kin.dstrain_dlength * sign;
             // a prescribed motion dL/dt = V adds dσ/dt = s_len V to both effective temperatures
-            a0a[j] -= s_len * velocity / ca;
-            a0m[j] -= s_len * velocity / cm;
+            match (ga, gm) {
+                (Some((ta, sa)), Some((tm, sm))) => {
+                    a0a[j] = ta * a0[j] + sa * s_len * velocity;
+                    a0m[j] = tm * a0[j] + sm * s_len * velocity;
+                }
+                _ => {
+                    a0a[j] -= s_len * velocity / ca;
+                    a0m[j] -= s_len * velocity / cm;
+                }
+            }
             s_vel[j] = s_len * velocity;
             for d in 0..2 {
                 let own = if d == 0 {
@@ -85,8 +103,16 @@ impl System {
                     }
                     let diag = if j == k { latent[j] } else { 0.0 };
                     mm[d][j][k] = mjk;
-                    ka[d][j][k] = diag - mjk / ca;
-                    km[d][j][k] = diag - mjk / cm;
+                    match (ga, gm) {
+                        (Some((ta, sa)), Some((tm, sm))) => {
+                            ka[d][j][k] = ta * diag + sa * mjk;
+                            km[d][j][k] = tm * diag + sm * mjk;
+                        }
+                        _ => {
+                            ka[d][j][k] = diag - mjk / ca;
+                            km[d][j][k] = diag - mjk / cm;
+                        }
+                    }
                 }
             }
         }

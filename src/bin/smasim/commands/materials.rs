@@ -59,6 +59,18 @@ fn fields(m: &Material) -> Vec<(&'static str, f64, &'static str, f64)> {
             "MPa/K",
             1e-6,
         ),
+        (
+            "stress_slope_austenite_finish",
+            m.stress_slope_austenite_finish,
+            "MPa/K",
+            1e-6,
+        ),
+        (
+            "stress_slope_martensite_start",
+            m.stress_slope_martensite_start,
+            "MPa/K",
+            1e-6,
+        ),
         ("austenite_modulus", m.austenite_modulus, "GPa", 1e-9),
         ("martensite_modulus", m.martensite_modulus, "GPa", 1e-9),
         ("detwinning_stress", m.detwinning_stress, "MPa", 1e-6),
@@ -97,40 +109,10 @@ pub fn exec(args: MaterialsArgs) -> anyhow::Result<u8> {
             .map(|p| {
                 let m = &p.material;
                 let mut values = serde_json::Map::new();
-                // SI values, temperatures in kelvin
-                let si = [
-                    ("density", m.density),
-                    ("specific_heat", m.specific_heat),
-                    ("latent_heat", m.latent_heat),
-                    ("resistivity_martensite", m.resistivity_martensite),
-                    ("resistivity_austenite", m.resistivity_austenite),
-                    (
-                        "resistivity_temperature_coefficient",
-                        m.resistivity_temperature_coefficient,
-                    ),
-                    (
-                        "resistivity_reference_temperature",
-                        m.resistivity_reference_temperature,
-                    ),
-                    ("austenite_start", m.austenite_start),
-                    ("austenite_finish", m.austenite_finish),
-                    ("martensite_start", m.martensite_start),
-                    ("martensite_finish", m.martensite_finish),
-                    ("stress_slope_austenite", m.stress_slope_austenite),
-                    ("stress_slope_martensite", m.stress_slope_martensite),
-                    ("austenite_modulus", m.austenite_modulus),
-                    ("martensite_modulus", m.martensite_modulus),
-                    ("detwinning_stress", m.detwinning_stress),
-                    ("plateau_modulus", m.plateau_modulus),
-                    ("transformation_strain", m.transformation_strain),
-                    ("detwinned_modulus", m.detwinned_modulus),
-                    ("emissivity", m.emissivity),
-                    ("thermal_conductivity", m.thermal_conductivity),
-                    ("transformation_strain_max", m.transformation_strain_max),
-                    ("orientation_stress", m.orientation_stress),
-                    ("reference_stress", m.reference_stress),
-                    ("resistivity_detwinned", m.resistivity_detwinned),
-                ];
+                // SI values, temperatures in kelvin, in the material's field order
+                let si = smasim::model::material::FIELDS
+                    .iter()
+                    .map(|(f, _)| (*f, m.field(f).unwrap_or(f64::NAN)));
                 for (k, v) in si {
                     values.insert(k.into(), v.into());
                 }
