@@ -18,4 +18,5 @@ pub use smasim_core::{
 };
 pub use smasim_core::{Error, Result};
 pub use smasim_paper::reproduce;
+pub use smasim_paper::validate;
 pub use smasim_plot::{output, plot};

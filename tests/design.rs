@@ -30,6 +30,8 @@ fn lgh97() -> Material {
         martensite_finish: 42.0 + c,
         stress_slope_austenite: 10.3e6,
         stress_slope_martensite: 10.3e6,
+        stress_slope_austenite_finish: 10.3e6,
+        stress_slope_martensite_start: 10.3e6,
         austenite_modulus: 17e9,
         martensite_modulus: 17e9,
         detwinning_stress: 50e6,

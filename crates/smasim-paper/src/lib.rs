@@ -10,3 +10,4 @@ use smasim_core::{Error, Result};
 use smasim_plot::{output, plot};
 
 pub mod reproduce;
+pub mod validate;

@@ -183,7 +183,11 @@ impl Band {
         let z = (t - self.low - sc * a) / w;
         let g = w0 / w;
         let clamped = sc < s;
-        (self.low + w0 * z, g, if clamped { 0.0 } else { -g * (a + z * b) })
+        (
+            self.low + w0 * z,
+            g,
+            if clamped { 0.0 } else { -g * (a + z * b) },
+        )
     }
 
     /// The temperature T at which the mapped temperature is u at stress shift s (the inverse of
@@ -340,8 +344,16 @@ impl Material {
             ));
         }
         for (austenite, field, related) in [
-            (true, "stress_slope_austenite_finish", "stress_slope_austenite"),
-            (false, "stress_slope_martensite_start", "stress_slope_martensite"),
+            (
+                true,
+                "stress_slope_austenite_finish",
+                "stress_slope_austenite",
+            ),
+            (
+                false,
+                "stress_slope_martensite_start",
+                "stress_slope_martensite",
+            ),
         ] {
             let b = self.band(austenite);
             for stress in [0.0, BAND_STRESS_LIMIT] {

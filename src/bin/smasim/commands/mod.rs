@@ -16,6 +16,7 @@ mod materials;
 mod reproduce;
 mod simulate;
 mod sweep;
+mod validate;
 
 use clap::{Parser, Subcommand};
 
@@ -47,6 +48,8 @@ pub enum Command {
     Examples(examples::ExamplesArgs),
     /// Run the paper's case studies end to end
     Reproduce(reproduce::ReproduceArgs),
+    /// The shipped Flexinol preset against the datasheet's wire table and published isobaric cycles
+    Validate(validate::ValidateArgs),
     /// Print a shell completion script (bash, zsh, fish, …); see the README for where it goes
     Completions(completions::CompletionsArgs),
     /// Calibrate a configuration against measured data (isobaric cycles, heating traces, any trace)
@@ -65,6 +68,7 @@ pub fn run(cli: Cli) -> anyhow::Result<u8> {
         Command::Materials(a) => materials::exec(a),
         Command::Examples(a) => examples::exec(a),
         Command::Reproduce(a) => reproduce::exec(a),
+        Command::Validate(a) => validate::exec(a),
         Command::Completions(a) => completions::exec(a),
         Command::Fit(a) => fit::exec(a),
     }
