@@ -366,3 +366,84 @@ fn temperature_curves_sit_on_the_heating_branch_at_their_own_stress() {
     }
     assert!(checked > 10);
 }
+
+/// Runs the binary with its stdout a pipe whose read end is closed before it writes a byte (as
+/// `smasim … | head -c 0` does), returning the exit status and stderr.
+fn with_closed_stdout(args: &[&str]) -> (Option<i32>, String) {
+    use std::process::{Command, Stdio};
+    let mut child = Command::new(env!("CARGO_BIN_EXE_smasim"))
+        .args(args)
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .expect("runs the binary");
+    // no reader is left: the first write fails with EPIPE (SIGPIPE is ignored by Rust programs)
+    drop(child.stdout.take());
+    let out = child.wait_with_output().unwrap();
+    (
+        out.status.code(),
+        String::from_utf8_lossy(&out.stderr).into(),
+    )
+}
+
+#[test]
+fn a_closed_stdout_ends_every_command_quietly() {
+    let tmp = tempfile::tempdir().unwrap();
+    let dir = |name: &str| tmp.path().join(name).to_str().unwrap().to_string();
+    let (sim, sweep) = (dir("sim"), dir("sweep"));
+    let cases: Vec<Vec<&str>> = vec![
+        // the JSON document (`print_json`)
+        vec![
+            "simulate",
+            "--example",
+            "prototype",
+            "--json",
+            "--out",
+            &sim,
+        ],
+        // a table printed line by line
+        vec![
+            "sweep",
+            "--example",
+            "microgripper-a",
+            "--vary",
+            "actuator.length=4 mm..72 mm:4",
+            "--metric",
+            "fiber_strain",
+            "--out",
+            &sweep,
+        ],
+        // a `println!` outside the stdout module (caught by its panic hook)
+        vec!["check", "--example", "prototype"],
+        vec!["examples"],
+        vec!["completions", "bash"],
+    ];
+    for args in &cases {
+        let (code, stderr) = with_closed_stdout(args);
+        assert_eq!(code, Some(0), "{args:?}: {stderr}");
+        assert!(
+            !stderr.contains("panicked") && !stderr.contains("error"),
+            "{args:?}: {stderr}"
+        );
+    }
+    // the run's outputs are still committed: only the printed copy was lost
+    assert!(tmp.path().join("sim/summary.json").is_file());
+    assert!(tmp.path().join("sweep/sweep.csv").is_file());
+}
+
+#[test]
+fn a_failing_stdout_other_than_a_closed_pipe_is_an_error() {
+    // a full disk behind `> file`: reported, exit 1, not a panic
+    let Ok(full) = std::fs::OpenOptions::new().write(true).open("/dev/full") else {
+        return; // not on this system
+    };
+    let out = std::process::Command::new(env!("CARGO_BIN_EXE_smasim"))
+        .args(["examples", "prototype"])
+        .stdout(full)
+        .output()
+        .unwrap();
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(1), "{stderr}");
+    assert!(stderr.contains("writing to stdout"), "{stderr}");
+    assert!(!stderr.contains("panicked"), "{stderr}");
+}

@@ -1,5 +1,7 @@
 //! The `smasim` command line: a thin layer over the library. One file per subcommand in `commands/`.
 
+#[macro_use]
+mod stdout;
 mod commands;
 
 use clap::{CommandFactory, FromArgMatches};
@@ -20,7 +22,20 @@ fn main() -> ExitCode {
         Ok(cli) => cli,
         Err(e) => e.exit(),
     };
-    match commands::run(cli) {
+    // a closed stdout (`smasim … | head`) ends the run quietly: see `stdout`
+    stdout::install_panic_hook();
+    let result = match std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| commands::run(cli)))
+    {
+        Ok(result) => result,
+        Err(_) if stdout::panicked_on_closed_pipe() => return ExitCode::SUCCESS,
+        Err(panic) => std::panic::resume_unwind(panic),
+    };
+    let result = result.and_then(|code| {
+        stdout::finish()
+            .map_err(|e| anyhow::anyhow!("writing to stdout: {e}"))
+            .map(|()| code)
+    });
+    match result {
         Ok(code) => ExitCode::from(code),
         Err(err) => {
             eprintln!("error: {}", message(&err));

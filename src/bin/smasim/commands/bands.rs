@@ -211,7 +211,7 @@ impl Bands {
     }
 
     pub fn print(&self) {
-        println!(
+        outln!(
             "  prediction band    {} samples ({} rejected) over {}",
             self.used,
             self.rejected,
@@ -227,7 +227,7 @@ impl Bands {
             ]
             .contains(&k.as_str())
             {
-                println!("    {k:<22} {lo:.5} … {hi:.5}  (5–95 %)");
+                outln!("    {k:<22} {lo:.5} … {hi:.5}  (5–95 %)");
             }
         }
     }

@@ -99,7 +99,7 @@ pub fn warn_all(warnings: &[String]) {
 
 /// Prints one JSON document on stdout.
 pub fn print_json(value: &serde_json::Value) -> anyhow::Result<()> {
-    println!("{}", serde_json::to_string_pretty(value)?);
+    outln!("{}", serde_json::to_string_pretty(value)?);
     Ok(())
 }
 

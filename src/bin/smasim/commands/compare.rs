@@ -174,7 +174,7 @@ pub fn exec(args: CompareArgs) -> anyhow::Result<u8> {
     if args.json {
         print_json(&json)?;
     } else {
-        print!("{}", table(&cmp.rows, req.stroke, force));
+        out!("{}", table(&cmp.rows, req.stroke, force));
     }
     let written = set.commit(&written)?;
     report_written(&written);

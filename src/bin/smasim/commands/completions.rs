@@ -13,6 +13,9 @@ pub struct CompletionsArgs {
 
 pub fn exec(args: CompletionsArgs) -> anyhow::Result<u8> {
     let mut cmd = super::Cli::command();
-    clap_complete::generate(args.shell, &mut cmd, "smasim", &mut std::io::stdout());
+    // into a buffer: clap_complete panics on a write error (a closed pipe), `stdout` does not
+    let mut script = Vec::new();
+    clap_complete::generate(args.shell, &mut cmd, "smasim", &mut script);
+    crate::stdout::write_bytes(&script);
     Ok(0)
 }

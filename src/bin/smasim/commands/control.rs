@@ -226,7 +226,7 @@ fn print_human(
 ) {
     let s = &cl.summary;
     let u = spec.error_unit();
-    println!(
+    outln!(
         "{}: closed loop, {} on {} at {} Hz ({} ticks), {} output; {} samples, {} steps",
         sc.name,
         spec.kind.kind(),
@@ -238,7 +238,7 @@ fn print_human(
         cl.outcome.summary.steps
     );
     if let Some(t) = tuned {
-        println!(
+        outln!(
             "  tuned gains        kp = {:.6e}, ki = {:.6e}, kd = {:.6e} (IAE {:.4e} {u}·s, {} runs{})",
             t.pid.kp,
             t.pid.ki,
@@ -248,9 +248,9 @@ fn print_human(
             if t.converged { "" } else { ", not converged" }
         );
     }
-    println!("  tracking rms error {:.4e} {u}", s.tracking_rms_error);
-    println!("  tracking max error {:.4e} {u}", s.tracking_max_error);
-    println!(
+    outln!("  tracking rms error {:.4e} {u}", s.tracking_rms_error);
+    outln!("  tracking max error {:.4e} {u}", s.tracking_max_error);
+    outln!(
         "  overshoot          {}",
         s.overshoot
             .map_or("— (periodic set-point)".into(), |o| format!(
@@ -258,15 +258,15 @@ fn print_human(
                 o * 100.0
             ))
     );
-    println!(
+    outln!(
         "  settling time (2 %) {}",
         s.settling_time_s
             .map_or("—".into(), |t| format!("{:.4} s", t))
     );
-    println!("  steady-state error {:.4e} {u}", s.steady_state_error);
-    println!("  sensing rms error  {:.4e} {u}", s.sensing_rms_error);
-    println!("  peak temperature   {:.2} °C", s.peak_temperature_C);
-    println!("  electrical energy  {:.4} J", s.energy_J);
+    outln!("  steady-state error {:.4e} {u}", s.steady_state_error);
+    outln!("  sensing rms error  {:.4e} {u}", s.sensing_rms_error);
+    outln!("  peak temperature   {:.2} °C", s.peak_temperature_C);
+    outln!("  electrical energy  {:.4} J", s.energy_J);
 }
 
 /// control.svg/png: the set-point against the response (true and measured), the command, and the

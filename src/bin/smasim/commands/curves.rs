@@ -215,7 +215,7 @@ pub fn exec(args: CurvesArgs) -> anyhow::Result<u8> {
                 .iter()
                 .find(|p| (p.displacement_m - rest).abs() < 1e-15)
                 .map(|p| p.force_N);
-            println!(
+            outln!(
                 "{}: {} points, force at the rest extension ({:.3} mm): {}",
                 label(&c.family),
                 c.points.len(),

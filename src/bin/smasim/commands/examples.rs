@@ -29,7 +29,7 @@ pub fn exec(args: ExamplesArgs) -> anyhow::Result<u8> {
             if args.json {
                 print_json(&entry(ex, true))?;
             } else {
-                print!("{}", ex.text);
+                out!("{}", ex.text);
             }
         }
         None if args.json => {
@@ -46,7 +46,7 @@ pub fn exec(args: ExamplesArgs) -> anyhow::Result<u8> {
                 .max()
                 .unwrap_or(0);
             for e in smasim::examples::EXAMPLES {
-                println!("{:<width$}  {}", e.name, e.description);
+                outln!("{:<width$}  {}", e.name, e.description);
             }
             eprintln!("run one with e.g. `smasim simulate --example prototype`; print its TOML with `smasim examples NAME`");
         }

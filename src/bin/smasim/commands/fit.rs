@@ -499,15 +499,17 @@ fn fit_json(
 fn print_table(command: &str, cal: &Calibration) {
     let sol = &cal.solution;
     let points: usize = cal.series.iter().map(|s| s.measured.len()).sum();
-    println!(
+    outln!(
         "fit {command}: {} parameters from {points} points, {} evaluations, {:.2} s",
         cal.parameters.len(),
         sol.evaluations,
         cal.elapsed_s
     );
-    println!(
+    outln!(
         "  {:<44} {:>18} {:>18}   95 % interval",
-        "parameter", "value", "std error"
+        "parameter",
+        "value",
+        "std error"
     );
     for p in &cal.parameters {
         let se = p
@@ -540,11 +542,11 @@ fn print_table(command: &str, cal: &Calibration) {
         } else {
             ""
         };
-        println!("  {:<44} {:>18} {:>18}   {ci}{flag}", p.key, value, se);
+        outln!("  {:<44} {:>18} {:>18}   {ci}{flag}", p.key, value, se);
     }
     let n = cal.parameters.len();
     if n > 1 {
-        println!("  correlation (largest |r| off the diagonal):");
+        outln!("  correlation (largest |r| off the diagonal):");
         let mut pairs = Vec::new();
         for i in 0..n {
             for j in 0..i {
@@ -553,16 +555,18 @@ fn print_table(command: &str, cal: &Calibration) {
         }
         pairs.sort_by(|a, b| b.0.abs().total_cmp(&a.0.abs()));
         for (r, i, j) in pairs.iter().take(3) {
-            println!(
+            outln!(
                 "    {:+.3}  {} ~ {}",
-                r, cal.parameters[*i].key, cal.parameters[*j].key
+                r,
+                cal.parameters[*i].key,
+                cal.parameters[*j].key
             );
         }
     }
-    println!("  residual RMS:");
+    outln!("  residual RMS:");
     for s in &cal.series {
         let (k, _, u) = readable(s.quantity);
-        println!("    {:<52} {:.4} {u}", s.label, s.residual_rms * k);
+        outln!("    {:<52} {:.4} {u}", s.label, s.residual_rms * k);
     }
 }
 

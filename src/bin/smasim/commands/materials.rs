@@ -147,25 +147,26 @@ pub fn exec(args: MaterialsArgs) -> anyhow::Result<u8> {
         return Ok(0);
     }
     for p in &presets {
-        println!("{}", p.name);
-        println!(
+        outln!("{}", p.name);
+        outln!(
             "  source: {}",
             p.source.trim().replace('\n', "\n          ")
         );
         for (k, v, unit, scale) in fields(&p.material) {
-            println!("  {k:<38} {:>10.4} {unit}", v * scale);
+            outln!("  {k:<38} {:>10.4} {unit}", v * scale);
         }
         // the simulation defaults this preset brings (PHYSICS §7.1)
-        println!(
+        outln!(
             "  {:<38} {:>10}",
-            "simulation.sublayers (default)", p.sublayers
+            "simulation.sublayers (default)",
+            p.sublayers
         );
-        println!(
+        outln!(
             "  {:<38} {:>10.4}",
             "simulation.kappa (default)",
             p.kappa.unwrap_or(smasim::model::phase::IKUTA_KAPPA)
         );
-        println!();
+        outln!();
     }
     Ok(0)
 }

@@ -84,13 +84,18 @@ pub fn exec(args: ReproduceArgs) -> anyhow::Result<u8> {
     if args.json {
         print_json(&json)?;
     } else {
-        println!("LGH97 (Lu, Grant & Hayward, ICRA 1997): the paper's figures beside smasim's");
-        println!(
+        outln!("LGH97 (Lu, Grant & Hayward, ICRA 1997): the paper's figures beside smasim's");
+        outln!(
             "{:<10} {:<16} {:<46} {:>8} {:>8} {:>9}  status",
-            "figure", "case", "quantity", "paper", "smasim", "diff"
+            "figure",
+            "case",
+            "quantity",
+            "paper",
+            "smasim",
+            "diff"
         );
         for r in &rep.rows {
-            println!(
+            outln!(
                 "{:<10} {:<16} {:<46} {:>8} {:>8} {:>9}  {}",
                 r.figure,
                 r.case,
@@ -102,14 +107,14 @@ pub fn exec(args: ReproduceArgs) -> anyhow::Result<u8> {
             );
         }
         for w in &rep.warnings {
-            println!("note: {w}");
+            outln!("note: {w}");
         }
-        println!();
-        println!(
+        outln!();
+        outln!(
             "rise times in still air (output held at its rest length) and the current they need:"
         );
         for sp in &rep.speeds {
-            println!(
+            outln!(
                 "  {:<16} paper ≈ {:.0} ms: {:.3} A per fibre ({:.1} A at the terminals), simulated rise {}, cooling {}, steady C i²/a {:.0} K if held",
                 sp.case,
                 sp.paper_rise_time_s * 1e3,
@@ -121,13 +126,13 @@ pub fn exec(args: ReproduceArgs) -> anyhow::Result<u8> {
             );
         }
         for c in &rep.comparisons {
-            println!();
-            println!("{}", c.title);
+            outln!();
+            outln!("{}", c.title);
             for r in &c.rows {
                 let f = |x: Option<f64>| {
                     x.map_or("—".to_string(), |v| smasim::reproduce::significant(v, 3))
                 };
-                println!(
+                outln!(
                     "  [{:<8}] {:<44} force at the stroke {:>9} N, max {:>9} N, mass {:>8} g, rise {:>8} ms",
                     r.kind,
                     r.name,
@@ -138,10 +143,10 @@ pub fn exec(args: ReproduceArgs) -> anyhow::Result<u8> {
                 );
             }
             for (what, force) in &c.quoted {
-                println!("  [quoted  ] {what:<44} max {force:.0} N");
+                outln!("  [quoted  ] {what:<44} max {force:.0} N");
             }
         }
-        println!(
+        outln!(
             "{} figure simulations, {:.2} s in all",
             rep.simulations,
             started.elapsed().as_secs_f64()

@@ -112,7 +112,7 @@ pub fn exec(args: SimulateArgs) -> anyhow::Result<u8> {
         print_json(&summary)?;
     } else {
         let s = &out.summary;
-        println!(
+        outln!(
             "{}: {} samples, {} steps ({} rejected), {:.3} ms wall",
             sc.name,
             out.samples.len(),
@@ -120,22 +120,24 @@ pub fn exec(args: SimulateArgs) -> anyhow::Result<u8> {
             s.rejected_steps,
             s.wall_time_s * 1e3
         );
-        println!("  peak temperature   {:.2} °C", s.peak_temperature_C);
-        println!("  max stroke         {:.4} mm", s.max_stroke_m * 1e3);
-        println!("  peak force         {:.4} N", s.peak_force_N);
-        println!(
+        outln!("  peak temperature   {:.2} °C", s.peak_temperature_C);
+        outln!("  max stroke         {:.4} mm", s.max_stroke_m * 1e3);
+        outln!("  peak force         {:.4} N", s.peak_force_N);
+        outln!(
             "  rise time          {}",
             s.rise_time_s
                 .map_or("—".into(), |t| format!("{:.2} ms", t * 1e3))
         );
-        println!(
+        outln!(
             "  fall time          {}",
             s.fall_time_s
                 .map_or("—".into(), |t| format!("{:.2} ms", t * 1e3))
         );
-        println!(
+        outln!(
             "  electrical energy  {:.4} J (heat balance {:.1e}, written V·I {:.1e})",
-            s.energy_J, s.energy_balance_error, s.electrical_energy_error
+            s.energy_J,
+            s.energy_balance_error,
+            s.electrical_energy_error
         );
         if let Some(b) = &bands {
             b.print();

@@ -197,7 +197,7 @@ pub fn exec(args: SweepArgs) -> anyhow::Result<u8> {
             .collect();
         print_json(&serde_json::json!({ "points": list }))?;
     } else {
-        println!("{} points, {} failed", points.len(), failed);
+        outln!("{} points, {} failed", points.len(), failed);
         let mut head: Vec<String> = keys.iter().map(|(l, u)| u.label(l)).collect();
         head.extend(metrics.iter().map(|m| m.display_unit().label(m.label())));
         // each column to the decimals that give its largest value four significant figures,
@@ -225,9 +225,9 @@ pub fn exec(args: SweepArgs) -> anyhow::Result<u8> {
         let table: Vec<Vec<String>> = (0..shown_pts.len())
             .map(|i| columns.iter().map(|c| c[i].clone()).collect())
             .collect();
-        print!("{}", aligned(&head, &table, 0));
+        out!("{}", aligned(&head, &table, 0));
         if points.len() > 60 {
-            println!("  … ({} more in sweep.csv)", points.len() - 60);
+            outln!("  … ({} more in sweep.csv)", points.len() - 60);
         }
         let past: usize = points
             .iter()
@@ -239,7 +239,7 @@ pub fn exec(args: SweepArgs) -> anyhow::Result<u8> {
             })
             .sum();
         if past > 0 {
-            println!(
+            outln!(
                 "  not reached: the run ended (simulation.duration) before the 90 % or 10 % level; lengthen it"
             );
         }
@@ -247,7 +247,7 @@ pub fn exec(args: SweepArgs) -> anyhow::Result<u8> {
             .iter()
             .any(|p| p.gaps.contains(&Some(smasim::sweep::Gap::NoStroke)))
         {
-            println!(
+            outln!(
                 "  no stroke: the largest stroke is under {} % of the free stroke, so no rise or fall time",
                 smasim::units::fmt_num(smasim::sweep::MIN_RISE_STROKE * 100.0)
             );
