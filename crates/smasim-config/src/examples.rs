@@ -9,7 +9,8 @@ pub struct Example {
     pub text: &'static str,
 }
 
-/// Every embedded example, in the order of the paper.
+/// Every embedded example: the paper's in its order, then the others, then the closed loops
+/// (every file of `examples/*.toml` is here; a test reads the directory to keep it so).
 pub const EXAMPLES: &[Example] = &[
     Example {
         name: "fig2-fibre",
@@ -59,6 +60,24 @@ pub const EXAMPLES: &[Example] = &[
             "a 150 µm Flexinol wire under 100 MPa cycled 20–120 °C in an oven (temperature drive)",
         text: include_str!("../../../examples/isobaric-flexinol.toml"),
     },
+    Example {
+        name: "prototype-vsc",
+        description:
+            "closed loop: the prototype and its antagonist tracking a 0.5 Hz sine under variable-structure control",
+        text: include_str!("../../../examples/prototype-vsc.toml"),
+    },
+    Example {
+        name: "wire-pwm-pid",
+        description:
+            "closed loop: a 250 µm Flexinol wire lifting 5 N, PID on its stroke through a 5 V PWM duty",
+        text: include_str!("../../../examples/wire-pwm-pid.toml"),
+    },
+    Example {
+        name: "wire-self-sensing",
+        description:
+            "closed loop: the wire-pwm-pid wire controlled on its own resistance (self-sensing)",
+        text: include_str!("../../../examples/wire-self-sensing.toml"),
+    },
 ];
 
 /// The embedded example of that name.
@@ -77,4 +96,52 @@ pub fn unknown_example_message(name: &str) -> String {
         "no example `{name}`{hint}; known: {} (`smasim examples` lists them)",
         names.collect::<Vec<_>>().join(", ")
     )
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use std::path::Path;
+
+    /// Every configuration on disk in `examples/` runs by name with `--example` (the embedded text is
+    /// the file's, and it builds), and every embedded example is a file there: a new example cannot
+    /// be left out, nor an embedded one go stale.
+    #[test]
+    fn every_example_file_is_embedded_and_builds() {
+        let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../examples");
+        let mut on_disk = Vec::new();
+        for entry in std::fs::read_dir(&dir).unwrap() {
+            let path = entry.unwrap().path();
+            if path.extension().and_then(|e| e.to_str()) != Some("toml") {
+                continue;
+            }
+            let name = path.file_stem().unwrap().to_str().unwrap().to_string();
+            let text = std::fs::read_to_string(&path).unwrap();
+            let ex = example(&name).unwrap_or_else(|| {
+                panic!("examples/{name}.toml is not embedded: add it to EXAMPLES")
+            });
+            assert_eq!(ex.text, text, "{name}: the embedded text is not the file's");
+            assert!(!ex.description.is_empty(), "{name}");
+            let cfg = crate::config::Config::from_str(&format!("{name}.toml"), ex.text, None)
+                .unwrap_or_else(|e| panic!("{name}: {e}"));
+            cfg.build().unwrap_or_else(|e| panic!("{name}: {e}"));
+            on_disk.push(name);
+        }
+        assert!(
+            on_disk.len() >= 12,
+            "only {} examples on disk",
+            on_disk.len()
+        );
+        for e in EXAMPLES {
+            assert!(
+                on_disk.iter().any(|n| n == e.name),
+                "embedded example {} has no file",
+                e.name
+            );
+        }
+        let mut names: Vec<_> = EXAMPLES.iter().map(|e| e.name).collect();
+        names.sort_unstable();
+        names.dedup();
+        assert_eq!(names.len(), EXAMPLES.len(), "an example is embedded twice");
+    }
 }
