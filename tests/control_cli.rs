@@ -200,6 +200,60 @@ fn a_step_on_the_prototype_pair_is_held_within_the_boundary_layer_below_the_cut_
 }
 
 #[test]
+fn tune_starts_from_its_own_guess_when_the_configuration_has_no_gains() {
+    // examples/wire-pwm-pid.toml with kp, ki and kd removed: refused without --tune (no gains),
+    // tuned with it, from the tuner's first guess; 2 s of the profile (the 4 mm step) keep it short
+    let text = std::fs::read_to_string(examples_dir().join("wire-pwm-pid.toml")).unwrap();
+    let stripped: String = text
+        .lines()
+        .filter(|l| {
+            !["kp", "ki", "kd"]
+                .iter()
+                .any(|k| l.trim_start().starts_with(&format!("{k} =")))
+        })
+        .map(|l| format!("{l}\n"))
+        .collect();
+    assert_eq!(
+        text.lines().count(),
+        stripped.lines().count() + 3,
+        "the example's three gains"
+    );
+    let tmp = tempfile::tempdir().unwrap();
+    let cfg = write(tmp.path(), "nogains.toml", &stripped);
+    let short = ["--set", "simulation.duration=2 s"];
+    let untuned = smasim(&["simulate", &cfg, "--no-plots", short[0], short[1]]);
+    assert_eq!(untuned.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&untuned.stderr).contains("--tune"));
+    let out = tmp.path().join("tuned");
+    let s = simulate_json(&cfg, &out, &["--tune", short[0], short[1]]);
+    let t = &s["tuned"];
+    for g in ["kp", "ki", "kd"] {
+        let v = t[g].as_f64().unwrap();
+        assert!(
+            v.is_finite() && v >= 0.0 && v <= t[format!("{g}_max")].as_f64().unwrap(),
+            "{g} = {v}"
+        );
+        assert_eq!(s["control"][g], t[g], "the run uses the tuned {g}");
+    }
+    assert!(t["kp"].as_f64().unwrap() > 0.0, "{t}");
+    assert!(out.join("gains.toml").is_file());
+    // and it tracks at least as well as the example's hand-set gains (kp 400, ki 100)
+    let hand = simulate_json(
+        examples_dir().join("wire-pwm-pid.toml").to_str().unwrap(),
+        &tmp.path().join("hand"),
+        &short,
+    );
+    let (tuned_rms, hand_rms) = (
+        s["tracking_rms_error"].as_f64().unwrap(),
+        hand["tracking_rms_error"].as_f64().unwrap(),
+    );
+    assert!(
+        tuned_rms <= hand_rms,
+        "tuned {tuned_rms} m vs hand-set {hand_rms} m"
+    );
+}
+
+#[test]
 fn tune_chooses_pid_gains_near_the_saturated_optimum() {
     // 0.15 A and a 40 K step (20 → 60 °C): no causal law with i ≤ 0.15 A heats faster than full
     // current, T − T∞ = K (1 − e^(−a t)) with K = C i²/a = 59.21 K, which reaches 40 K at

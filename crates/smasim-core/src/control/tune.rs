@@ -49,7 +49,7 @@ pub fn bounds(sc: &Scenario, spec: &ControlSpec) -> Result<[Bound; 3]> {
 }
 
 /// Chooses PID gains for `spec` (whose kind must be "pid"; its gains, clamped into the box, are
-/// the first start) on the scenario.
+/// the first start, or a tenth of the box in K_p and K_i when they are all 0) on the scenario.
 pub fn tune(sc: &Scenario, spec: &ControlSpec, starts: usize) -> Result<Tuned> {
     let Law::Pid(p0) = spec.kind else {
         return Err(Error::Input(format!(
@@ -57,7 +57,14 @@ pub fn tune(sc: &Scenario, spec: &ControlSpec, starts: usize) -> Result<Tuned> {
             spec.kind.kind()
         )));
     };
-    spec.validate_for(sc)?;
+    // all gains 0 is how a configuration asks for tuning: check the rest of the spec with a
+    // placeholder gain (the first start replaces it below)
+    let untuned = p0.kp == 0.0 && p0.ki == 0.0 && p0.kd == 0.0;
+    let mut check = spec.clone();
+    if untuned {
+        check.kind = Law::Pid(Pid { kp: 1.0, ..p0 });
+    }
+    check.validate_for(sc)?;
     let b = bounds(sc, spec)?;
     let dt = 1.0 / spec.rate;
     let ticks = ((sc.simulation.duration * spec.rate) * (1.0 - 1e-12))
@@ -88,7 +95,8 @@ pub fn tune(sc: &Scenario, spec: &ControlSpec, starts: usize) -> Result<Tuned> {
         Ok(())
     };
     let mid = |i: usize| 0.1 * b[i].hi;
-    let x0 = if p0.kp == 0.0 && p0.ki == 0.0 && p0.kd == 0.0 {
+    // the tuner's own first guess without gains: a tenth of the box in K_p and K_i
+    let x0 = if untuned {
         [mid(0), mid(1), 0.0]
     } else {
         [p0.kp, p0.ki, p0.kd]
