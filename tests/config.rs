@@ -776,6 +776,23 @@ fn reference_page_is_in_sync_with_the_schema() {
     for doc in config::schema() {
         assert!(generated.contains(&format!("`{}`", doc.key)), "{}", doc.key);
     }
+    // a user's reference, not the tracker's: no "issue 10", "#10" or "issue #10"
+    let lower = generated.to_lowercase();
+    for (at, _) in lower.match_indices("issue") {
+        let next = lower[at + "issue".len()..].trim_start_matches([' ', '#']);
+        assert!(
+            !next.starts_with(|c: char| c.is_ascii_digit()),
+            "docs/CONFIG.md cites an issue number: …{}…",
+            &generated[at..(at + 20).min(generated.len())]
+        );
+    }
+    assert!(
+        !generated
+            .split('#')
+            .skip(1)
+            .any(|s| s.starts_with(|c: char| c.is_ascii_digit())),
+        "docs/CONFIG.md cites a #number"
+    );
 }
 
 #[test]

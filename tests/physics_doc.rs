@@ -344,3 +344,27 @@ fn the_citation_scanner_reads_lists_ranges_and_subsections() {
     assert_eq!(heading_number(" Departures"), None);
     assert_eq!(heading_number(" 4x"), None);
 }
+
+#[test]
+fn the_architecture_and_the_configuration_reference_cite_only_documents_in_the_repository() {
+    // a `NAME.md` these documents mention is a file at the root, in docs/ or at its path
+    for doc in ["ARCHITECTURE.md", "docs/CONFIG.md"] {
+        let text = fs::read_to_string(root().join(doc)).unwrap();
+        let mut cited = 0;
+        for (at, _) in text.match_indices(".md") {
+            let start = text[..at]
+                .rfind(|c: char| !(c.is_ascii_alphanumeric() || "_-./".contains(c)))
+                .map_or(0, |i| i + 1);
+            let name = &text[start..at + 3];
+            if name == ".md" {
+                continue;
+            }
+            cited += 1;
+            let found = [root().join(name), root().join("docs").join(name)]
+                .iter()
+                .any(|p| p.is_file());
+            assert!(found, "{doc} cites {name}, which is not in the repository");
+        }
+        assert!(cited > 0, "{doc}: the scanner found no document names");
+    }
+}

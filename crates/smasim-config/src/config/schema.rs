@@ -775,7 +775,7 @@ pub(crate) const TABLES: &[(&str, &str)] = &[
     ("antagonist_drive", "Only with `load.kind = \"antagonist\"`: the antagonist's own current, with the keys of `[drive]`; off (cold) by default."),
     ("drive", "The terminal current. Keys that do not apply to the chosen kind are errors."),
     ("simulation", "Duration, output and the integrator."),
-    ("control", "Optional: closed-loop control (issue 10). With this table `simulate` runs a sampled controller instead of `[drive]`: each tick it measures, compares with the set-point, and commands a current, a voltage or a PWM duty; `simulate --tune` chooses PID gains. Keys of another law (`kind`) or profile (`profile`) are errors."),
+    ("control", "Optional: closed-loop control. With this table `simulate` runs a sampled controller instead of `[drive]`: each tick it measures, compares with the set-point, and commands a current, a voltage or a PWM duty; `simulate --tune` chooses PID gains. Keys of another law (`kind`) or profile (`profile`) are errors."),
 ];
 
 /// Every key, in the order of the reference page.
