@@ -24,6 +24,76 @@ fn table_row<'a>(html: &'a str, quantity: &str) -> &'a str {
     &html[start..end]
 }
 
+/// A table.json row keeps its fields and states its tolerance as a finite number, from which its
+/// `agrees` follows: "about" within ±tolerance of the paper, a bound met (tolerance 0).
+fn agreement_follows_from_the_tolerance(r: &serde_json::Value) {
+    for key in [
+        "figure",
+        "case",
+        "quantity",
+        "unit",
+        "relation",
+        "paper",
+        "tool",
+        "relative_difference",
+        "agrees",
+    ] {
+        assert!(r.get(key).is_some(), "row lacks {key}: {r}");
+    }
+    let tol = r["tolerance"]
+        .as_f64()
+        .unwrap_or_else(|| panic!("no numeric tolerance: {r}"));
+    assert!(tol.is_finite() && tol >= 0.0, "{r}");
+    let (paper, tool) = (r["paper"].as_f64().unwrap(), r["tool"].as_f64().unwrap());
+    let rel = (tool - paper) / paper;
+    assert!((rel - r["relative_difference"].as_f64().unwrap()).abs() <= 1e-12 * rel.abs().max(1.0));
+    let agrees = match r["relation"].as_str().unwrap() {
+        "about" => rel.abs() <= tol,
+        "at_least" => tol == 0.0 && tool >= paper,
+        "at_most" => tol == 0.0 && tool <= paper,
+        other => panic!("relation {other}"),
+    };
+    assert_eq!(r["agrees"].as_bool(), Some(agrees), "{r}");
+}
+
+#[test]
+fn table_json_rows_state_their_tolerance_as_a_number() {
+    let rows = vec![
+        Row::judged(["Fig. X", "c", "in", "N"], Relation::About, 10.0, 11.9, 0.2),
+        Row::judged(["Fig. X", "c", "out", "N"], Relation::About, 10.0, 7.9, 0.2),
+        Row::judged(
+            ["Fig. X", "c", "tight", "N"],
+            Relation::About,
+            10.0,
+            10.6,
+            0.05,
+        ),
+        Row::judged(
+            ["Fig. X", "c", "met", "N"],
+            Relation::AtLeast,
+            5.0,
+            5.0,
+            0.2,
+        ),
+        Row::judged(
+            ["Fig. X", "c", "missed", "%"],
+            Relation::AtMost,
+            1.0,
+            1.2,
+            0.2,
+        ),
+    ];
+    let v = serde_json::to_value(&rows).unwrap();
+    let v = v.as_array().unwrap();
+    for r in v {
+        agreement_follows_from_the_tolerance(r);
+    }
+    let tols: Vec<f64> = v.iter().map(|r| r["tolerance"].as_f64().unwrap()).collect();
+    assert_eq!(tols, [0.2, 0.2, 0.05, 0.0, 0.0]);
+    let agrees: Vec<bool> = v.iter().map(|r| r["agrees"].as_bool().unwrap()).collect();
+    assert_eq!(agrees, [true, false, false, true, false]);
+}
+
 #[test]
 fn the_status_column_says_when_a_row_is_outside_its_tolerance() {
     // rows built by hand on either side of a ±20 % tolerance and of the bounds
@@ -152,8 +222,11 @@ fn the_report_rounds_captions_once_and_notes_the_fig2_difference() {
         !html.contains(&format!("{first:.4}")),
         "no four-decimal values"
     );
-    // table.json keeps its fields: no tolerance or status added there
-    assert!(rows[0].get("tolerance").is_none() && rows[0].get("status").is_none());
+    // table.json states each row's tolerance as a number, and the verdict follows from it
+    for r in rows {
+        agreement_follows_from_the_tolerance(r);
+    }
+    assert!(rows.iter().any(|r| r["relation"] == "about"));
     // one caption per figure, its label said once
     assert!(html.contains("<figcaption>Fig. 2: 100 µm fibre, 50 ms pulses</figcaption>"));
     assert!(

@@ -41,9 +41,19 @@ pub struct Row {
     /// For bounds, whether the tool meets it; for "about", |difference| ≤ the file's `about_within`.
     pub agrees: bool,
     /// For "about", the largest |relative difference| that agrees (the file's `about_within`);
-    /// None for a bound. Shown in the report, left out of table.json (its values stay as they were).
-    #[serde(skip)]
+    /// None for a bound. In table.json a number, the relative difference the row allows: `about`
+    /// agrees when |relative_difference| ≤ tolerance, a bound allows none (0: `at_least` agrees
+    /// when tool ≥ paper, `at_most` when tool ≤ paper).
+    #[serde(serialize_with = "relative_tolerance")]
     pub tolerance: Option<f64>,
+}
+
+/// A row's tolerance in table.json: the fraction "about" allows, 0 for a bound.
+fn relative_tolerance<S: serde::Serializer>(
+    tolerance: &Option<f64>,
+    s: S,
+) -> std::result::Result<S::Ok, S::Error> {
+    s.serialize_f64(tolerance.unwrap_or(0.0))
 }
 
 impl Row {

@@ -41,6 +41,7 @@ pub fn exec(args: ReproduceArgs) -> anyhow::Result<u8> {
         "tool",
         "relative_difference",
         "agrees",
+        "tolerance",
     ]
     .iter()
     .map(|s| s.to_string())
@@ -59,6 +60,7 @@ pub fn exec(args: ReproduceArgs) -> anyhow::Result<u8> {
                 r.tool.to_string(),
                 r.relative_difference.to_string(),
                 r.agrees.to_string(),
+                r.tolerance.unwrap_or(0.0).to_string(),
             ]
         })
         .collect();
