@@ -507,3 +507,99 @@ output_interval = "10 ms"
     ]);
     assert!(e.contains("only the DATA"), "{e}");
 }
+
+/// The `--flag`s a text names.
+fn flags_in(text: &str) -> Vec<String> {
+    text.match_indices("--")
+        .map(|(at, _)| {
+            let rest = &text[at + 2..];
+            let end = rest
+                .find(|c: char| !(c.is_ascii_alphanumeric() || c == '-' || c == '_'))
+                .unwrap_or(rest.len());
+            format!("--{}", &rest[..end])
+        })
+        .filter(|f| f.len() > 2)
+        .collect()
+}
+
+#[test]
+fn a_key_the_data_do_not_move_is_reported_with_a_remedy_the_command_has() {
+    // the prototype's stroke does not depend on material.transformation_strain (the antagonist and
+    // the geometry set it); A_s it does depend on
+    let tmp = tempfile::tempdir().unwrap();
+    let sim = tmp.path().join("sim");
+    let out = smasim(&[
+        "simulate",
+        "--example",
+        "prototype",
+        "--no-plots",
+        "--out",
+        sim.to_str().unwrap(),
+    ]);
+    assert!(out.status.success());
+    let trace = sim.join("trace.csv");
+    let trace = trace.to_str().unwrap();
+    let fo = tmp.path().join("fit");
+    let fit = |params: &[&str]| {
+        let mut args = vec!["fit", "response", "--example", "prototype", trace];
+        for p in params {
+            args.extend(["--param", p]);
+        }
+        args.extend([
+            "--target",
+            "stroke",
+            "--starts",
+            "1",
+            "--json",
+            "--no-plots",
+            "--out",
+            fo.to_str().unwrap(),
+        ]);
+        smasim(&args)
+    };
+    // beside a key the data move: it warns, and exits 0 (as the README says)
+    let out = fit(&["material.transformation_strain", "material.austenite_start"]);
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(0), "{stderr}");
+    let j: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    assert_eq!(j["parameters"][0]["key"], "material.transformation_strain");
+    assert_eq!(j["parameters"][0]["unidentified"], true);
+    assert_eq!(j["parameters"][1]["unidentified"], false);
+    let warning = stderr
+        .lines()
+        .find(|l| l.contains("cannot identify"))
+        .unwrap_or_else(|| panic!("no warning: {stderr}"));
+    assert!(
+        warning.contains("material.transformation_strain"),
+        "{warning}"
+    );
+    assert!(
+        warning.contains("--param material.transformation_strain"),
+        "says how to drop it: {warning}"
+    );
+    // every flag it suggests is one of `fit response`'s
+    let help = String::from_utf8_lossy(&smasim(&["fit", "response", "--help"]).stdout).into_owned();
+    let known = flags_in(&help);
+    for f in flags_in(warning) {
+        assert!(
+            known.contains(&f),
+            "the warning suggests {f}, which `fit response` does not take: {warning}"
+        );
+    }
+    // alone, nothing moves the data: refused with a remedy
+    let e = failure(&{
+        let mut a = vec!["fit", "response", "--example", "prototype", trace];
+        a.extend([
+            "--param",
+            "material.transformation_strain",
+            "--target",
+            "stroke",
+        ]);
+        a.extend(["--no-plots", "--out", fo.to_str().unwrap()]);
+        a
+    });
+    assert!(e.contains("cannot determine it"), "{e}");
+    for f in flags_in(&e) {
+        assert!(known.contains(&f), "the error suggests {f}: {e}");
+    }
+}

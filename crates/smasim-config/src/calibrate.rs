@@ -1128,7 +1128,7 @@ pub fn trace(
             &trace.data.file,
             None,
             format!(
-                "the residual against {} does not change with {}: these data cannot determine it",
+                "the residual against {} does not change with {}: these data cannot determine it; fit it to data it moves, or leave out its --param",
                 trace
                     .targets
                     .iter()

@@ -378,8 +378,17 @@ fn finish(command: &str, c: &Common, cal: &Calibration) -> anyhow::Result<u8> {
     let mut warnings = Vec::new();
     for p in &cal.parameters {
         if p.unidentified {
+            // what to do about it, in the flags this command has (only `isobaric` has --fix)
+            let remedy = match command {
+                "isobaric" => format!("keep it at its start value (--fix {})", p.key),
+                "thermal" => "name only the other keys with --param".to_string(),
+                _ => format!(
+                    "leave out --param {} (it keeps its configured value)",
+                    p.key
+                ),
+            };
             warnings.push(format!(
-                "`{}`: the data cannot identify it (its standard error is undefined or larger than its range or value); fix it (--fix) or add data that moves it",
+                "`{}`: the data cannot identify it (its standard error is undefined or larger than its range or value); {remedy}, or add data that moves it",
                 p.key
             ));
         } else if p.at_bound {
