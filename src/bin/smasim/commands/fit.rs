@@ -378,8 +378,17 @@ fn finish(command: &str, c: &Common, cal: &Calibration) -> anyhow::Result<u8> {
     let mut warnings = Vec::new();
     for p in &cal.parameters {
         if p.unidentified {
+            // what to do about it, in the flags this command has (only `isobaric` has --fix)
+            let remedy = match command {
+                "isobaric" => format!("keep it at its start value (--fix {})", p.key),
+                "thermal" => "name only the other keys with --param".to_string(),
+                _ => format!(
+                    "leave out --param {} (it keeps its configured value)",
+                    p.key
+                ),
+            };
             warnings.push(format!(
-                "`{}`: the data cannot identify it (its standard error is undefined or larger than its range or value); fix it (--fix) or add data that moves it",
+                "`{}`: the data cannot identify it (its standard error is undefined or larger than its range or value); {remedy}, or add data that moves it",
                 p.key
             ));
         } else if p.at_bound {
@@ -499,15 +508,17 @@ fn fit_json(
 fn print_table(command: &str, cal: &Calibration) {
     let sol = &cal.solution;
     let points: usize = cal.series.iter().map(|s| s.measured.len()).sum();
-    println!(
+    outln!(
         "fit {command}: {} parameters from {points} points, {} evaluations, {:.2} s",
         cal.parameters.len(),
         sol.evaluations,
         cal.elapsed_s
     );
-    println!(
+    outln!(
         "  {:<44} {:>18} {:>18}   95 % interval",
-        "parameter", "value", "std error"
+        "parameter",
+        "value",
+        "std error"
     );
     for p in &cal.parameters {
         let se = p
@@ -540,11 +551,11 @@ fn print_table(command: &str, cal: &Calibration) {
         } else {
             ""
         };
-        println!("  {:<44} {:>18} {:>18}   {ci}{flag}", p.key, value, se);
+        outln!("  {:<44} {:>18} {:>18}   {ci}{flag}", p.key, value, se);
     }
     let n = cal.parameters.len();
     if n > 1 {
-        println!("  correlation (largest |r| off the diagonal):");
+        outln!("  correlation (largest |r| off the diagonal):");
         let mut pairs = Vec::new();
         for i in 0..n {
             for j in 0..i {
@@ -553,16 +564,18 @@ fn print_table(command: &str, cal: &Calibration) {
         }
         pairs.sort_by(|a, b| b.0.abs().total_cmp(&a.0.abs()));
         for (r, i, j) in pairs.iter().take(3) {
-            println!(
+            outln!(
                 "    {:+.3}  {} ~ {}",
-                r, cal.parameters[*i].key, cal.parameters[*j].key
+                r,
+                cal.parameters[*i].key,
+                cal.parameters[*j].key
             );
         }
     }
-    println!("  residual RMS:");
+    outln!("  residual RMS:");
     for s in &cal.series {
         let (k, _, u) = readable(s.quantity);
-        println!("    {:<52} {:.4} {u}", s.label, s.residual_rms * k);
+        outln!("    {:<52} {:.4} {u}", s.label, s.residual_rms * k);
     }
 }
 
