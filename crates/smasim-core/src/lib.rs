@@ -5,12 +5,13 @@
 //! wasm32-unknown-unknown.
 //!
 //! Data flows one way: [`scenario::Scenario`] → [`sim`] (or [`check`], [`curves`], [`design`],
-//! [`compare`]) → [`sim::Outcome`] and reports.
+//! [`compare`], [`cycle_rate`]) → [`sim::Outcome`] and reports.
 pub mod check;
 pub mod compare;
 pub mod constants;
 pub mod control;
 pub mod curves;
+pub mod cycle_rate;
 pub mod design;
 pub mod error;
 pub mod fit;
