@@ -1,4 +1,5 @@
-//! `smasim check CONFIG`: validate a configuration and print its derived quantities.
+//! `smasim check CONFIG`: validate a configuration and print its derived quantities; with
+//! `--max-frequency`, also the highest cycling frequency of its heating pulse (PHYSICS §5.6).
 
 use super::common::{eng, finite_json, print_json, warn_all, ScenarioArgs};
 use clap::Args;
@@ -10,6 +11,12 @@ pub struct CheckArgs {
     /// Print one JSON document on stdout
     #[arg(long)]
     pub json: bool,
+    /// Also find the highest frequency at which a train of the configured pulse (drive.kind =
+    /// "pulse" or "pwm": its amplitude and on-time kept, the off-time shortened) makes every cycle
+    /// reach 90 % of the full stroke and return to within 10 % of it (by simulation; JSON:
+    /// "max_frequency")
+    #[arg(long)]
+    pub max_frequency: bool,
 }
 
 pub fn exec(args: CheckArgs) -> anyhow::Result<u8> {
@@ -19,6 +26,17 @@ pub fn exec(args: CheckArgs) -> anyhow::Result<u8> {
     warnings.append(&mut rep.warnings);
     rep.warnings = warnings;
     let control = super::control::describe(&args.scenario)?;
+    let cycle_rate = if args.max_frequency {
+        if control.is_some() {
+            return Err(smasim::Error::Input(
+                "--max-frequency repeats the [drive] pulse open loop; this configuration is driven by its [control] loop: remove [control] to ask for the cycle rate of [drive]".into(),
+            )
+            .into());
+        }
+        Some(smasim::cycle_rate::max_frequency(&loaded.scenario)?)
+    } else {
+        None
+    };
     // with [control], the drive figures are [drive]'s: the calibration's open-loop run, or unused
     let drive_role = super::control::of(&loaded)?.map(|c| {
         if c.calibrate.is_some() {
@@ -36,6 +54,9 @@ pub fn exec(args: CheckArgs) -> anyhow::Result<u8> {
             }
             m.insert("control".into(), c);
         }
+        if let (serde_json::Value::Object(m), Some(cr)) = (&mut v, &cycle_rate) {
+            m.insert("max_frequency".into(), finite_json("max_frequency", cr)?);
+        }
         print_json(&v)?;
         return Ok(0);
     }
@@ -45,6 +66,9 @@ pub fn exec(args: CheckArgs) -> anyhow::Result<u8> {
         );
     }
     warn_all(&rep.warnings);
+    if let Some(cr) = &cycle_rate {
+        warn_all(&cr.warnings);
+    }
     let r = &rep;
     println!("{} ({} actuator): valid", r.name, r.kind);
     let lines: Vec<(&str, String)> = vec![
@@ -155,10 +179,139 @@ pub fn exec(args: CheckArgs) -> anyhow::Result<u8> {
     for (k, v) in control.map(|c| c.1).unwrap_or_default() {
         println!("  {k:<36} {v}");
     }
-    if r.warnings.is_empty() {
+    let n_warnings = r.warnings.len() + cycle_rate.as_ref().map_or(0, |c| c.warnings.len());
+    if let Some(cr) = &cycle_rate {
+        println!("cycle rate, {}:", cr.rule);
+        for (k, v) in cycle_rate_lines(cr) {
+            println!("  {k:<36} {v}");
+        }
+    }
+    if n_warnings == 0 {
         println!("  no warnings");
     } else {
-        println!("  {} warning(s): see stderr", r.warnings.len());
+        println!("  {n_warnings} warning(s): see stderr");
     }
     Ok(0)
+}
+
+/// The cycle-rate answer in human units (Hz, ms, mm, %).
+fn cycle_rate_lines(c: &smasim::cycle_rate::CycleRate) -> Vec<(&'static str, String)> {
+    let pct = |x: f64| format!("{:.1} %", x / c.full_stroke_m * 100.0);
+    let transformed = (c.start_martensite_fraction - c.pulse_martensite_fraction)
+        / c.start_martensite_fraction.max(f64::MIN_POSITIVE);
+    let mut lines = vec![
+        (
+            "pulse (kept)",
+            format!(
+                "{} for {}",
+                eng(c.pulse_amplitude, c.pulse_unit),
+                eng(c.on_time_s, "s")
+            ),
+        ),
+        (
+            "full stroke (one pulse from rest)",
+            format!(
+                "{} (ξ {:.3} → {:.3}, {:.0} % transformed; peak {:.1} °C)",
+                eng(c.full_stroke_m, "m"),
+                c.start_martensite_fraction,
+                c.pulse_martensite_fraction,
+                transformed * 100.0,
+                c.reference_peak_temperature_C
+            ),
+        ),
+        (
+            "return after one pulse",
+            format!(
+                "{} ({:.2} time constants of {}): no train is faster than {}",
+                eng(c.return_time_s, "s"),
+                c.return_time_s / c.time_constant_s,
+                eng(c.time_constant_s, "s"),
+                hz(c.single_cycle_frequency_Hz)
+            ),
+        ),
+        (
+            "highest frequency",
+            format!(
+                "{} (period {}: {} on, {} off, duty {:.1} %)",
+                hz(c.max_frequency_Hz),
+                eng(c.period_s, "s"),
+                eng(c.on_time_s, "s"),
+                eng(c.off_time_s, "s"),
+                c.duty * 100.0
+            ),
+        ),
+        (
+            "every cycle there",
+            format!(
+                "reaches ≥ {} ({}), returns to ≤ {} ({}); peak {:.1} °C",
+                eng(c.stroke_at_max_m, "m"),
+                pct(c.stroke_at_max_m),
+                eng(c.return_at_max_m, "m"),
+                pct(c.return_at_max_m),
+                c.peak_temperature_at_max_C
+            ),
+        ),
+        (
+            "cycles simulated there",
+            format!(
+                "{}{}",
+                c.cycles_at_max,
+                if c.periodic_at_max {
+                    ", periodic"
+                } else {
+                    ", not yet periodic"
+                }
+            ),
+        ),
+        (
+            "fails at",
+            format!(
+                "{} ({})",
+                hz(c.failing_frequency_Hz),
+                match c.limited_by {
+                    "reach" => "a cycle falls short of 90 % of the stroke",
+                    "return" => "a cycle does not return within 10 % of the stroke",
+                    _ => "the first cycle has not returned when the next pulse starts",
+                }
+            ),
+        ),
+    ];
+    if let Some(f) = c.configured_frequency_Hz {
+        lines.push((
+            "configured PWM",
+            if f <= c.max_frequency_Hz {
+                format!(
+                    "{}: within the limit ({:.2}× below it)",
+                    hz(f),
+                    c.max_frequency_Hz / f
+                )
+            } else {
+                format!(
+                    "{} at duty {:.1} %: {:.2}× too fast for every cycle to return",
+                    hz(f),
+                    c.on_time_s * f * 100.0,
+                    f / c.max_frequency_Hz
+                )
+            },
+        ));
+    }
+    lines.push((
+        "search",
+        format!(
+            "{} simulations, {} simulated, {} steps",
+            c.simulations,
+            eng(c.simulated_time_s, "s"),
+            c.steps
+        ),
+    ));
+    lines
+}
+
+/// A frequency in Hz with four significant digits.
+fn hz(f: f64) -> String {
+    if !(f.is_finite() && f > 0.0) {
+        return "—".into();
+    }
+    let digits = (3 - f.log10().floor() as i32).max(0) as usize;
+    format!("{f:.digits$} Hz")
 }
