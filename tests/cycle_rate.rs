@@ -368,6 +368,37 @@ fn water_cycles_faster_than_air() {
     );
 }
 
+#[test]
+fn a_partial_pulse_and_a_small_stroke_are_warned_about() {
+    // 0.7 A for 0.3 s heats the 150 µm wire only into its band: the full stroke is that pulse's
+    let d = 150e-6;
+    let r = max_frequency(&air_wire(d, pulse(0.7, 0.3))).unwrap();
+    let transformed = 1.0 - r.pulse_martensite_fraction / r.start_martensite_fraction;
+    assert!(transformed < 0.9, "{r:?}");
+    assert!(
+        r.warnings.iter().any(|w| w.contains("transforms only")),
+        "{:?}",
+        r.warnings
+    );
+    // 52 MPa, just past the 50 MPa detwinning stress: the cold wire stretches by ≈ 0.24 % only
+    let mut sc = air_wire(d, pulse(0.7, 0.5));
+    sc.load = Load::Force {
+        force: 52e6 * std::f64::consts::PI * d * d / 4.0,
+    };
+    let r = max_frequency(&sc).unwrap();
+    assert!(r.full_stroke_m < 0.005 * 0.1, "{r:?}");
+    assert!(
+        r.warnings.iter().any(|w| w.contains("barely stretches")),
+        "{:?}",
+        r.warnings
+    );
+    // the full load (68 MPa) stretches it by ≈ 2 %: no warning
+    assert!(max_frequency(&air_wire(d, pulse(0.7, 0.5)))
+        .unwrap()
+        .warnings
+        .is_empty());
+}
+
 // ---------------------------------------------------------------------------------------------
 // Refusals.
 // ---------------------------------------------------------------------------------------------

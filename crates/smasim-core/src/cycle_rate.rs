@@ -64,6 +64,8 @@ pub const MAX_SEARCH_STEPS: u64 = 4_000_000;
 pub const MIN_TRANSFORMED: f64 = 0.05;
 /// Share of the martensite below which a pulse is said not to contract the wire fully, –.
 pub const FULL_TRANSFORMATION: f64 = 0.9;
+/// A full stroke under this fraction of the actuator's length gets a warning, –.
+pub const SMALL_STROKE: f64 = 0.005;
 /// Times the lower end of the bracket is moved down (its off-time doubled) before the search gives up.
 const LOWER_END_ATTEMPTS: u32 = 4;
 
@@ -435,10 +437,19 @@ pub fn max_frequency(sc: &Scenario) -> Result<CycleRate> {
             full * 1e3
         ));
     }
+    let length = reference.samples.first().map_or(f64::NAN, |s| s.length);
+    if full < SMALL_STROKE * length {
+        warnings.push(format!(
+            "the full stroke, {:.4} mm, is only {:.3} % of the actuator's {:.1} mm: the load barely stretches the cold wire (wires work at 3–5 %)",
+            full * 1e3,
+            full / length * 100.0,
+            length * 1e3
+        ));
+    }
     let Some(t_return) = sm.fall_time_s else {
         let last = reference.samples.last().map_or(f64::NAN, |s| s.stroke);
         return Err(Error::Run(format!(
-            "after {pulse_text} the stroke does not return under {:.0} % of its {:.3} mm peak within {REFERENCE_TIME_CONSTANTS} time constants ({:.3} s): it is still {:.3} mm ({:.0} %); the load is too light to re-stretch the wire, or the ambient is too warm for it to re-form martensite",
+            "after {pulse_text} the stroke does not return under {:.0} % of its {:.3} mm peak within {REFERENCE_TIME_CONSTANTS} time constants ({:.3} s): it is still {:.3} mm ({:.0} %), so no train of this pulse returns",
             RETURN_FRACTION * 100.0,
             full * 1e3,
             horizon - t_on,
