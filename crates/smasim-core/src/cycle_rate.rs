@@ -422,7 +422,7 @@ pub fn max_frequency(sc: &Scenario) -> Result<CycleRate> {
         amplitude_text(sc, pulse),
         fmt_num(t_on)
     );
-    if !(full > 0.0) || transformed < MIN_TRANSFORMED {
+    if full.is_nan() || full <= 0.0 || transformed < MIN_TRANSFORMED {
         return Err(Error::Run(format!(
             "{pulse_text} transforms {:.1} % of the martensite (ξ {xi0:.3} → {xi_min:.3}, peak {:.1} °C) and contracts the actuator by {:.3e} m from the relaxed start: there is no stroke to cycle; raise the current or lengthen the pulse",
             transformed * 100.0,
