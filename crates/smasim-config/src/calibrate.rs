@@ -25,7 +25,8 @@ use std::time::Instant;
 /// The material parameters an isobaric fit varies by default under the transformation-strain law
 /// (`simulation.sublayers = "transformation"`, the Flexinol presets' default, PHYSICS §3.6), where
 /// an isobaric cycle is ε = c(ξ) σ + ξ H(σ) + offset: the transformation temperatures (so the band
-/// widths), the stress slopes of every boundary (so a band can widen with stress, PHYSICS §2.1), and H(σ) = H_sat (1 − exp(−σ/σ_H)) through H_sat and σ_H (σ_H needs
+/// widths), the stress slopes (the finish/start boundaries' own slopes, `material.stress_slope_austenite_finish` and
+/// `material.stress_slope_martensite_start`, join by name: a band that widens with stress, PHYSICS §2.1), and H(σ) = H_sat (1 − exp(−σ/σ_H)) through H_sat and σ_H (σ_H needs
 /// stresses below about 3 σ_H, where H has not saturated, else it is reported unidentified).
 ///
 /// The reference stress σ_ref is not fitted: the temperatures enter only as T − (σ − σ_ref)/C, so
@@ -39,8 +40,6 @@ pub const ISOBARIC_PARAMS: &[Param] = &[
     Param::MartensiteFinish,
     Param::StressSlopeAustenite,
     Param::StressSlopeMartensite,
-    Param::StressSlopeAusteniteFinish,
-    Param::StressSlopeMartensiteStart,
     Param::TransformationStrainMax,
     Param::OrientationStress,
 ];

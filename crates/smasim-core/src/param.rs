@@ -173,14 +173,36 @@ impl Param {
                 message: "does not apply to this scenario".to_string(),
             });
         };
-        let old = std::mem::replace(slot, value);
+        let _ = slot;
+        let before = s.clone();
+        self.write(s, value);
         if let Err(e) = s.validate() {
-            if let Some(slot) = self.slot(s) {
-                *slot = old;
-            }
+            *s = before;
             return Err(located(self, e));
         }
         Ok(())
+    }
+
+    /// Writes the value; a phase's first slope (C_A, C_M) carries its second (C_Af, C_Ms) along when
+    /// the two were equal, so a rigid band stays rigid as in the configuration (PHYSICS §2.1).
+    fn write(self, s: &mut Scenario, value: f64) {
+        let m = &mut s.material;
+        match self {
+            Param::StressSlopeAustenite
+                if m.stress_slope_austenite_finish == m.stress_slope_austenite =>
+            {
+                m.stress_slope_austenite_finish = value;
+            }
+            Param::StressSlopeMartensite
+                if m.stress_slope_martensite_start == m.stress_slope_martensite =>
+            {
+                m.stress_slope_martensite_start = value;
+            }
+            _ => {}
+        }
+        if let Some(slot) = self.slot(s) {
+            *slot = value;
+        }
     }
 
     /// Sets several parameters (SI) and validates once, so that a fit can move A_s and A_f
@@ -189,7 +211,7 @@ impl Param {
         let before = s.clone();
         for &(p, v) in values {
             match p.slot(s) {
-                Some(slot) => *slot = v,
+                Some(_) => p.write(s, v),
                 None => {
                     *s = before;
                     return Err(Error::Invalid {

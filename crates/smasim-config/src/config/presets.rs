@@ -52,6 +52,10 @@ const FILES: &[(&str, &str)] = &[
         "lgh97",
         include_str!("../../../../data/materials/lgh97.toml"),
     ),
+    (
+        "flexinol-lt-measured",
+        include_str!("../../../../data/materials/flexinol-lt-measured.toml"),
+    ),
 ];
 
 /// Every preset, in the order of `material.preset`'s allowed values.

@@ -16,7 +16,7 @@ pub struct ValidateArgs {
     pub json: bool,
 }
 
-/// Exit status 0 when every row is within its tolerance, 1 otherwise.
+/// Exit status 0 when every row is within its tolerance or a known gap, 1 otherwise.
 pub fn exec(args: ValidateArgs) -> anyhow::Result<u8> {
     let v = smasim::validate::validate()?;
     let set = smasim::output::OutputSet::begin(&out_dir(&args.out, "validate"))?;
@@ -39,29 +39,48 @@ pub fn exec(args: ValidateArgs) -> anyhow::Result<u8> {
     if args.json {
         print_json(&json)?;
     } else {
-        println!(
+        outln!(
             "{}: model against published data (Dynalloy F1140 Rev I.2; isobaric cycles of Flexinol LT)",
             v.preset
         );
         let f = |r: &smasim::validate::Row, x: f64| smasim::reproduce::significant(r.display(x), 4);
-        println!(
+        outln!(
             "{:<10} {:<20} {:<32} {:>12} {:>12} {:>12}  status",
-            "group", "case", "quantity", "data", "model", "tolerance"
+            "group",
+            "case",
+            "quantity",
+            "data",
+            "model",
+            "tolerance"
         );
         for r in &v.rows {
-            println!(
+            outln!(
                 "{:<10} {:<20} {:<32} {:>12} {:>12} {:>12}  {}",
                 r.group,
                 r.case,
                 r.quantity,
                 format!("{} {}", f(r, r.data), r.display_unit()),
-                format!("{} {}", f(r, r.model), r.display_unit()),
+                r.model.map_or("never".to_string(), |m| format!(
+                    "{} {}",
+                    f(r, m),
+                    r.display_unit()
+                )),
                 r.tolerance_text(),
-                if r.pass { "within" } else { "OUTSIDE" }
+                r.status()
             );
         }
         let n = v.rows.iter().filter(|r| r.pass).count();
-        println!("{n} of {} rows within their tolerance", v.rows.len());
+        outln!("{n} of {} rows within their tolerance", v.rows.len());
+        let mut gaps: Vec<&str> = v
+            .rows
+            .iter()
+            .filter(|r| !r.pass)
+            .filter_map(|r| r.known_gap)
+            .collect();
+        gaps.dedup();
+        for g in gaps {
+            outln!("known gap: {g} (docs/PHYSICS.md §7.1)");
+        }
         report_written(&written);
     }
     Ok(if v.passed() { 0 } else { 1 })
