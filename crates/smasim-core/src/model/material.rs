@@ -200,7 +200,7 @@ impl Band {
         let a = 1.0 / self.slope_low;
         let b = 1.0 / self.slope_high - a;
         let w0 = self.high - self.low;
-        self.low + sc * a + (w0 + sc * b) * (u - self.low) / w0
+        self.low + sc * a + (w0 + sc * b).max(0.05 * w0) * (u - self.low) / w0
     }
 }
 
@@ -343,38 +343,6 @@ impl Material {
                 ),
             ));
         }
-        for (austenite, field, related) in [
-            (
-                true,
-                "stress_slope_austenite_finish",
-                "stress_slope_austenite",
-            ),
-            (
-                false,
-                "stress_slope_martensite_start",
-                "stress_slope_martensite",
-            ),
-        ] {
-            let b = self.band(austenite);
-            for stress in [0.0, BAND_STRESS_LIMIT] {
-                let s = stress - self.reference_stress;
-                let width = (b.high + s / b.slope_high) - (b.low + s / b.slope_low);
-                if width.is_nan() || width <= 0.0 {
-                    return Err(Invalid::message(
-                        P,
-                        field,
-                        Some(related),
-                        self.field(field).unwrap_or(f64::NAN),
-                        format!(
-                            "{field} and {related} close the {} band at {}: its finish must stay above its start for stresses from 0 to {}",
-                            if austenite { "heating" } else { "cooling" },
-                            format_quantity(stress, Dimension::Pressure),
-                            format_quantity(BAND_STRESS_LIMIT, Dimension::Pressure)
-                        ),
-                    ));
-                }
-            }
-        }
         Ok(())
     }
 }
@@ -513,13 +481,12 @@ mod tests {
             assert!((du_dt - ft).abs() < 1e-7 * ft.abs(), "{du_dt} {ft}");
             assert!((du_ds - fs).abs() < 1e-6 * fs.abs(), "{du_ds} {fs}");
         }
-        // a band that closes below the stress limit is refused
-        let mut bad = m;
-        bad.stress_slope_austenite_finish = 20e6;
-        bad.stress_slope_austenite = 5e6;
-        assert_eq!(
-            bad.validate().unwrap_err().field,
-            "stress_slope_austenite_finish"
-        );
+        // a band that would close keeps 5 % of its width and stays finite
+        let mut narrow = m;
+        narrow.stress_slope_austenite_finish = 20e6;
+        narrow.stress_slope_austenite = 5e6;
+        assert_eq!(narrow.validate(), Ok(()));
+        let (ua, _) = narrow.effective_temperatures(400.0, 1.5e9);
+        assert!(ua.is_finite());
     }
 }
