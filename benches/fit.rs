@@ -25,6 +25,7 @@ fn isobaric_problem() -> (smasim::scenario::Scenario, Vec<(Dataset, Option<f64>)
     truth.material.austenite_start += 4.0;
     truth.material.martensite_finish -= 5.0;
     truth.material.stress_slope_austenite = 8e6;
+    truth.material.stress_slope_austenite_finish = 8e6;
     // the preset's transformation-strain law with another H(σ), seen below 3 σ_H
     truth.material.transformation_strain_max = 0.044;
     truth.material.orientation_stress = 25e6;

@@ -34,7 +34,9 @@ fn truth() -> Scenario {
     sc.material.martensite_start -= 4.0;
     sc.material.martensite_finish -= 7.0;
     sc.material.stress_slope_austenite = 8.0e6;
+    sc.material.stress_slope_austenite_finish = 8.0e6;
     sc.material.stress_slope_martensite = 7.0e6;
+    sc.material.stress_slope_martensite_start = 7.0e6;
     // H_sat 4.5 % (preset 4.1 %), σ_H = 30 MPa (preset 16 MPa): H(σ) = 81 %, 96 % and 99.9 % of
     // H_sat at the three stresses, so σ_H shows in the strokes
     sc.material.transformation_strain_max = 0.045;

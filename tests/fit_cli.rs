@@ -20,6 +20,7 @@ fn isobaric_files(dir: &Path, stresses: &[f64], n: usize) -> Vec<String> {
     let mut truth = cfg.build().unwrap().scenario;
     truth.material.austenite_start += 4.0;
     truth.material.stress_slope_austenite = 8e6;
+    truth.material.stress_slope_austenite_finish = 8e6;
     let rig = calibrate::isobaric_rig(&truth).unwrap();
     stresses
         .iter()
@@ -282,7 +283,9 @@ fn write_example_data() {
     m.martensite_start -= 3.0;
     m.martensite_finish -= 5.0;
     m.stress_slope_austenite = 8e6;
+    m.stress_slope_austenite_finish = 8e6;
     m.stress_slope_martensite = 7e6;
+    m.stress_slope_martensite_start = 7e6;
     m.transformation_strain_max = 0.044;
     m.orientation_stress = 25e6;
     let rig = calibrate::isobaric_rig(&truth).unwrap();
