@@ -712,6 +712,71 @@ fn wire_design_with_no_feasible_candidate_exits_1_and_says_why() {
 }
 
 #[test]
+fn design_force_takes_a_hanging_mass_as_its_weight() {
+    // "300 g" is m g_n = 0.3 kg × 9.80665 m/s² = 2.941995 N, as `load.force` reads it
+    let run = |kind: &[&str], force: &str| {
+        let tmp = tempfile::tempdir().unwrap();
+        let mut args = vec!["design", "--force", force, "--json", "--out"];
+        args.push(tmp.path().to_str().unwrap());
+        args.extend(kind);
+        json(&smasim(&args))
+    };
+    let wire = [
+        "--kind", "wire", "--bias", "weight", "--stroke", "4 mm", "--fiber", "300 um", "--count",
+        "1..2",
+    ];
+    let by_mass = run(&wire, "300 g");
+    let force = by_mass["designs"][0]["force_N"].as_f64().unwrap();
+    assert!((force - 2.941995).abs() < 1e-12, "{force}");
+    let by_force = run(&wire, "2.941995 N");
+    assert_eq!(by_mass["designs"], by_force["designs"]);
+    // the woven search too: the same candidates and designs as the weight in newtons
+    let woven = [
+        "--stroke",
+        "0.3 mm",
+        "--diameter",
+        "6 mm",
+        "--length",
+        "13 mm",
+        "--fiber",
+        "100 um",
+        "--material",
+        "lgh97",
+        "--current",
+        "1.2 A",
+        "--top",
+        "2",
+    ];
+    let by_mass = run(&woven, "510 g");
+    let by_force = run(&woven, &format!("{:?} N", 0.51 * 9.80665));
+    assert_eq!(by_mass["evaluated"], by_force["evaluated"]);
+    assert_eq!(by_mass["designs"], by_force["designs"]);
+    assert!(by_mass["designs"][0]["force_N"].as_f64().unwrap() >= 0.51 * 9.80665 * (1.0 - 1e-9));
+    // neither a force nor a mass: exit 2, naming both
+    for kind in ["wire", "woven"] {
+        let out = smasim(&[
+            "design",
+            "--kind",
+            kind,
+            "--force",
+            "300 s",
+            "--stroke",
+            "4 mm",
+            "--diameter",
+            "6 mm",
+            "--length",
+            "13 mm",
+        ]);
+        assert_eq!(out.status.code(), Some(2), "{kind}");
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert!(
+            err.contains("--force `300 s`") && err.contains("hanging mass"),
+            "{err}"
+        );
+    }
+}
+
+#[test]
 fn default_woven_search_returns_only_designs_within_the_long_life_limits() {
     // the strongest designs first: without limits they would sit far above 172 MPa
     let run = |extra: &[&str]| {

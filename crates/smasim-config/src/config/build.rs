@@ -89,26 +89,33 @@ pub const STANDARD_GRAVITY: f64 = 9.80665;
 /// Force keys that also take a mass, read as its weight m g_n (`load.force = "500 g"` is 4.903 N).
 pub const WEIGHT_KEYS: &[&str] = &["load.force"];
 
+/// What a weight key's error says it expects.
+const FORCE_OR_MASS: &str =
+    "expected a force (e.g. \"4 N\") or a hanging mass (e.g. \"500 g\", its weight m g)";
+
+/// A force, or a hanging mass read as its weight m g_n (g_n = [`STANDARD_GRAVITY`]), N: "4.9 N",
+/// or "500 g" for 4.903 N. What a weight key (`load.force`) and `design --force` take.
+pub fn force_or_weight(text: &str) -> Result<Parsed, units::UnitError> {
+    if let Ok(m) = units::parse(text, Dimension::Mass) {
+        return Ok(Parsed {
+            value: m.value * STANDARD_GRAVITY,
+            warning: m.warning,
+        });
+    }
+    units::parse(text, Dimension::Force).map_err(|e| {
+        units::UnitError(e.0.replacen("expected a force (e.g. \"4 N\")", FORCE_OR_MASS, 1))
+    })
+}
+
 /// As [`quantity_of`] for `key`: a weight key also takes a mass (its weight m g_n, N).
 pub(crate) fn quantity_of_key(key: &str, raw: &Raw, d: Dimension) -> Result<Parsed, String> {
     if d != Dimension::Force || !WEIGHT_KEYS.contains(&key) {
         return quantity_of(raw, d);
     }
     if let Raw::Str(s) = raw {
-        if let Ok(m) = units::parse(s, Dimension::Mass) {
-            return Ok(Parsed {
-                value: m.value * STANDARD_GRAVITY,
-                warning: m.warning,
-            });
-        }
+        return force_or_weight(s).map_err(|e| e.0);
     }
-    quantity_of(raw, d).map_err(|e| {
-        e.replacen(
-            "expected a force (e.g. \"4 N\")",
-            "expected a force (e.g. \"4 N\") or a hanging mass (e.g. \"500 g\", its weight m g)",
-            1,
-        )
-    })
+    quantity_of(raw, d).map_err(|e| e.replacen("expected a force (e.g. \"4 N\")", FORCE_OR_MASS, 1))
 }
 
 /// A bound in words for messages: "10 m", "1000 K (726.85 °C)".

@@ -24,7 +24,9 @@ mod presets;
 mod schema;
 
 pub use crate::param::Param;
-pub use build::{check_limits, Built, ControlConfig, STANDARD_GRAVITY, WEIGHT_KEYS};
+pub use build::{
+    check_limits, force_or_weight, Built, ControlConfig, STANDARD_GRAVITY, WEIGHT_KEYS,
+};
 pub use presets::{get_field as material_field, preset, presets, Preset};
 pub use schema::{
     key_doc, limits, reference_markdown, schema, DisplayUnit, KeyDoc, KeyKind, Limits,

@@ -174,7 +174,27 @@ pub fn quantity_in(
     lo: f64,
     hi: f64,
 ) -> Result<f64, smasim::Error> {
-    let v = quantity(flag, text, dim)?;
+    within(flag, text, quantity(flag, text, dim)?, dim, lo, hi)
+}
+
+/// A force or a hanging mass (its weight m g_n, as a configuration's `load.force` takes it), N,
+/// within [lo, hi]; the error names the flag.
+pub fn force_in(flag: &str, text: &str, lo: f64, hi: f64) -> Result<f64, smasim::Error> {
+    let v = smasim::config::force_or_weight(text)
+        .map(|p| p.value)
+        .map_err(|e| smasim::Error::Input(format!("--{flag} `{text}`: {e}")))?;
+    within(flag, text, v, smasim::units::Dimension::Force, lo, hi)
+}
+
+/// `v` (from `text` for `--flag`) if it lies in [lo, hi], else an error that names the range.
+fn within(
+    flag: &str,
+    text: &str,
+    v: f64,
+    dim: smasim::units::Dimension,
+    lo: f64,
+    hi: f64,
+) -> Result<f64, smasim::Error> {
     if v >= lo && v <= hi {
         return Ok(v);
     }

@@ -2,7 +2,8 @@
 //! stroke, envelope and speed requirements, ranked (LGH97 §4.1); speeds from transient simulations.
 
 use super::common::{
-    finite_json, material, medium, out_dir, preset_model, print_json, quantity_in, report_written,
+    finite_json, force_in, material, medium, out_dir, preset_model, print_json, quantity_in,
+    report_written,
 };
 use clap::{Args, Subcommand};
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
@@ -32,7 +33,7 @@ pub struct DesignArgs {
     /// What to design: woven (the default) or wire (straight wires and bundles against a bias)
     #[arg(long, default_value = "woven")]
     pub kind: String,
-    /// Woven: least hot pull at the extended end of the stroke; wire: the working load lifted over the whole stroke ("5 N")
+    /// Woven: the least hot pull over the whole stroke (only at its extended end with --force-at extended); wire: the working load lifted over the whole stroke. A force ("5 N") or a hanging mass ("300 g", its weight m g)
     #[arg(long)]
     pub force: Option<String>,
     /// Stroke ("0.3 mm")
@@ -412,13 +413,7 @@ fn requirement(args: &DesignArgs) -> Result<Requirement, Error> {
         10.0,
     )?;
     let mut req = Requirement::new(
-        quantity_in(
-            "force",
-            &need("force", &args.force)?,
-            Dimension::Force,
-            0.0,
-            1e6,
-        )?,
+        force_in("force", &need("force", &args.force)?, 0.0, 1e6)?,
         quantity_in(
             "stroke",
             &need("stroke", &args.stroke)?,

@@ -2,7 +2,8 @@
 //! an antagonist, each design simulated over its cycles and written as `designs/NN.toml`.
 
 use super::common::{
-    finite_json, material, medium, out_dir, preset_model, print_json, quantity_in, report_written,
+    finite_json, force_in, material, medium, out_dir, preset_model, print_json, quantity_in,
+    report_written,
 };
 use super::design::DesignArgs;
 use smasim::design::wire::{
@@ -60,7 +61,7 @@ pub fn wire_inputs(args: &DesignArgs) -> Result<(WireRequirement, WireSpace), Er
         .ok_or_else(|| Error::Input("design needs --stroke".into()))?;
     let bias: Bias = args.bias.parse()?;
     let mut req = WireRequirement::new(
-        quantity_in("force", force, Dimension::Force, 0.0, 1e5)?,
+        force_in("force", force, 0.0, 1e5)?,
         quantity_in("stroke", stroke, Dimension::Length, 1e-7, 10.0)?,
         bias,
     );
