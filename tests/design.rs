@@ -1301,3 +1301,43 @@ fn drive_scaled_multiplies_currents_only() {
         assert_eq!(table.scaled(2.0).current(t), 2.0 * table.current(t));
     }
 }
+
+#[test]
+fn wire_infeasibility_message_names_each_limit_the_miss_and_the_value_that_passes() {
+    use smasim::design::wire::{infeasible_message, Bias, WireRequirement, WireStats};
+    let mut req = WireRequirement::new(2.941995, 5e-3, Bias::Weight);
+    req.frequency = Some(0.5);
+    req.max_total_strain = Some(0.045);
+    let mut s = WireStats {
+        candidates: 96,
+        rejected_strain: 3,
+        rejected_total_strain: 2,
+        rejected_stress: 40,
+        rejected_speed: 51,
+        ..WireStats::default()
+    };
+    s.closest.working_strain = Some(0.0531);
+    s.closest.total_strain = Some(0.04912);
+    s.closest.stress_Pa = Some(187.29e6);
+    s.closest.cycle_time_s = Some(3.1);
+    let m = infeasible_message(&s, &req);
+    assert!(
+        m.starts_with("none of 96 candidates meets the requirement: "),
+        "{m}"
+    );
+    // each miss at three digits, each passing value rounded the way that passes it:
+    // 5.31 % up, 4.912 % up to 4.92 %, 187.29 MPa up to 188 MPa, 1/3.1 s = 0.32258 Hz down
+    for want in [
+        "3 stroke more working strain than --max-strain 4 % (the nearest needs 5.31 %: --max-strain 5.31 % would pass it",
+        "2 strain beyond --max-total-strain 4.5 % cold (the nearest needs 4.91 %: --max-total-strain 4.92 % would pass it",
+        "40 above --max-stress 172 MPa (the nearest needs 187 MPa: more or thicker wires (--count, --fiber) lower it; --max-stress 188 MPa would pass it)",
+        "51 too slow: the fastest cycle (on-time and return) takes 3.1 s > the 2 s period at --frequency 0.5 Hz (--frequency 0.322 Hz would pass it)",
+    ] {
+        assert!(m.contains(want), "{want}\nnot in\n{m}");
+    }
+    // limits that rejected nothing are not mentioned
+    assert!(
+        !m.contains("--max-length") && !m.contains("do not return"),
+        "{m}"
+    );
+}

@@ -371,6 +371,7 @@ struct WireCase {
     max_voltage: Option<f64>,
     max_current: Option<f64>,
     max_length: Option<f64>,
+    max_total_strain: Option<f64>,
     /// The law and κ the material's preset defaults to, which the written file must state.
     law: Sublayers,
     kappa: f64,
@@ -378,7 +379,7 @@ struct WireCase {
 
 /// Re-simulates every written design of a case from its configuration file and checks each stated
 /// requirement against the simulation and the model's own mechanics, not the search's numbers.
-fn check_wire_case(case: &WireCase) -> usize {
+fn check_wire_case(case: &WireCase) -> Vec<serde_json::Value> {
     let tmp = tempfile::tempdir().unwrap();
     let out = tmp.path().to_str().unwrap();
     let mut args = vec!["design", "--kind", "wire", "--json", "--out", out];
@@ -431,14 +432,27 @@ fn check_wire_case(case: &WireCase) -> usize {
         if let Some(t) = case.max_fall {
             assert!(sm.fall_time_s.unwrap() <= t, "{what}");
         }
-        // the long-life limits, on by default
+        // the long-life limits, on by default: 172 MPa, and 4 % of working strain, what the
+        // cycles stroke (largest less least strain); the total strain only where it is asked for
         assert!(
             sm.peak_stress_Pa <= 172e6,
             "{what}: {} Pa",
             sm.peak_stress_Pa
         );
         let strain = run.samples.iter().map(|s| s.strain).fold(0.0, f64::max);
-        assert!(strain <= 0.04, "{what}: strain {strain}");
+        let least = run
+            .samples
+            .iter()
+            .map(|s| s.strain)
+            .fold(f64::INFINITY, f64::min);
+        assert!(
+            strain - least <= 0.04,
+            "{what}: working strain {}",
+            strain - least
+        );
+        if let Some(total) = case.max_total_strain {
+            assert!(strain <= total, "{what}: total strain {strain}");
+        }
         // the supply
         for s in &run.samples {
             if let Some(i) = case.max_current {
@@ -502,14 +516,13 @@ fn check_wire_case(case: &WireCase) -> usize {
             assert!(net >= case.force, "{what}: {net} N at {l} m");
         }
     }
-    designs.len()
+    designs.clone()
 }
 
 #[test]
 fn wire_designs_resimulated_from_their_configurations_meet_every_requirement() {
-    // Flexinol LT on its transformation-strain law (κ = 3, σ_ref = 172 MPa): the 4 % strain limit
-    // keeps the cold rest stress under about 41 MPa (σ/E_M + H(σ) reaches 4 % there), where M_f is
-    // shifted 13 K down to 29 °C: the wires return in seconds, hence the slow cycles asked for
+    // Flexinol LT on its transformation-strain law: the spring is sized to 172 MPa hot, the wire long
+    // enough that its cycles stroke within 4 % working strain
     let spring = WireCase {
         args: vec![
             "--force",
@@ -538,6 +551,7 @@ fn wire_designs_resimulated_from_their_configurations_meet_every_requirement() {
         max_voltage: Some(6.0),
         max_current: Some(1.5),
         max_length: Some(0.2),
+        max_total_strain: None,
         law: Sublayers::Transformation,
         kappa: 3.0,
     };
@@ -565,6 +579,7 @@ fn wire_designs_resimulated_from_their_configurations_meet_every_requirement() {
         max_voltage: None,
         max_current: None,
         max_length: None,
+        max_total_strain: None,
         law: Sublayers::Transformation,
         kappa: 3.0,
     };
@@ -599,11 +614,45 @@ fn wire_designs_resimulated_from_their_configurations_meet_every_requirement() {
         max_voltage: None,
         max_current: None,
         max_length: None,
+        max_total_strain: None,
         law: Sublayers::Parallel,
         kappa: 6.2,
     };
-    for case in [&spring, &weight, &antagonist] {
-        assert!(check_wire_case(case) >= 2, "{:?}", case.args);
+    // a total-strain limit, where asked: the spring then rests the cold wire at it (σ/E_M + H(σ)
+    // reaches 4 % at about 41 MPa), where M_f is shifted about 13 K down and the wires return in
+    // seconds, hence the slow cycles
+    let total = WireCase {
+        args: vec![
+            "--force",
+            "2 N",
+            "--stroke",
+            "5 mm",
+            "--fiber",
+            "127 um,150 um",
+            "--count",
+            "3..4",
+            "--max-total-strain",
+            "4 %",
+            "--frequency",
+            "0.1 Hz",
+            "--top",
+            "3",
+        ],
+        force: 2.0,
+        stroke: 5e-3,
+        ambient: 293.15,
+        frequency: Some(0.1),
+        max_rise: None,
+        max_fall: None,
+        max_voltage: None,
+        max_current: None,
+        max_length: None,
+        max_total_strain: Some(0.04),
+        law: Sublayers::Transformation,
+        kappa: 3.0,
+    };
+    for case in [&spring, &weight, &antagonist, &total] {
+        assert!(check_wire_case(case).len() >= 2, "{:?}", case.args);
     }
     // the Flexinol antagonist, every candidate simulated: none returns when cooled
     let out = smasim(&[
@@ -625,13 +674,16 @@ fn wire_designs_resimulated_from_their_configurations_meet_every_requirement() {
     ]);
     assert_eq!(out.status.code(), Some(1));
     let err = String::from_utf8_lossy(&out.stderr);
-    assert!(err.contains("4 it does not return when cooled"), "{err}");
+    assert!(
+        err.contains("4 do not return when cooled (a lower --ambient, another --bias"),
+        "{err}"
+    );
 }
 
 #[test]
 fn a_dead_weight_rests_the_cold_wire_where_martensite_formed_under_it_carries_it() {
-    // 2 N on two 200 µm wires: σ = 2 N / (2 π (100 µm)²) = 31.83 MPa (well under the 4 % strain
-    // limit, which the preset's H(σ) reaches cold at about 41 MPa), so at 20 °C the cold wire is
+    // 2 N on two 200 µm wires: σ = 2 N / (2 π (100 µm)²) = 31.83 MPa (its full stroke, cold less
+    // hot, 3.54 %, within the 4 % working-strain limit), so at 20 °C the cold wire is
     // ξ = 0.98232 martensite (u = 33.61 °C) formed under that stress and rests at
     // ε = 0.98232 (0.1553 % + 3.5392 %) + 0.01768 × 0.0887 % = 3.6308 % (hand calculation)
     // whatever else is chosen
@@ -665,6 +717,160 @@ fn a_dead_weight_rests_the_cold_wire_where_martensite_formed_under_it_carries_it
     let la = 1.1 * 4e-3 / (want - sigma / 35.9e9);
     let got_la = d["memorized_length_m"].as_f64().unwrap();
     assert!((got_la - la).abs() < 1e-9 * la, "{got_la} vs {la}");
+    // the working strain its cycles stroke: at least the stroke over l_A, at most the whole
+    // change from cold to hot, ε_e − σ/E_A = 3.5421 %
+    let w = d["recoverable_strain"].as_f64().unwrap();
+    assert!(w >= 4e-3 / la * (1.0 - 1e-9), "{w}");
+    assert!(w <= (want - sigma / 35.9e9) * (1.0 + 1e-6), "{w}");
+}
+
+/// By hand on a preset's transformation-strain law (PHYSICS §2, §3.6), from its parameters: the
+/// cold rest strain of a wire at stress σ (Pa) and ambient T∞ (K), ε = σ ((1 − ξ)/E_A + ξ/E_M) +
+/// ξ H(σ), H = H_sat (1 − exp(−σ/σ_H)), ξ on Ikuta's cooling branch 1/(1 + exp[κ (u − (M_s +
+/// M_f)/2)/(M_s − M_f)]) at u = T∞ − (σ − σ_ref)/C_M; valid where the detwinning strain of the
+/// trilinear curve, D(σ) = ε_M(σ) − σ/E_M, is below H(σ) (asserted).
+fn cold_rest_strain(preset: &str, sigma: f64, ambient: f64) -> f64 {
+    let p = smasim::config::preset(preset).unwrap();
+    let m = &p.material;
+    let (e_a, e_m) = (m.austenite_modulus, m.martensite_modulus);
+    let u = ambient - (sigma - m.reference_stress) / m.stress_slope_martensite;
+    let (ms, mf) = (m.martensite_start, m.martensite_finish);
+    let xi = 1.0 / (1.0 + (p.kappa.unwrap() * (u - 0.5 * (ms + mf)) / (ms - mf)).exp());
+    let h = m.transformation_strain_max * (1.0 - (-sigma / m.orientation_stress).exp());
+    let (sy, et, el, ed) = (
+        m.detwinning_stress,
+        m.plateau_modulus,
+        m.transformation_strain,
+        m.detwinned_modulus,
+    );
+    let eps_m = if sigma <= sy {
+        sigma / e_m
+    } else if sigma <= sy + et * el {
+        sy / e_m + (sigma - sy) / et
+    } else {
+        sy / e_m + el + (sigma - sy - et * el) / ed
+    };
+    assert!(eps_m - sigma / e_m < h, "D(σ) ≥ H(σ) at {sigma} Pa");
+    sigma * ((1.0 - xi) / e_a + xi / e_m) + xi * h
+}
+
+#[test]
+fn a_wire_whose_full_stroke_passes_the_working_strain_limit_is_made_long_enough() {
+    // 300 g on one 150 µm wire: σ = 0.3 × 9.80665 N / (π (75 µm)²) = 166.5 MPa; fully hot it would
+    // stroke u = ε_e − σ/E_A, 4.45 % on the LT preset, past the 4 % working-strain limit
+    let sigma = 0.3 * 9.80665 / (std::f64::consts::PI * 75e-6 * 75e-6);
+    assert!((sigma - 166.48e6).abs() < 0.01e6, "{sigma}");
+    let e_e = cold_rest_strain("flexinol-lt", sigma, 293.15);
+    let u = e_e - sigma / 35.9e9;
+    let run = |extra: &[&str]| {
+        let tmp = tempfile::tempdir().unwrap();
+        let mut args = vec![
+            "design",
+            "--kind",
+            "wire",
+            "--bias",
+            "weight",
+            "--force",
+            "300 g",
+            "--stroke",
+            "5 mm",
+            "--fiber",
+            "150 um",
+            "--count",
+            "1",
+            "--json",
+            "--out",
+            tmp.path().to_str().unwrap(),
+        ];
+        args.extend(extra);
+        json(&smasim(&args))["designs"][0].clone()
+    };
+    // a limit above u: the shortest wire that gives the stroke fully hot, l_A = 1.1 S/u, which
+    // its cycles stroke at most
+    let d = run(&["--max-strain", "5 %"]);
+    assert!(u > 0.04 && u < 0.05, "{u}");
+    let got = d["prestrain"].as_f64().unwrap();
+    assert!((got - e_e).abs() < 1e-9, "{got} vs {e_e}");
+    let la = d["memorized_length_m"].as_f64().unwrap();
+    assert!((la - 1.1 * 5e-3 / u).abs() < 1e-9 * la, "{la}");
+    let w = d["recoverable_strain"].as_f64().unwrap();
+    assert!(w >= 5e-3 / la && w <= u * (1.0 + 1e-6), "{w}");
+    // the default 4 %: the wire is at least 1.1 S/4 % long and its cycles stroke within 4 %, its
+    // stroke stopped by the on-time short of the full u
+    let d = run(&[]);
+    let la = d["memorized_length_m"].as_f64().unwrap();
+    assert!(la >= 1.1 * 5e-3 / 0.04, "{la}");
+    let w = d["recoverable_strain"].as_f64().unwrap();
+    assert!(w >= 5e-3 / la && w <= 0.04, "{w}");
+    assert!(d["simulated_stroke_m"].as_f64().unwrap() >= 5e-3);
+    assert!((d["peak_stress_Pa"].as_f64().unwrap() - sigma).abs() < 1e-3 * sigma);
+}
+
+#[test]
+fn ordinary_wire_jobs_get_designs_at_the_stress_vendors_rate() {
+    // 300 g over 5 mm (at 0.5 Hz too) and 5 N over 8 mm with the defaults: designs that rest and
+    // pull at 100–172 MPa (a practitioner's 4 × 76 µm or 1 × 150 µm at 150–170 MPa for 300 g),
+    // their cycles within 4 % of working strain; each re-simulated from its file
+    let jobs: [(&[&str], f64, f64, Option<f64>); 3] = [
+        (
+            &["--force", "300 g", "--stroke", "5 mm"],
+            0.3 * 9.80665,
+            5e-3,
+            None,
+        ),
+        (
+            &[
+                "--force",
+                "300 g",
+                "--stroke",
+                "5 mm",
+                "--frequency",
+                "0.5 Hz",
+            ],
+            0.3 * 9.80665,
+            5e-3,
+            Some(0.5),
+        ),
+        (&["--force", "5 N", "--stroke", "8 mm"], 5.0, 8e-3, None),
+    ];
+    for (args, force, stroke, frequency) in jobs {
+        let mut args = args.to_vec();
+        args.extend(["--top", "2"]);
+        let case = WireCase {
+            args,
+            force,
+            stroke,
+            ambient: 293.15,
+            frequency,
+            max_rise: None,
+            max_fall: None,
+            max_voltage: None,
+            max_current: None,
+            max_length: None,
+            max_total_strain: None,
+            law: Sublayers::Transformation,
+            kappa: 3.0,
+        };
+        for d in check_wire_case(&case) {
+            let what = format!("{:?}: {} × {} m", case.args, d["count"], d["diameter_m"]);
+            for key in ["rest_stress_Pa", "peak_stress_Pa"] {
+                let sig = d[key].as_f64().unwrap();
+                assert!((100e6..=172e6).contains(&sig), "{what}: {key} {sig}");
+            }
+            let la = d["memorized_length_m"].as_f64().unwrap();
+            let w = d["recoverable_strain"].as_f64().unwrap();
+            assert!(w <= 0.04 && w >= stroke / la, "{what}: {w}");
+            assert!(
+                (d["force_N"].as_f64().unwrap() - force).abs() < 1e-12,
+                "{what}"
+            );
+            // the cold rest as the closed form has it at the rest stress
+            let e_e =
+                cold_rest_strain("flexinol-lt", d["rest_stress_Pa"].as_f64().unwrap(), 293.15);
+            let got = d["prestrain"].as_f64().unwrap();
+            assert!((got - e_e).abs() < 1e-9, "{what}: {got} vs {e_e}");
+        }
+    }
 }
 
 #[test]
@@ -709,6 +915,101 @@ fn wire_design_with_no_feasible_candidate_exits_1_and_says_why() {
             String::from_utf8_lossy(&out.stderr)
         );
     }
+}
+
+/// A failing `design --kind wire --bias weight` run of one bundle: its stderr.
+fn infeasible_weight(
+    force: &str,
+    stroke: &str,
+    fiber: &str,
+    count: &str,
+    extra: &[&str],
+) -> String {
+    let tmp = tempfile::tempdir().unwrap();
+    let mut args = vec![
+        "design", "--kind", "wire", "--bias", "weight", "--force", force, "--stroke", stroke,
+        "--fiber", fiber, "--count", count, "--out",
+    ];
+    args.push(tmp.path().to_str().unwrap());
+    args.extend(extra);
+    let out = smasim(&args);
+    assert_eq!(out.status.code(), Some(1), "{args:?}");
+    String::from_utf8_lossy(&out.stderr).into_owned()
+}
+
+#[test]
+fn wire_infeasibility_says_how_far_the_nearest_candidate_misses_each_limit() {
+    // stress: 1 N on one 76 µm wire is 1 N/(π (38 µm)²) = 220.4 MPa
+    let sigma = 1.0 / (std::f64::consts::PI * 38e-6 * 38e-6);
+    assert!((sigma - 220.44e6).abs() < 0.01e6);
+    let err = infeasible_weight("1 N", "4 mm", "76 um", "1", &[]);
+    assert!(
+        err.contains(&format!(
+            "1 above --max-stress 172 MPa (the nearest needs {:.0} MPa",
+            sigma * 1e-6
+        )) && err.contains(&format!(
+            "--max-stress {:.0} MPa would pass it",
+            (sigma * 1e-6).ceil()
+        )),
+        "{err}"
+    );
+    // total strain, where asked: 2 N on two 200 µm wires rest at 3.6308 % (the hand calculation
+    // of the dead-weight test above)
+    let sigma = 2.0 / (2.0 * std::f64::consts::PI * 100e-6 * 100e-6);
+    let e_e = flexinol_lt_cold_strain(sigma, 20.0);
+    assert!((e_e - 0.036308).abs() < 1e-6);
+    let err = infeasible_weight("2 N", "4 mm", "200 um", "2", &["--max-total-strain", "3 %"]);
+    assert!(
+        err.contains("1 strain beyond --max-total-strain 3 % cold (the nearest needs 3.63 %")
+            && err.contains("--max-total-strain 3.64 % would pass it"),
+        "{err}"
+    );
+    // length: the same wires are l_A (1 + ε_e) = 1.1 S/(ε_e − σ/E_A) (1 + ε_e) = 128.7 mm long
+    let length = 1.1 * 4e-3 / (e_e - sigma / 35.9e9) * (1.0 + e_e);
+    assert!((length - 0.12873).abs() < 1e-5, "{length}");
+    let err = infeasible_weight("2 N", "4 mm", "200 um", "2", &["--max-length", "100 mm"]);
+    assert!(
+        err.contains(&format!(
+            "1 longer than --max-length 100 mm (the shortest is {:.0} mm: --max-length {:.0} mm would pass it",
+            length * 1e3,
+            (length * 1e3).ceil()
+        )),
+        "{err}"
+    );
+    // speed: the cycle the candidate needs, and the frequency that allows it, as the JSON has it
+    let tmp = tempfile::tempdir().unwrap();
+    let out = smasim(&[
+        "design",
+        "--kind",
+        "wire",
+        "--bias",
+        "weight",
+        "--force",
+        "300 g",
+        "--stroke",
+        "5 mm",
+        "--fiber",
+        "150 um",
+        "--count",
+        "1",
+        "--frequency",
+        "1 Hz",
+        "--json",
+        "--out",
+        tmp.path().to_str().unwrap(),
+    ]);
+    assert_eq!(out.status.code(), Some(1));
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    let cycle = v["stats"]["closest"]["cycle_time_s"].as_f64().unwrap();
+    assert!(cycle > 1.0, "{cycle}");
+    let err = String::from_utf8_lossy(&out.stderr);
+    let f = (1.0 / cycle * 1e3).floor() / 1e3;
+    assert!(
+        err.contains("1 too slow: the fastest cycle (on-time and return) takes")
+            && err.contains("> the 1 s period at --frequency 1 Hz")
+            && err.contains(&format!("(--frequency {f} Hz would pass it)")),
+        "{err}"
+    );
 }
 
 #[test]
@@ -774,6 +1075,42 @@ fn design_force_takes_a_hanging_mass_as_its_weight() {
             "{err}"
         );
     }
+}
+
+#[test]
+fn design_help_says_what_the_force_and_the_strain_limits_are() {
+    let out = smasim(&["design", "--help"]);
+    let help = String::from_utf8_lossy(&out.stdout).replace('\n', " ");
+    let help = help.split_whitespace().collect::<Vec<_>>().join(" ");
+    assert!(
+        !help.contains("least hot pull at the extended end of the stroke"),
+        "{help}"
+    );
+    assert!(
+        help.contains("the least hot pull over the whole stroke (only at its extended end with --force-at extended)"),
+        "{help}"
+    );
+    assert!(help.contains("hanging mass (\"300 g\""), "{help}");
+    assert!(
+        help.contains("wire: the working (recoverable) strain a cycle strokes"),
+        "{help}"
+    );
+    assert!(help.contains("--max-total-strain"), "{help}");
+    // a wire's total-strain limit is no woven limit
+    let out = smasim(&[
+        "design",
+        "--force",
+        "5 N",
+        "--stroke",
+        "0.3 mm",
+        "--diameter",
+        "6 mm",
+        "--length",
+        "13 mm",
+        "--max-total-strain",
+        "4 %",
+    ]);
+    assert_eq!(out.status.code(), Some(2));
 }
 
 #[test]

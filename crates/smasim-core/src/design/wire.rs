@@ -6,20 +6,29 @@
 //! branch, a working load F that must be lifted over the whole stroke S (the least net pull
 //! anywhere on it, which for every bias is at the contracted end L_c = L_e − S):
 //! - weight: the cold wire rests where n s σ_M(ε_e) = F; hot it holds F at σ_A⁻¹(F/(n s));
-//! - spring (k, P): the cold wire rests at the strain limit, P = n s σ_M(ε_e) − F, k = P/(r S) for
-//!   a preload deflection of r strokes; the hot pull at L_c must reach F + P + k S;
-//! - antagonist: two identical wires with L₁ + L₂ fixed, both at ε₀ cold; the net pull of the hot
-//!   one over the cold one, n s [σ_A(ε₀ − u) − σ_M(ε₀ + u)], must stay ≥ F up to u = S/l_A, and the
-//!   cold one must stay under the strain limit at the hot equilibrium.
+//! - spring (k, P): P = n s σ_M(ε_e) − F, k = P/(r S) for a preload deflection of r strokes, the
+//!   cold rest stress chosen so the stress at the hot equilibrium is the stress limit (or the cold
+//!   rest strain at the total-strain limit, where that is lower); the hot pull at L_c must reach
+//!   F + P + k S;
+//! - antagonist: two identical wires with L₁ + L₂ fixed, both at ε₀ cold, ε₀ chosen as the
+//!   spring's rest; the net pull of the hot one over the cold one, n s [σ_A(ε₀ − u) − σ_M(ε₀ + u)],
+//!   must stay ≥ F up to u = S/l_A.
 //!
-//! The memorized length l_A is then (1 + margin) times the shortest that gives the stroke, the
-//! rest (extended) length L_e = l_A (1 + ε_e). The wiring (parallel paths P dividing n) is chosen so
-//! the terminal current P i and voltage (n/P) i R_wire fit the supply.
+//! The limits are the vendors' (Dynalloy: 3–5 % working deformation at 172 MPa): the stress hot,
+//! the working strain (cold minus hot, what a cycle strokes) and, only where asked, the total cold
+//! strain from the memorized length. With u the strain change that gives the stroke fully hot, the
+//! memorized length is l_A = (1 + margin) S / min(u, ε_w,max): the shortest that gives the stroke,
+//! and where a full stroke would pass the working-strain limit, the shortest whose stroke S is
+//! within it (the on-time then stops the wire at the stroke); the rest (extended) length is
+//! L_e = l_A (1 + ε_e). The wiring (parallel paths P dividing n) is chosen so the terminal current
+//! P i and voltage (n/P) i R_wire fit the supply.
 //!
 //! # Timing (simulated)
 //! Every sized candidate is simulated (`sim::simulate`) as it will be written: heated from cold at
 //! its drive until the stroke reaches S (the on-time is 1.1 times that), then cycled by a PWM
-//! drive for [`CYCLES`] periods; every cycle must reach the stroke and return under 10 % of it.
+//! drive for [`CYCLES`] periods; every cycle must reach the stroke and return under 10 % of it, and
+//! its peak stress, working strain (largest less least strain) and total strain stay within the
+//! limits.
 //! Rise and fall times are `simulate`'s (`summary.rise_time_s`, `summary.fall_time_s`), energy per
 //! cycle is the electrical energy over the cycles.
 
@@ -41,13 +50,36 @@ use std::f64::consts::PI;
 pub const CYCLES: u32 = 3;
 /// On-time over the time the stroke first reaches S: heating margin.
 pub const ON_TIME_FACTOR: f64 = 1.1;
+/// Least on-time over the time the stroke first reaches S, where a longer one would stroke more
+/// working strain than the limit.
+pub const ON_TIME_MIN_FACTOR: f64 = 1.005;
+/// Output intervals of a written design's run (and of the runs that check it).
+pub const SAMPLES: f64 = 2000.0;
+/// Output intervals of the search's first heating run (whose samples time the stroke).
+const HEAT_SAMPLES: f64 = 1000.0;
+/// Output intervals of the search's probing runs (the pulse, the on-times tried).
+const PROBE_SAMPLES: f64 = 400.0;
+/// Working strain the probing runs keep within, as a fraction of the limit (their coarser samples
+/// can miss a little of the extremes the written run shows).
+const PROBE_STRAIN_USE: f64 = 0.995;
 /// Period over on-time + fall time when no frequency is given.
 pub const PERIOD_FACTOR: f64 = 1.1;
 /// A cycle has returned when its stroke is back under this fraction of the required stroke.
 pub const RETURN_FRACTION: f64 = 0.1;
-/// Strain the spring and antagonist designs rest at, as a fraction of the strain limit (so the
-/// rounding of a written configuration cannot put them over it).
+/// Strain the spring and antagonist designs rest at, as a fraction of the total-strain limit (so
+/// the rounding of a written configuration cannot put them over it).
 const STRAIN_USE: f64 = 0.995;
+/// Hot stress the spring and antagonist designs are sized to, as a fraction of the stress limit.
+const STRESS_USE: f64 = 0.995;
+/// Times a candidate is tried, lengthened, to bring its simulated working strain within the limit.
+const LENGTHEN_ATTEMPTS: usize = 3;
+/// The working strain a lengthened candidate aims at, as a fraction of the probes' limit.
+const LENGTHEN_AIM: f64 = 0.995;
+/// The exponent p of the working strain's fall with the length, w ∝ l_A^-p, until two attempts
+/// measure it (0.8–0.9 on the Flexinol presets, where the least on-time binds).
+const LENGTHEN_EXPONENT: f64 = 0.8;
+/// Largest cold rest strain the antagonist's rest is searched up to, –.
+const MAX_REST_STRAIN: f64 = 0.2;
 
 /// What returns the wire when it cools.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize)]
@@ -157,17 +189,23 @@ pub struct WireRequirement {
     /// Ambient T∞, K.
     pub ambient: f64,
     pub cooling: Cooling,
-    /// Largest wire stress, Pa (None: lifted).
+    /// Largest wire stress, hot (at the hot equilibrium) or anywhere in a simulated cycle, Pa
+    /// (None: lifted; the spring and antagonist are then sized to the long-life stress).
     pub max_stress: Option<f64>,
-    /// Largest strain from the memorized length (bounds the recoverable strain), –.
+    /// Largest working strain: the recoverable strain a cycle strokes, cold less hot (largest less
+    /// least strain of the simulated cycles), –.
     pub max_strain: f64,
+    /// Largest total strain from the memorized length, cold at rest and anywhere in a simulated
+    /// cycle, – (None: not bounded).
+    pub max_total_strain: Option<f64>,
     /// The stress–strain law and kinetics the designs are sized and simulated with, which their
     /// written configurations state (a preset's `[preset] sublayers` and `kappa`).
     pub model: super::Model,
 }
 
 impl WireRequirement {
-    /// A requirement with the long-life limits (172 MPa, 4 %), 20 °C still air and no other limit.
+    /// A requirement with the long-life limits (172 MPa hot, 4 % working strain), 20 °C still air
+    /// and no other limit.
     pub fn new(force: f64, stroke: f64, bias: Bias) -> Self {
         WireRequirement {
             force,
@@ -183,6 +221,7 @@ impl WireRequirement {
             cooling: Cooling::Natural(crate::model::thermal::Fluid::Air),
             max_stress: Some(crate::constants::LONG_LIFE_STRESS),
             max_strain: crate::constants::LONG_LIFE_STRAIN,
+            max_total_strain: None,
             model: super::Model::default(),
         }
     }
@@ -219,6 +258,11 @@ impl WireRequirement {
         }
         if !(self.max_strain > 0.0 && self.max_strain < 0.2) {
             return bad("max-strain must be in (0, 20 %)", self.max_strain);
+        }
+        if let Some(e) = self.max_total_strain {
+            if !(e > 0.0 && e < 0.2) {
+                return bad("max-total-strain must be in (0, 20 %)", e);
+            }
         }
         if !pos(self.ambient) {
             return bad("ambient must be > 0 K", self.ambient);
@@ -312,11 +356,13 @@ pub struct WireDesign {
 }
 
 /// Why candidates were rejected.
-#[derive(Debug, Clone, Default, PartialEq, Eq, serde::Serialize)]
+#[derive(Debug, Clone, Default, PartialEq, serde::Serialize)]
 pub struct WireStats {
     pub candidates: u64,
-    /// The cold wire would pass the strain limit (the load stretches it too far).
+    /// A simulated cycle strokes more working strain than the limit.
     pub rejected_strain: u64,
+    /// The cold wire rests, or a cycle passes, beyond the total-strain limit.
+    pub rejected_total_strain: u64,
     /// The stress limit.
     pub rejected_stress: u64,
     /// The load does not stretch the cold wire (below the detwinning stress) or cannot be lifted.
@@ -330,6 +376,40 @@ pub struct WireStats {
     /// Slower than the frequency or the rise/fall limits.
     pub rejected_speed: u64,
     pub feasible: u64,
+    /// How near the rejected candidates came to each limit.
+    pub closest: WireMisses,
+}
+
+/// For each limit, the candidate rejected by it that came nearest: the least value it needed (SI;
+/// absent where no candidate was rejected by that limit, or none with a value).
+#[allow(non_snake_case)]
+#[derive(Debug, Clone, Default, PartialEq, serde::Serialize)]
+pub struct WireMisses {
+    /// Working strain, –.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub working_strain: Option<f64>,
+    /// Total strain, –.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub total_strain: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub stress_Pa: Option<f64>,
+    /// Rest length, m.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub length_m: Option<f64>,
+    /// On-time plus the time to return, against the period 1/f, s.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub cycle_time_s: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub rise_time_s: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub fall_time_s: Option<f64>,
+}
+
+/// The least of a kept value and a new one.
+fn least(kept: &mut Option<f64>, v: f64) {
+    if v.is_finite() && kept.is_none_or(|k| v < k) {
+        *kept = Some(v);
+    }
 }
 
 /// The result of a wire search.
@@ -355,14 +435,23 @@ struct Sized {
     rest_stress: f64,
 }
 
+/// Why a candidate fails, with what it needed (SI) where that is known.
 enum Reject {
-    Strain,
-    Stress,
+    /// The working strain of its simulated cycles.
+    Strain(f64),
+    /// Its total strain, cold at rest or in a simulated cycle.
+    TotalStrain(f64),
+    /// Its stress, hot or in a simulated cycle.
+    Stress(f64),
     Force,
-    Length,
+    /// Its rest length.
+    Length(f64),
     Supply,
     Return,
-    Speed,
+    /// On-time plus return against the period (None: a later cycle did not return within it).
+    Cycle(Option<f64>),
+    Rise(f64),
+    Fall(f64),
 }
 
 /// Root of a monotone g on [a, b] with a sign change (Brent, `roots` crate).
@@ -374,6 +463,9 @@ fn root<G: FnMut(f64) -> f64>(g: G, a: f64, b: f64) -> Option<f64> {
     roots::find_root_brent(a, b, g, &mut conv).ok()
 }
 
+/// Sizes a bundle of `count` wires of `diameter` (and a spring of preload deflection `travel`
+/// strokes) statically, its memorized length `lengthen` times the one of the module's sizing.
+#[allow(clippy::too_many_arguments)]
 fn size(
     m: &Material,
     law: &Constitutive,
@@ -382,6 +474,7 @@ fn size(
     diameter: f64,
     count: u32,
     travel: f64,
+    lengthen: f64,
 ) -> std::result::Result<Sized, Reject> {
     let ns = count as f64 * PI * diameter * diameter / 4.0;
     let hot = |e: f64| law.stress(e, 0.0).stress;
@@ -411,35 +504,79 @@ fn size(
     let stretched = |e: f64, (xi, eps_t): (f64, f64)| law.stress_with(e, xi, eps_t).stress;
     let f = req.force;
     let s = req.stroke;
-    let sig_max = req.max_stress.unwrap_or(f64::INFINITY);
-    let e_lim = req.max_strain * STRAIN_USE;
+    let sig_max = req.max_stress;
+    // the stress the spring and antagonist are sized to at their hot equilibrium: the limit, or
+    // where it is lifted the long-life stress (unless a total-strain limit sets the rest alone)
+    let sig_t = match (sig_max, req.max_total_strain) {
+        (Some(l), _) => Some(l * STRESS_USE),
+        (None, None) => Some(crate::constants::LONG_LIFE_STRESS * STRESS_USE),
+        (None, Some(_)) => None,
+    };
+    let e_tot = req.max_total_strain.map(|e| e * STRAIN_USE);
+    // the memorized length for a strain change u over the stroke, fully hot: l_A = (1 + margin) S /
+    // min(u, ε_w,max), the shortest that gives the stroke, and no shorter than the one whose stroke
+    // is within the working-strain limit
+    let memorized = |u: f64| lengthen * (1.0 + space.margin) * s / u.min(req.max_strain);
     let (u, prestrain, stiffness, preload, peak_stress, rest_stress) = match req.bias {
         Bias::Weight => {
             let sig = f / ns;
+            if sig_max.is_some_and(|l| sig > l) {
+                return Err(Reject::Stress(sig));
+            }
             let e_e = cold_strain(sig);
-            if e_e > e_lim {
-                return Err(Reject::Strain);
+            if req.max_total_strain.is_some_and(|l| e_e > l) {
+                return Err(Reject::TotalStrain(e_e));
             }
             let u = e_e - law.strain_at(sig, 0.0);
             (u, e_e, 0.0, 0.0, sig, sig)
         }
         Bias::Spring => {
-            let e_e = e_lim;
-            let sig_e = cold(e_e).ok_or(Reject::Strain)?;
-            let p = ns * sig_e - f;
-            if p < 0.0 {
-                return Err(Reject::Strain);
+            // at cold rest stress σ_e: P = n s σ_e − F, k = P/(r S), the strain change to the
+            // contracted end u = ε_e − σ_A⁻¹(σ_e + k S/(n s)), and the peak stress at the hot
+            // equilibrium on the linear branch, E_A (ε_e − x/l_A) = σ_e + k x/(n s)
+            let at = |sig_e: f64| {
+                let p = ns * sig_e - f;
+                let k = p / (travel * s);
+                let e_e = cold_strain(sig_e);
+                let u = e_e - law.strain_at(sig_e + k * s / ns, 0.0);
+                let la = memorized(u.max(1e-9));
+                let x = (m.austenite_modulus * e_e - sig_e)
+                    / (m.austenite_modulus / la + k / ns).max(1e-300);
+                (u, e_e, k, p, sig_e + k * x.max(0.0) / ns)
+            };
+            let sig_f = f / ns;
+            if sig_max.is_some_and(|l| sig_f > l) {
+                return Err(Reject::Stress(sig_f));
             }
-            let k = p / (travel * s);
-            let u = e_e - law.strain_at(sig_e + k * s / ns, 0.0);
+            let by_stress = sig_t.map(|t| {
+                if at(sig_f).4 >= t {
+                    sig_f
+                } else {
+                    // in units of t, so Brent's tolerance is reachable
+                    root(|z| at(z * t).4 / t - 1.0, sig_f / t, 1.0).map_or(sig_f, |z| z * t)
+                }
+            });
+            let by_strain = match e_tot {
+                Some(l) => {
+                    let sig = cold(l).ok_or(Reject::TotalStrain(f64::NAN))?;
+                    if sig < sig_f {
+                        return Err(Reject::TotalStrain(cold_strain(sig_f)));
+                    }
+                    Some(sig)
+                }
+                None => None,
+            };
+            // the lower of the two rests (one of them is always set)
+            let sig_e = by_stress
+                .into_iter()
+                .chain(by_strain)
+                .reduce(f64::min)
+                .unwrap_or(sig_f);
+            let (u, e_e, k, p, peak) = at(sig_e);
             if u <= 0.0 {
                 return Err(Reject::Force);
             }
-            // hot equilibrium on the linear branch: E_A (ε_e − x/l_A) = σ_e + k x/(n s)
-            let la = (1.0 + space.margin) * s / u;
-            let x = (m.austenite_modulus * e_e - sig_e)
-                / (m.austenite_modulus / la + k / ns).max(1e-300);
-            (u, e_e, k, p, sig_e + k * x.max(0.0) / ns, sig_e)
+            (u, e_e, k, p, peak, sig_e)
         }
         Bias::Antagonist => {
             // hot equilibrium u_h(ε₀): σ_A(ε₀ − u) = σ_M(ε₀ + u; ε_t formed at ε₀)
@@ -449,35 +586,66 @@ fn size(
                 };
                 root(|u| hot(e0 - u) - stretched(e0 + u, st), 0.0, e0).unwrap_or(0.0)
             };
-            let e0 = root(|e0| e0 + u_h(e0) - e_lim, 1e-9, e_lim).ok_or(Reject::Strain)?;
-            let et = rest_state(e0).ok_or(Reject::Strain)?;
+            // the stress there, which grows with ε₀
+            let hot_eq =
+                |e0: f64| rest_state(e0).map_or(f64::INFINITY, |st| stretched(e0 + u_h(e0), st));
+            let by_stress = match sig_t {
+                Some(t) => {
+                    let low = 1e-9;
+                    Some(if hot_eq(low) >= t {
+                        if sig_max.is_some() {
+                            return Err(Reject::Stress(hot_eq(low)));
+                        }
+                        low
+                    } else if hot_eq(MAX_REST_STRAIN) <= t {
+                        MAX_REST_STRAIN
+                    } else {
+                        root(|e0| hot_eq(e0) / t - 1.0, low, MAX_REST_STRAIN)
+                            .ok_or(Reject::Force)?
+                    })
+                }
+                None => None,
+            };
+            let by_strain = match e_tot {
+                Some(l) => Some(
+                    root(|e0| e0 + u_h(e0) - l, 1e-9, l).ok_or(Reject::TotalStrain(f64::NAN))?,
+                ),
+                None => None,
+            };
+            // the lower of the two rests (one of them is always set)
+            let e0 = by_stress
+                .into_iter()
+                .chain(by_strain)
+                .reduce(f64::min)
+                .ok_or(Reject::Force)?;
+            let et = rest_state(e0).ok_or(Reject::Force)?;
             let net = |u: f64| ns * (hot(e0 - u) - stretched(e0 + u, et)) - f;
             if net(0.0) <= 0.0 {
                 return Err(Reject::Force);
             }
             let uh = u_h(e0);
             let u = root(net, 0.0, uh).ok_or(Reject::Force)?;
-            let sig0 = cold(e0).ok_or(Reject::Strain)?;
+            let sig0 = cold(e0).ok_or(Reject::Force)?;
             (u, e0, 0.0, 0.0, stretched(e0 + uh, et), sig0)
         }
     };
     if u <= 1e-5 {
         return Err(Reject::Force);
     }
-    if peak_stress > sig_max {
-        return Err(Reject::Stress);
+    if sig_max.is_some_and(|l| peak_stress > l) {
+        return Err(Reject::Stress(peak_stress));
     }
-    let la = (1.0 + space.margin) * s / u;
+    let la = memorized(u);
     let length = la * (1.0 + prestrain);
     if req.max_length.is_some_and(|l| length > l) {
-        return Err(Reject::Length);
+        return Err(Reject::Length(length));
     }
     // the least net pull over the stroke is at its contracted end
     let e_c = prestrain - s / la;
     let least_pull = match req.bias {
         Bias::Weight | Bias::Spring => ns * hot(e_c) - preload - stiffness * s,
         Bias::Antagonist => {
-            let st = rest_state(prestrain).ok_or(Reject::Strain)?;
+            let st = rest_state(prestrain).ok_or(Reject::Force)?;
             ns * (hot(e_c) - stretched(2.0 * prestrain - e_c, st))
         }
     };
@@ -521,6 +689,7 @@ fn scenario(
     source: DriveSource,
     drive: Drive,
     duration: f64,
+    samples: f64,
 ) -> Result<Scenario> {
     let actuator = spec(c, paths)?;
     let (load, antagonist) = match req.bias {
@@ -567,7 +736,7 @@ fn scenario(
         supply,
         simulation: SimulationSettings {
             duration,
-            output_interval: duration / 2000.0,
+            output_interval: duration / samples,
             kinetics: req.model.kinetics,
             sublayers: req.model.sublayers,
             ..SimulationSettings::default()
@@ -599,6 +768,7 @@ pub fn design_scenario(m: &Material, req: &WireRequirement, d: &WireDesign) -> R
         d.source,
         pwm(w, d.period_s, d.duty),
         CYCLES as f64 * d.period_s,
+        SAMPLES,
     )
 }
 
@@ -677,7 +847,7 @@ fn evaluate(
     let n = c.count as f64;
     let p = paths as f64;
     let i_t = p * i;
-    let sp = spec(c, paths).map_err(|_| Reject::Length)?;
+    let sp = spec(c, paths).map_err(|_| Reject::Length(length))?;
     // cold as a run starts: ξ_c at the rest stress, on the transformation-strain law its martensite
     // formed under that stress and oriented by it (the resistivity's detwinned share) [PHYSICS §1]
     let law = Constitutive::with_sublayers(m, req.model.sublayers);
@@ -699,8 +869,10 @@ fn evaluate(
         DriveSource::Current => i_t,
         DriveSource::Voltage => i_t * r_cold,
     };
-    let run = |drive: Drive, duration: f64| {
-        scenario(m, req, c, paths, space.source, drive, duration)
+    // a run sampled `samples` times (the search's probes coarser than the written file: sampling,
+    // not stepping, is most of a run's work)
+    let run = |drive: Drive, duration: f64, samples: f64| {
+        scenario(m, req, c, paths, space.source, drive, duration, samples)
             .and_then(|sc| simulate(&sc))
             .map_err(|_| Reject::Supply)
     };
@@ -714,7 +886,7 @@ fn evaluate(
     let (cc, a) = super::speed::heating_constants(m, c.diameter, &probe);
     let need = (m.austenite_finish + 40.0 - req.ambient).max(1.0);
     let horizon = (6.0 * need / (cc * i * i)).min(10.0 / a).clamp(1e-3, 600.0);
-    let heat = run(Drive::Constant { current: w }, horizon)?;
+    let heat = run(Drive::Constant { current: w }, horizon, HEAT_SAMPLES)?;
     let s = req.stroke;
     let k = heat
         .samples
@@ -736,57 +908,111 @@ fn evaluate(
             start: 0.0,
         },
         on + (10.0 / a).min(300.0),
+        PROBE_SAMPLES,
     )?;
     let fall = pulse.summary.fall_time_s.ok_or(Reject::Return)?;
-    // 3. the cycles as written; a longer period where a later cycle has not returned
-    let mut period = match req.frequency {
+    // 3. the cycles as written at an on-time; a longer period where a later cycle has not returned
+    let period = match req.frequency {
         Some(f) => {
             let t = 1.0 / f;
             if on + fall > t {
-                return Err(Reject::Speed);
+                return Err(Reject::Cycle(Some(on + fall)));
             }
             t
         }
         None => PERIOD_FACTOR * (on + fall),
     };
-    for _attempt in 0..6 {
-        let duty = (on / period).min(1.0);
-        let out = run(pwm(w, period, duty), CYCLES as f64 * period)?;
-        let cycles = cycle_strokes(&out.samples, period);
-        let reached = cycles.iter().all(|&(mx, _)| mx >= s);
-        let back = cycles.iter().all(|&(_, end)| end <= RETURN_FRACTION * s);
-        if !reached {
-            return Err(Reject::Supply);
-        }
-        if !back {
-            if req.frequency.is_some() {
-                return Err(Reject::Speed);
+    let cycles_at =
+        |on: f64, mut period: f64, samples: f64| -> std::result::Result<Trial, Reject> {
+            for _attempt in 0..6 {
+                let duty = (on / period).min(1.0);
+                let out = run(pwm(w, period, duty), CYCLES as f64 * period, samples)?;
+                let cycles = cycle_strokes(&out.samples, period);
+                if !cycles.iter().all(|&(mx, _)| mx >= s) {
+                    return Err(Reject::Supply);
+                }
+                if !cycles.iter().all(|&(_, end)| end <= RETURN_FRACTION * s) {
+                    if req.frequency.is_some() {
+                        return Err(Reject::Cycle(None));
+                    }
+                    period *= 1.3;
+                    continue;
+                }
+                let max_strain = out.samples.iter().map(|x| x.strain).fold(0.0, f64::max);
+                let min_strain = out
+                    .samples
+                    .iter()
+                    .map(|x| x.strain)
+                    .fold(f64::INFINITY, f64::min);
+                return Ok(Trial {
+                    on,
+                    period,
+                    duty,
+                    out,
+                    cycles,
+                    max_strain,
+                    working: max_strain - min_strain,
+                });
             }
-            period *= 1.3;
-            continue;
+            Err(Reject::Return)
+        };
+    // the on-time: 1.1 × t_S; where those cycles stroke more working strain than the limit (a wire
+    // longer than its full stroke needs, stopped by the drive), shorter, down to the time that
+    // reaches the stroke from cold, interpolated between the two; probed on coarse runs (kept a
+    // little inside the limit), then run as written
+    let lim = req.max_strain;
+    let probe_lim = lim * PROBE_STRAIN_USE;
+    let full = cycles_at(on, period, PROBE_SAMPLES)?;
+    let (on, period) = if full.working <= probe_lim {
+        (full.on, full.period)
+    } else {
+        let least = cycles_at(ON_TIME_MIN_FACTOR * t_s.max(1e-6), period, PROBE_SAMPLES)?;
+        if least.working > probe_lim {
+            return Err(Reject::Strain(least.working));
         }
+        let rise = full.working - least.working;
+        let between = least.on + 0.8 * (full.on - least.on) * (probe_lim - least.working) / rise;
+        match (rise > 0.0).then(|| cycles_at(between, period, PROBE_SAMPLES)) {
+            Some(Ok(t)) if t.working <= probe_lim => (t.on, t.period),
+            _ => (least.on, least.period),
+        }
+    };
+    let trial = cycles_at(on, period, SAMPLES)?;
+    if trial.working > lim {
+        return Err(Reject::Strain(trial.working));
+    }
+    {
+        let Trial {
+            on,
+            period,
+            duty,
+            out,
+            cycles,
+            max_strain,
+            working,
+        } = trial;
         let sm = &out.summary;
         let (Some(rise), Some(fall)) = (sm.rise_time_s, sm.fall_time_s) else {
             return Err(Reject::Return);
         };
-        if req.max_rise_time.is_some_and(|t| rise > t)
-            || req.max_fall_time.is_some_and(|t| fall > t)
-        {
-            return Err(Reject::Speed);
+        if req.max_rise_time.is_some_and(|t| rise > t) {
+            return Err(Reject::Rise(rise));
         }
-        let max_strain = out.samples.iter().map(|x| x.strain).fold(0.0, f64::max);
-        let min_strain = out
-            .samples
-            .iter()
-            .map(|x| x.strain)
-            .fold(f64::INFINITY, f64::min);
-        if req.max_stress.is_some_and(|lim| sm.peak_stress_Pa > lim) || max_strain > req.max_strain
-        {
-            return Err(Reject::Stress);
+        if req.max_fall_time.is_some_and(|t| fall > t) {
+            return Err(Reject::Fall(fall));
+        }
+        // the limits on the cycles as simulated: the peak stress, the working strain (what the
+        // wire strokes, largest less least strain; within the limit above) and, where asked, the
+        // total strain
+        if req.max_stress.is_some_and(|lim| sm.peak_stress_Pa > lim) {
+            return Err(Reject::Stress(sm.peak_stress_Pa));
+        }
+        if req.max_total_strain.is_some_and(|lim| max_strain > lim) {
+            return Err(Reject::TotalStrain(max_strain));
         }
         let peak_power = out.samples.iter().map(|x| x.power).fold(0.0, f64::max);
         let energy = sm.energy_J / CYCLES as f64;
-        return Ok(WireDesign {
+        Ok(WireDesign {
             bias: req.bias,
             diameter_m: c.diameter,
             count: c.count,
@@ -814,16 +1040,28 @@ fn evaluate(
             peak_stress_Pa: sm.peak_stress_Pa,
             rest_stress_Pa: c.rest_stress,
             max_strain,
-            recoverable_strain: max_strain - min_strain,
+            recoverable_strain: working,
             peak_temperature_C: sm.peak_temperature_C,
             energy_per_cycle_J: energy,
             average_power_W: energy / period,
             peak_power_W: peak_power,
             mass_kg: m.density * area * c.la * n,
             short_lived: sm.peak_stress_Pa > crate::constants::LONG_LIFE_STRESS * (1.0 + 1e-9),
-        });
+        })
     }
-    Err(Reject::Return)
+}
+
+/// One simulated set of cycles at an on-time and period.
+struct Trial {
+    on: f64,
+    period: f64,
+    duty: f64,
+    out: crate::sim::Outcome,
+    /// Per cycle, the largest stroke and the stroke at its end, m.
+    cycles: Vec<(f64, f64)>,
+    /// Largest strain from the memorized length, and the largest less the least, –.
+    max_strain: f64,
+    working: f64,
 }
 
 /// Per cycle of `period`: the largest stroke in it and the stroke at its end (the last sample
@@ -882,8 +1120,35 @@ pub fn search_wires(m: &Material, req: &WireRequirement, space: &WireSpace) -> R
             }
         }
     }
+    // sized, then simulated; where the cycles stroke more working strain w than the limit even at
+    // the least on-time (later cycles start warm and stroke further), the wire is lengthened by
+    // (w/ε_w)^(1/p), w falling about as l_A^-p (p measured from the last two attempts): the same
+    // stroke is then a smaller strain
     let one = |&(d, n, r): &(f64, u32, f64)| {
-        size(m, &law, req, space, d, n, r).and_then(|c| evaluate(m, req, space, &c))
+        let target = req.max_strain * PROBE_STRAIN_USE * LENGTHEN_AIM;
+        // (lengthening, working strain) of the last attempt, and the exponent p of w ∝ l_A^-p
+        let mut last: Option<(f64, f64)> = None;
+        let mut p = LENGTHEN_EXPONENT;
+        let mut lengthen = 1.0;
+        let mut nearest = f64::INFINITY;
+        for _ in 0..LENGTHEN_ATTEMPTS {
+            let c = size(m, &law, req, space, d, n, r, lengthen)?;
+            match evaluate(m, req, space, &c) {
+                Err(Reject::Strain(w)) => {
+                    nearest = nearest.min(w);
+                    if let Some((l0, w0)) = last {
+                        let q = (w0 / w).ln() / (lengthen / l0).ln();
+                        if q.is_finite() && q > 0.05 {
+                            p = q;
+                        }
+                    }
+                    last = Some((lengthen, w));
+                    lengthen *= (w / target).powf(1.0 / p);
+                }
+                other => return other,
+            }
+        }
+        Err(Reject::Strain(nearest))
     };
     #[cfg(feature = "parallel")]
     let results: Vec<_> = {
@@ -897,19 +1162,46 @@ pub fn search_wires(m: &Material, req: &WireRequirement, space: &WireSpace) -> R
         ..WireStats::default()
     };
     let mut designs = Vec::new();
+    let near = &mut stats.closest;
     for r in results {
         match r {
             Ok(d) => {
                 stats.feasible += 1;
                 designs.push(d);
             }
-            Err(Reject::Strain) => stats.rejected_strain += 1,
-            Err(Reject::Stress) => stats.rejected_stress += 1,
+            Err(Reject::Strain(v)) => {
+                stats.rejected_strain += 1;
+                least(&mut near.working_strain, v);
+            }
+            Err(Reject::TotalStrain(v)) => {
+                stats.rejected_total_strain += 1;
+                least(&mut near.total_strain, v);
+            }
+            Err(Reject::Stress(v)) => {
+                stats.rejected_stress += 1;
+                least(&mut near.stress_Pa, v);
+            }
             Err(Reject::Force) => stats.rejected_force += 1,
-            Err(Reject::Length) => stats.rejected_length += 1,
+            Err(Reject::Length(v)) => {
+                stats.rejected_length += 1;
+                least(&mut near.length_m, v);
+            }
             Err(Reject::Supply) => stats.rejected_supply += 1,
             Err(Reject::Return) => stats.rejected_return += 1,
-            Err(Reject::Speed) => stats.rejected_speed += 1,
+            Err(Reject::Cycle(v)) => {
+                stats.rejected_speed += 1;
+                if let Some(v) = v {
+                    least(&mut near.cycle_time_s, v);
+                }
+            }
+            Err(Reject::Rise(v)) => {
+                stats.rejected_speed += 1;
+                least(&mut near.rise_time_s, v);
+            }
+            Err(Reject::Fall(v)) => {
+                stats.rejected_speed += 1;
+                least(&mut near.fall_time_s, v);
+            }
         }
     }
     // stable: ties keep the enumeration order (thinner, fewer wires first)
@@ -934,34 +1226,150 @@ pub fn search_wires(m: &Material, req: &WireRequirement, space: &WireSpace) -> R
     })
 }
 
-/// One sentence on why no design was found.
-pub fn infeasible_message(s: &WireStats) -> String {
-    let parts = [
-        (
+/// `x` at three significant digits, rounded up (or down): a limit printed so it passes `x`.
+fn admit(x: f64, up: bool) -> String {
+    if !(x.is_finite() && x > 0.0) {
+        return format!("{x}");
+    }
+    let q = 10f64.powi(2 - x.log10().floor() as i32);
+    let v = if up { (x * q).ceil() } else { (x * q).floor() } / q;
+    crate::units::fmt_num(v)
+}
+
+/// A value at three significant digits.
+fn sig3(x: f64) -> String {
+    if !(x.is_finite() && x > 0.0) {
+        return format!("{x}");
+    }
+    let q = 10f64.powi(2 - x.log10().floor() as i32);
+    crate::units::fmt_num((x * q).round() / q)
+}
+
+/// Why no design was found: for each limit that rejected candidates, how many it rejected, how far
+/// the nearest of them misses it, and the flag value (or other change) that would pass it there.
+pub fn infeasible_message(s: &WireStats, req: &WireRequirement) -> String {
+    let c = &s.closest;
+    let pct = |x: f64| format!("{} %", sig3(x * 100.0));
+    let mpa = |x: f64| format!("{} MPa", sig3(x * 1e-6));
+    let mut parts: Vec<String> = Vec::new();
+    if s.rejected_strain > 0 {
+        let mut t = format!(
+            "{} stroke more working strain than --max-strain {}",
             s.rejected_strain,
-            "the load stretches the cold wire past the strain limit",
-        ),
-        (s.rejected_stress, "above the stress limit"),
-        (
-            s.rejected_force,
-            "the load is below the detwinning stress (no stroke) or cannot be lifted",
-        ),
-        (s.rejected_length, "longer than --max-length"),
-        (s.rejected_supply, "the supply cannot heat it to the stroke"),
-        (s.rejected_return, "it does not return when cooled"),
-        (
-            s.rejected_speed,
-            "slower than the frequency or rise/fall limits",
-        ),
-    ];
-    let list: Vec<String> = parts
-        .iter()
-        .filter(|(n, _)| *n > 0)
-        .map(|(n, why)| format!("{n} {why}"))
-        .collect();
+            pct(req.max_strain)
+        );
+        if let Some(v) = c.working_strain {
+            t += &format!(
+                " (the nearest needs {}: --max-strain {} % would pass it, or a larger --margin lengthens the wire)",
+                pct(v),
+                admit(v * 100.0, true)
+            );
+        }
+        parts.push(t);
+    }
+    if s.rejected_total_strain > 0 {
+        let lim = req.max_total_strain.map_or("none".into(), |l| pct(l));
+        let mut t = format!(
+            "{} strain beyond --max-total-strain {lim} cold",
+            s.rejected_total_strain
+        );
+        if let Some(v) = c.total_strain {
+            t += &format!(
+                " (the nearest needs {}: --max-total-strain {} % would pass it, or more or thicker wires lower the stress)",
+                pct(v),
+                admit(v * 100.0, true)
+            );
+        }
+        parts.push(t);
+    }
+    if s.rejected_stress > 0 {
+        let lim = req.max_stress.map_or("none".into(), mpa);
+        let mut t = format!("{} above --max-stress {lim}", s.rejected_stress);
+        if let Some(v) = c.stress_Pa {
+            t += &format!(
+                " (the nearest needs {}: more or thicker wires (--count, --fiber) lower it; --max-stress {} MPa would pass it)",
+                mpa(v),
+                admit(v * 1e-6, true)
+            );
+        }
+        parts.push(t);
+    }
+    if s.rejected_force > 0 {
+        parts.push(format!(
+            "{} the load is below the detwinning stress (no stroke) or cannot be lifted (other --fiber or --count)",
+            s.rejected_force
+        ));
+    }
+    if s.rejected_length > 0 {
+        let lim = req
+            .max_length
+            .map_or("none".into(), |l| format!("{} mm", sig3(l * 1e3)));
+        let mut t = format!("{} longer than --max-length {lim}", s.rejected_length);
+        if let Some(v) = c.length_m {
+            t += &format!(
+                " (the shortest is {} mm: --max-length {} mm would pass it, or a larger --max-strain or a smaller --margin shortens it)",
+                sig3(v * 1e3),
+                admit(v * 1e3, true)
+            );
+        }
+        parts.push(t);
+    }
+    if s.rejected_supply > 0 {
+        let how = if req.max_current.is_finite() || req.max_voltage.is_finite() {
+            "a larger --max-current or --max-voltage"
+        } else {
+            "a larger --current"
+        };
+        parts.push(format!(
+            "{} the supply cannot heat it to the stroke ({how})",
+            s.rejected_supply
+        ));
+    }
+    if s.rejected_return > 0 {
+        parts.push(format!(
+            "{} do not return when cooled (a lower --ambient, another --bias, or a material whose M_s is higher)",
+            s.rejected_return
+        ));
+    }
+    if s.rejected_speed > 0 {
+        let mut why = Vec::new();
+        if let Some(f) = req.frequency {
+            why.push(match c.cycle_time_s {
+                Some(v) => format!(
+                    "the fastest cycle (on-time and return) takes {} s > the {} s period at --frequency {} Hz (--frequency {} Hz would pass it)",
+                    sig3(v),
+                    sig3(1.0 / f),
+                    sig3(f),
+                    admit(1.0 / v, false)
+                ),
+                None => format!(
+                    "a later cycle does not return within the {} s period at --frequency {} Hz (a lower --frequency)",
+                    sig3(1.0 / f),
+                    sig3(f)
+                ),
+            });
+        }
+        if let (Some(v), Some(t)) = (c.rise_time_s, req.max_rise_time) {
+            why.push(format!(
+                "the quickest rise takes {} s > --max-rise-time {} s (--max-rise-time {} s would pass it)",
+                sig3(v),
+                sig3(t),
+                admit(v, true)
+            ));
+        }
+        if let (Some(v), Some(t)) = (c.fall_time_s, req.max_fall_time) {
+            why.push(format!(
+                "the quickest fall takes {} s > --max-fall-time {} s (--max-fall-time {} s would pass it)",
+                sig3(v),
+                sig3(t),
+                admit(v, true)
+            ));
+        }
+        parts.push(format!("{} too slow: {}", s.rejected_speed, why.join("; ")));
+    }
     format!(
         "none of {} candidates meets the requirement: {}",
         s.candidates,
-        list.join("; ")
+        parts.join("; ")
     )
 }

@@ -52,10 +52,13 @@ pub struct DesignArgs {
     /// Woven: radial clearance: the notch circle is at most diameter − clearance (default 0)
     #[arg(long)]
     pub clearance: Option<String>,
-    /// Fibre (wire) strain limit from the memorized length (default the 4 % long-life limit)
+    /// Woven: fibre strain at rest from the memorized length; wire: the working (recoverable) strain a cycle strokes, cold less hot (default the 4 % long-life limit)
     #[arg(long)]
     pub max_strain: Option<String>,
-    /// Fibre (wire) stress limit (default the 172 MPa long-life limit; `none` lifts it)
+    /// Wire: total cold strain from the memorized length (default: not bounded)
+    #[arg(long)]
+    pub max_total_strain: Option<String>,
+    /// Fibre stress limit, for wires the hot stress (default the 172 MPa long-life limit; `none` lifts it)
     #[arg(long)]
     pub max_stress: Option<String>,
     /// Woven: least notch pitch π D/N_n (default the larger of 0.5 mm and four fibre diameters)
@@ -568,6 +571,12 @@ pub fn exec(mut args: DesignArgs) -> anyhow::Result<u8> {
         k => {
             return Err(Error::Input(format!("--kind `{k}`: expected woven or wire")).into());
         }
+    }
+    if args.max_total_strain.is_some() {
+        return Err(Error::Input(
+            "--max-total-strain bounds a wire's total strain (--kind wire); a woven fibre's strain at rest is --max-strain".into(),
+        )
+        .into());
     }
     let req = requirement(&args)?;
     let material = material(&args.material)?;

@@ -130,6 +130,14 @@ pub fn wire_inputs(args: &DesignArgs) -> Result<(WireRequirement, WireSpace), Er
     if let Some(s) = &args.max_strain {
         req.max_strain = quantity_in("max-strain", s, Dimension::Dimensionless, 1e-4, 0.15)?;
     }
+    req.max_total_strain = limit(
+        "max-total-strain",
+        &args.max_total_strain,
+        Dimension::Dimensionless,
+        1e-4,
+        0.15,
+        None,
+    )?;
     // sized and simulated with the law and kinetics the written configurations build to
     req.model = preset_model(&args.material)?;
     let mut space = WireSpace {
@@ -189,9 +197,9 @@ pub fn wire_config(
         d.force_N, d.stroke_m * 1e3, d.least_pull_N, d.cycle_time_s * 1e3
     ));
     push(&mut t, format!(
-        "# rise {:.1} ms, fall {:.1} ms, least stroke {:.4} mm, {:.4} J per cycle, peak stress {:.1} MPa.",
+        "# rise {:.1} ms, fall {:.1} ms, least stroke {:.4} mm, {:.4} J per cycle, peak stress {:.1} MPa, working strain {:.3} %.",
         d.rise_time_s * 1e3, d.fall_time_s * 1e3, d.simulated_stroke_m * 1e3, d.energy_per_cycle_J,
-        d.peak_stress_Pa * 1e-6
+        d.peak_stress_Pa * 1e-6, d.recoverable_strain * 100.0
     ));
     push(&mut t, "\n[material]".into());
     push(&mut t, format!("preset = \"{preset}\""));
@@ -340,7 +348,7 @@ pub fn wire_config(
     push(&mut t, format!("duration = {duration:?}   # s"));
     push(
         &mut t,
-        format!("output_interval = {:?}   # s", duration / 2000.0),
+        format!("output_interval = {:?}   # s", duration / wire::SAMPLES),
     );
     // the law and kinetics the design was sized and simulated with, stated (they are the
     // preset's defaults; stated, the file reproduces the design whatever the defaults become)
@@ -387,6 +395,8 @@ struct WireRow {
     #[serde(serialize_with = "csv_f64")]
     max_strain: f64,
     #[serde(serialize_with = "csv_f64")]
+    recoverable_strain: f64,
+    #[serde(serialize_with = "csv_f64")]
     energy_per_cycle_J: f64,
     #[serde(serialize_with = "csv_f64")]
     average_power_W: f64,
@@ -407,9 +417,9 @@ fn print_wires(outcome: &WireOutcome, req: &WireRequirement) {
         return;
     }
     println!(
-        "{:>3} {:>6} {:>2} {:>5} {:>8} {:>9} {:>8} {:>8} {:>7} {:>7} {:>7} {:>6} {:>8} {:>8} {:>9} {:>7} {:>6} {:>8} {:>7}",
+        "{:>3} {:>6} {:>2} {:>5} {:>8} {:>9} {:>8} {:>8} {:>7} {:>7} {:>7} {:>6} {:>8} {:>8} {:>9} {:>7} {:>6} {:>6} {:>8} {:>7}",
         "#", "wire", "n", "paths", "L (mm)", "k (N/mm)", "P (N)", "pull (N)", "I (A)", "V (V)", "R (Ω)",
-        "duty", "rise ms", "fall ms", "cycle ms", "σ (MPa)", "ε (%)", "E (J)", "P̄ (W)"
+        "duty", "rise ms", "fall ms", "cycle ms", "σ (MPa)", "εw (%)", "ε (%)", "E (J)", "P̄ (W)"
     );
     for (k, d) in outcome.designs.iter().enumerate() {
         let spring = |v: String| {
@@ -420,7 +430,7 @@ fn print_wires(outcome: &WireOutcome, req: &WireRequirement) {
             }
         };
         println!(
-            "{:>3} {:>4.0}µm {:>2} {:>5} {:>8.2} {:>9} {:>8} {:>8.3} {:>7.3} {:>7.3} {:>7.3} {:>5.1}% {:>8.1} {:>8.1} {:>9.1} {:>7.1} {:>6.2} {:>8.4} {:>7.3}",
+            "{:>3} {:>4.0}µm {:>2} {:>5} {:>8.2} {:>9} {:>8} {:>8.3} {:>7.3} {:>7.3} {:>7.3} {:>5.1}% {:>8.1} {:>8.1} {:>9.1} {:>7.1} {:>6.2} {:>6.2} {:>8.4} {:>7.3}",
             k + 1,
             d.diameter_m * 1e6,
             d.count,
@@ -437,13 +447,14 @@ fn print_wires(outcome: &WireOutcome, req: &WireRequirement) {
             d.fall_time_s * 1e3,
             d.cycle_time_s * 1e3,
             d.peak_stress_Pa * 1e-6,
+            d.recoverable_strain * 100.0,
             d.max_strain * 100.0,
             d.energy_per_cycle_J,
             d.average_power_W
         );
     }
     println!(
-        "bias {}; pull = least net hot pull over the {:.3} mm stroke (≥ {:.3} N); I, V, R at the terminals (R cold)",
+        "bias {}; pull = least net hot pull over the {:.3} mm stroke (≥ {:.3} N); I, V, R at the terminals (R cold); σ peak stress, εw working strain (largest less least), ε largest total strain",
         req.bias,
         req.stroke * 1e3,
         req.force
@@ -500,6 +511,7 @@ pub fn exec_wire(args: &DesignArgs) -> anyhow::Result<u8> {
             cycle_time_s: d.cycle_time_s,
             peak_stress_Pa: d.peak_stress_Pa,
             max_strain: d.max_strain,
+            recoverable_strain: d.recoverable_strain,
             energy_per_cycle_J: d.energy_per_cycle_J,
             average_power_W: d.average_power_W,
             mass_kg: d.mass_kg,
@@ -517,7 +529,10 @@ pub fn exec_wire(args: &DesignArgs) -> anyhow::Result<u8> {
     let written = set.commit(&written)?;
     report_written(&written);
     if outcome.designs.is_empty() {
-        eprintln!("no feasible design: {}", infeasible_message(&outcome.stats));
+        eprintln!(
+            "no feasible design: {}",
+            infeasible_message(&outcome.stats, &req)
+        );
         return Ok(1);
     }
     Ok(0)
