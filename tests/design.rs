@@ -1310,6 +1310,7 @@ fn wire_infeasibility_message_names_each_limit_the_miss_and_the_value_that_passe
     req.max_total_strain = Some(0.045);
     let mut s = WireStats {
         candidates: 96,
+        bundles: 96,
         rejected_strain: 3,
         rejected_total_strain: 2,
         rejected_stress: 40,

@@ -1078,6 +1078,71 @@ fn design_force_takes_a_hanging_mass_as_its_weight() {
 }
 
 #[test]
+fn wire_search_counts_what_it_lists() {
+    // one bundle at four spring preloads: four feasible candidates, one design (the best of the
+    // bundle), and the count says so
+    let tmp = tempfile::tempdir().unwrap();
+    let out = smasim(&[
+        "design",
+        "--kind",
+        "wire",
+        "--force",
+        "300 g",
+        "--stroke",
+        "5 mm",
+        "--fiber",
+        "150 um",
+        "--count",
+        "1",
+        "--top",
+        "5",
+        "--out",
+        tmp.path().to_str().unwrap(),
+    ]);
+    assert_eq!(out.status.code(), Some(0));
+    let text = String::from_utf8_lossy(&out.stdout);
+    let head = text.lines().next().unwrap();
+    assert!(
+        head.starts_with("4 candidates, 1 bundle × 4 spring preloads (4 feasible, in 1 bundle;")
+            && head.ends_with("listed: 1 of the 1 feasible bundle (the best preload of each)"),
+        "{head}"
+    );
+    let rows = text
+        .lines()
+        .filter(|l| l.trim_start().starts_with("1 "))
+        .count()
+        + text
+            .lines()
+            .filter(|l| l.trim_start().starts_with("2 "))
+            .count();
+    assert_eq!(rows, 1, "{text}");
+    let v = json(&smasim(&[
+        "design",
+        "--kind",
+        "wire",
+        "--force",
+        "300 g",
+        "--stroke",
+        "5 mm",
+        "--fiber",
+        "76 um,150 um",
+        "--count",
+        "1..4",
+        "--top",
+        "50",
+        "--json",
+        "--out",
+        tmp.path().to_str().unwrap(),
+    ]));
+    let st = &v["stats"];
+    assert_eq!(st["candidates"], 32);
+    assert_eq!(st["bundles"], 8);
+    let listed = v["designs"].as_array().unwrap().len() as u64;
+    assert_eq!(st["feasible_bundles"].as_u64().unwrap(), listed);
+    assert!(st["feasible"].as_u64().unwrap() >= listed);
+}
+
+#[test]
 fn design_help_says_what_the_force_and_the_strain_limits_are() {
     let out = smasim(&["design", "--help"]);
     let help = String::from_utf8_lossy(&out.stdout).replace('\n', " ");

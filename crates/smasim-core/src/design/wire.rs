@@ -359,6 +359,9 @@ pub struct WireDesign {
 #[derive(Debug, Clone, Default, PartialEq, serde::Serialize)]
 pub struct WireStats {
     pub candidates: u64,
+    /// Bundles (diameter × count) the candidates belong to: a spring bias tries each bundle at
+    /// every preload deflection, and the best of each bundle is reported.
+    pub bundles: u64,
     /// A simulated cycle strokes more working strain than the limit.
     pub rejected_strain: u64,
     /// The cold wire rests, or a cycle passes, beyond the total-strain limit.
@@ -376,6 +379,8 @@ pub struct WireStats {
     /// Slower than the frequency or the rise/fall limits.
     pub rejected_speed: u64,
     pub feasible: u64,
+    /// Bundles with at least one feasible candidate (the designs before `top` truncates them).
+    pub feasible_bundles: u64,
     /// How near the rejected candidates came to each limit.
     pub closest: WireMisses,
 }
@@ -1159,6 +1164,7 @@ pub fn search_wires(m: &Material, req: &WireRequirement, space: &WireSpace) -> R
     let results: Vec<_> = cands.iter().map(one).collect();
     let mut stats = WireStats {
         candidates: cands.len() as u64,
+        bundles: (space.diameters.len() as u64) * u64::from(space.counts.1 - space.counts.0 + 1),
         ..WireStats::default()
     };
     let mut designs = Vec::new();
@@ -1217,6 +1223,7 @@ pub fn search_wires(m: &Material, req: &WireRequirement, space: &WireSpace) -> R
             true
         }
     });
+    stats.feasible_bundles = designs.len() as u64;
     designs.truncate(space.top.max(1));
     Ok(WireOutcome {
         designs,

@@ -406,13 +406,35 @@ struct WireRow {
 }
 
 fn print_wires(outcome: &WireOutcome, req: &WireRequirement) {
-    println!(
-        "{} candidates ({} feasible, each simulated over {} cycles); objective {}",
-        outcome.evaluated,
-        outcome.stats.feasible,
-        wire::CYCLES,
-        outcome.objective
-    );
+    let st = &outcome.stats;
+    // a spring bias tries each bundle at several preloads; the best of each bundle is listed
+    let per_bundle = st.candidates / st.bundles.max(1);
+    let plural = |n: u64, one: &str, many: &str| format!("{n} {}", if n == 1 { one } else { many });
+    let listed = outcome.designs.len() as u64;
+    if per_bundle > 1 {
+        println!(
+            "{} candidates, {} × {} spring preloads ({} feasible, in {}; each simulated over {} cycles); objective {}; listed: {} of the {} (the best preload of each)",
+            st.candidates,
+            plural(st.bundles, "bundle", "bundles"),
+            per_bundle,
+            st.feasible,
+            plural(st.feasible_bundles, "bundle", "bundles"),
+            wire::CYCLES,
+            outcome.objective,
+            listed,
+            plural(st.feasible_bundles, "feasible bundle", "feasible bundles"),
+        );
+    } else {
+        println!(
+            "{} candidates ({} feasible, each simulated over {} cycles); objective {}; listed: {} of the {}",
+            st.candidates,
+            st.feasible,
+            wire::CYCLES,
+            outcome.objective,
+            listed,
+            st.feasible
+        );
+    }
     if outcome.designs.is_empty() {
         return;
     }
