@@ -1031,6 +1031,9 @@ fn design_force_takes_a_hanging_mass_as_its_weight() {
     assert!((force - 2.941995).abs() < 1e-12, "{force}");
     let by_force = run(&wire, "2.941995 N");
     assert_eq!(by_mass["designs"], by_force["designs"]);
+    // a plain number is a force in newtons (SI), not a mass in kilograms
+    let plain = run(&wire, "2.941995");
+    assert_eq!(plain["designs"], by_force["designs"]);
     // the woven search too: the same candidates and designs as the weight in newtons
     let woven = [
         "--stroke",

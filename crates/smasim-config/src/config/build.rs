@@ -94,15 +94,19 @@ const FORCE_OR_MASS: &str =
     "expected a force (e.g. \"4 N\") or a hanging mass (e.g. \"500 g\", its weight m g)";
 
 /// A force, or a hanging mass read as its weight m g_n (g_n = [`STANDARD_GRAVITY`]), N: "4.9 N",
-/// or "500 g" for 4.903 N. What a weight key (`load.force`) and `design --force` take.
+/// or "500 g" for 4.903 N; a plain number is a force in N (SI). What a weight key (`load.force`)
+/// and `design --force` take.
 pub fn force_or_weight(text: &str) -> Result<Parsed, units::UnitError> {
-    if let Ok(m) = units::parse(text, Dimension::Mass) {
-        return Ok(Parsed {
-            value: m.value * STANDARD_GRAVITY,
-            warning: m.warning,
-        });
+    let force = units::parse(text, Dimension::Force);
+    if force.is_err() {
+        if let Ok(m) = units::parse(text, Dimension::Mass) {
+            return Ok(Parsed {
+                value: m.value * STANDARD_GRAVITY,
+                warning: m.warning,
+            });
+        }
     }
-    units::parse(text, Dimension::Force).map_err(|e| {
+    force.map_err(|e| {
         units::UnitError(e.0.replacen("expected a force (e.g. \"4 N\")", FORCE_OR_MASS, 1))
     })
 }

@@ -1275,7 +1275,7 @@ pub fn infeasible_message(s: &WireStats, req: &WireRequirement) -> String {
         parts.push(t);
     }
     if s.rejected_total_strain > 0 {
-        let lim = req.max_total_strain.map_or("none".into(), |l| pct(l));
+        let lim = req.max_total_strain.map_or("none".into(), pct);
         let mut t = format!(
             "{} strain beyond --max-total-strain {lim} cold",
             s.rejected_total_strain
