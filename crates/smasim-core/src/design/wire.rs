@@ -78,6 +78,9 @@ const LENGTHEN_AIM: f64 = 0.995;
 /// The exponent p of the working strain's fall with the length, w ∝ l_A^-p, until two attempts
 /// measure it (0.8–0.9 on the Flexinol presets, where the least on-time binds).
 const LENGTHEN_EXPONENT: f64 = 0.8;
+/// A lengthened candidate whose working strain falls under this fraction of its aim is tried once
+/// more, shorter.
+const LENGTHEN_OVERSHOOT: f64 = 0.98;
 /// Largest cold rest strain the antagonist's rest is searched up to, –.
 const MAX_REST_STRAIN: f64 = 0.2;
 
@@ -1131,14 +1134,16 @@ pub fn search_wires(m: &Material, req: &WireRequirement, space: &WireSpace) -> R
     // stroke is then a smaller strain
     let one = |&(d, n, r): &(f64, u32, f64)| {
         let target = req.max_strain * PROBE_STRAIN_USE * LENGTHEN_AIM;
+        let try_at = |lengthen: f64| {
+            size(m, &law, req, space, d, n, r, lengthen).and_then(|c| evaluate(m, req, space, &c))
+        };
         // (lengthening, working strain) of the last attempt, and the exponent p of w ∝ l_A^-p
         let mut last: Option<(f64, f64)> = None;
         let mut p = LENGTHEN_EXPONENT;
         let mut lengthen = 1.0;
         let mut nearest = f64::INFINITY;
         for _ in 0..LENGTHEN_ATTEMPTS {
-            let c = size(m, &law, req, space, d, n, r, lengthen)?;
-            match evaluate(m, req, space, &c) {
+            match try_at(lengthen) {
                 Err(Reject::Strain(w)) => {
                     nearest = nearest.min(w);
                     if let Some((l0, w0)) = last {
@@ -1149,6 +1154,18 @@ pub fn search_wires(m: &Material, req: &WireRequirement, space: &WireSpace) -> R
                     }
                     last = Some((lengthen, w));
                     lengthen *= (w / target).powf(1.0 / p);
+                }
+                // lengthened past the need (w does not fall as a power of l_A everywhere): once
+                // more between the last that stroked too far and this one, kept if it passes
+                Ok(design) => {
+                    let w = design.recoverable_strain;
+                    return match last {
+                        Some((l0, w0)) if w < LENGTHEN_OVERSHOOT * target && w0 > w => {
+                            let between = l0 + (lengthen - l0) * (w0 - target) / (w0 - w);
+                            try_at(between).or(Ok(design))
+                        }
+                        _ => Ok(design),
+                    };
                 }
                 other => return other,
             }
