@@ -2,7 +2,8 @@
 //! stroke, envelope and speed requirements, ranked (LGH97 §4.1); speeds from transient simulations.
 
 use super::common::{
-    finite_json, material, medium, out_dir, preset_model, print_json, quantity_in, report_written,
+    finite_json, force_in, material, medium, out_dir, preset_model, print_json, quantity_in,
+    report_written,
 };
 use clap::{Args, Subcommand};
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
@@ -32,7 +33,7 @@ pub struct DesignArgs {
     /// What to design: woven (the default) or wire (straight wires and bundles against a bias)
     #[arg(long, default_value = "woven")]
     pub kind: String,
-    /// Woven: least hot pull at the extended end of the stroke; wire: the working load lifted over the whole stroke ("5 N")
+    /// Woven: the least hot pull over the whole stroke (only at its extended end with --force-at extended); wire: the working load lifted over the whole stroke. A force ("5 N") or a hanging mass ("300 g", its weight m g)
     #[arg(long)]
     pub force: Option<String>,
     /// Stroke ("0.3 mm")
@@ -51,10 +52,13 @@ pub struct DesignArgs {
     /// Woven: radial clearance: the notch circle is at most diameter − clearance (default 0)
     #[arg(long)]
     pub clearance: Option<String>,
-    /// Fibre (wire) strain limit from the memorized length (default the 4 % long-life limit)
+    /// Woven: fibre strain at rest from the memorized length; wire: the working (recoverable) strain a cycle strokes, cold less hot (default the 4 % long-life limit)
     #[arg(long)]
     pub max_strain: Option<String>,
-    /// Fibre (wire) stress limit (default the 172 MPa long-life limit; `none` lifts it)
+    /// Wire: total cold strain from the memorized length (default: not bounded)
+    #[arg(long)]
+    pub max_total_strain: Option<String>,
+    /// Fibre stress limit, for wires the hot stress (default the 172 MPa long-life limit; `none` lifts it)
     #[arg(long)]
     pub max_stress: Option<String>,
     /// Woven: least notch pitch π D/N_n (default the larger of 0.5 mm and four fibre diameters)
@@ -412,13 +416,7 @@ fn requirement(args: &DesignArgs) -> Result<Requirement, Error> {
         10.0,
     )?;
     let mut req = Requirement::new(
-        quantity_in(
-            "force",
-            &need("force", &args.force)?,
-            Dimension::Force,
-            0.0,
-            1e6,
-        )?,
+        force_in("force", &need("force", &args.force)?, 0.0, 1e6)?,
         quantity_in(
             "stroke",
             &need("stroke", &args.stroke)?,
@@ -573,6 +571,12 @@ pub fn exec(mut args: DesignArgs) -> anyhow::Result<u8> {
         k => {
             return Err(Error::Input(format!("--kind `{k}`: expected woven or wire")).into());
         }
+    }
+    if args.max_total_strain.is_some() {
+        return Err(Error::Input(
+            "--max-total-strain bounds a wire's total strain (--kind wire); a woven fibre's strain at rest is --max-strain".into(),
+        )
+        .into());
     }
     let req = requirement(&args)?;
     let material = material(&args.material)?;
