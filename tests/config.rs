@@ -275,7 +275,9 @@ fn wire_with_units_builds_with_si_values() {
     assert_close!(m.austenite_start, 341.15);
     assert_eq!(m.latent_heat, 0.0);
     // not overridden: the preset's
-    assert_close!(m.austenite_finish, 351.15);
+    assert_close!(m.austenite_finish, 362.52);
+    // the one slope given moves the whole heating band (PHYSICS §2.1)
+    assert_close!(m.stress_slope_austenite_finish, 1.03e7);
     let Geometry::Wire(w) = &s.actuator.geometry else {
         panic!("wire expected")
     };
@@ -379,7 +381,7 @@ fn defaults_fill_everything_else() {
     assert_eq!(
         s.simulation,
         SimulationSettings {
-            kinetics: smasim::model::phase::KineticsKind::Ikuta { kappa: 3.0 },
+            kinetics: smasim::model::phase::KineticsKind::Ikuta { kappa: 4.3944 },
             sublayers: smasim::model::constitutive::Sublayers::Transformation,
             ..SimulationSettings::default()
         }
@@ -642,31 +644,46 @@ fn presets_match_physics_section_7() {
     let names: Vec<_> = config::presets().iter().map(|p| p.name).collect();
     assert_eq!(
         names,
-        [
-            "flexinol-lt",
-            "flexinol-ht",
-            "lgh97",
-            "flexinol-lt-measured"
-        ]
+        ["flexinol-lt", "flexinol-ht", "lgh97", "flexinol-datasheet"]
     );
     let c = |t: f64| t + 273.15;
     let lt = config::preset("flexinol-lt").unwrap();
     let m = &lt.material;
     assert_close!(m.density, 6450.0);
-    assert_close!(m.specific_heat, 837.0);
+    assert_close!(m.specific_heat, 450.0);
     assert_close!(m.latent_heat, 24_200.0);
     assert_close!(m.resistivity_martensite, 80e-8);
-    assert_close!(m.resistivity_austenite, 100e-8);
+    assert_close!(m.resistivity_austenite, 82e-8);
+    assert_close!(m.resistivity_detwinned, 93e-8);
+    assert_eq!(m.reference_stress, 0.0);
     assert_eq!(m.resistivity_temperature_coefficient, 0.0);
     assert_close!(m.resistivity_reference_temperature, c(20.0));
     assert_close!(m.thermal_conductivity, 18.0);
     assert_close!(m.transformation_strain, 0.04);
-    assert_close!(m.austenite_start, c(68.0));
-    assert_close!(m.austenite_finish, c(78.0));
-    assert_close!(m.martensite_start, c(52.0));
-    assert_close!(m.martensite_finish, c(42.0));
-    assert_close!(m.stress_slope_austenite, 10.3e6);
-    assert_close!(m.stress_slope_martensite, 10.3e6);
+    assert_close!(m.austenite_start, c(66.03));
+    assert_close!(m.austenite_finish, c(89.37));
+    assert_close!(m.martensite_start, c(67.67));
+    assert_close!(m.martensite_finish, c(44.33));
+    assert_close!(m.stress_slope_austenite, 10.33e6);
+    assert_close!(m.stress_slope_martensite, 9.375e6);
+    assert_close!(m.stress_slope_austenite_finish, 6.661e6);
+    assert_close!(m.stress_slope_martensite_start, 6.25e6);
+    // the slopes give the published 50 % lines: 1/C_A + 1/C_Af = 2/(8.1 MPa/K), 1/C_M + 1/C_Ms = 2/(7.5 MPa/K)
+    let mid = |a: f64, b: f64| 2.0 / (1.0 / a + 1.0 / b);
+    assert!(
+        (mid(m.stress_slope_austenite, m.stress_slope_austenite_finish) / 8.1e6 - 1.0).abs() < 1e-3
+    );
+    assert!(
+        (mid(m.stress_slope_martensite, m.stress_slope_martensite_start) / 7.5e6 - 1.0).abs()
+            < 1e-3
+    );
+    // and each band 26 K wide at 50 MPa, 34 K at 200 MPa, between its 10 % and 90 % points (κ = 2 ln 9)
+    for (s, w) in [(50e6, 26.0), (200e6, 34.0)] {
+        let width = m.austenite_finish + s / m.stress_slope_austenite_finish
+            - m.austenite_start
+            - s / m.stress_slope_austenite;
+        assert!((width - w).abs() < 0.1, "{width} at {s}");
+    }
     assert_close!(m.austenite_modulus, 35.9e9);
     assert_close!(m.martensite_modulus, 20.5e9);
     assert_close!(m.detwinning_stress, 50e6);
@@ -677,10 +694,10 @@ fn presets_match_physics_section_7() {
 
     let ht = config::preset("flexinol-ht").unwrap();
     let h = &ht.material;
-    assert_close!(h.austenite_start, c(88.0));
-    assert_close!(h.austenite_finish, c(98.0));
-    assert_close!(h.martensite_start, c(72.0));
-    assert_close!(h.martensite_finish, c(62.0));
+    assert_close!(h.austenite_start, c(86.03));
+    assert_close!(h.austenite_finish, c(109.37));
+    assert_close!(h.martensite_start, c(87.67));
+    assert_close!(h.martensite_finish, c(64.33));
     // everything else as LT
     let mut same = h.clone();
     same.name = m.name.clone();

@@ -272,7 +272,7 @@ fn vsc_pair(boundary_layer: f64, setpoint: Profile) -> ControlSpec {
 /// A 250 µm × 100 mm Flexinol LT wire lifting 5 N (102 MPa) in still air.
 const FLEXINOL: &str = r#"
 [material]
-preset = "flexinol-lt"
+preset = "flexinol-datasheet"
 [actuator]
 kind = "wire"
 diameter = "250 um"

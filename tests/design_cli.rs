@@ -353,8 +353,11 @@ use smasim::model::load::Load;
 fn flexinol_lt_cold_strain(stress: f64, ambient_c: f64) -> f64 {
     let (e_a, e_m) = (35.9e9, 20.5e9);
     assert!(stress < 50e6, "below the detwinning stress");
-    let u = ambient_c - (stress - 172e6) / 10.3e6;
-    let xi = 1.0 / (1.0 + (3.0 * (u - 47.0) / 10.0).exp());
+    // the cooling band at σ (M_f + σ/9.375 MPa/K, M_s + σ/6.25 MPa/K) mapped onto 44.33–67.67 °C
+    // (PHYSICS §2.1), Ikuta's logistic with κ = 2 ln 9 about its middle, 56.0 °C
+    let (mf, ms) = (44.33 + stress / 9.375e6, 67.67 + stress / 6.25e6);
+    let u = 44.33 + (67.67 - 44.33) * (ambient_c - mf) / (ms - mf);
+    let xi = 1.0 / (1.0 + (4.3944 * (u - 56.0) / (67.67 - 44.33)).exp());
     let h = 0.041 * (1.0 - (-stress / 16e6).exp());
     stress * ((1.0 - xi) / e_a + xi / e_m) + xi * h
 }
@@ -553,7 +556,7 @@ fn wire_designs_resimulated_from_their_configurations_meet_every_requirement() {
         max_length: Some(0.2),
         max_total_strain: None,
         law: Sublayers::Transformation,
-        kappa: 3.0,
+        kappa: 4.3944,
     };
     let weight = WireCase {
         args: vec![
@@ -581,7 +584,7 @@ fn wire_designs_resimulated_from_their_configurations_meet_every_requirement() {
         max_length: None,
         max_total_strain: None,
         law: Sublayers::Transformation,
-        kappa: 3.0,
+        kappa: 4.3944,
     };
     // an identical antagonist returns the cycle only where cold martensite is a spring (the
     // parallel law of the LGH97 preset): on the transformation-strain law the heated wire's new
@@ -649,7 +652,7 @@ fn wire_designs_resimulated_from_their_configurations_meet_every_requirement() {
         max_length: None,
         max_total_strain: Some(0.04),
         law: Sublayers::Transformation,
-        kappa: 3.0,
+        kappa: 4.3944,
     };
     for case in [&spring, &weight, &antagonist, &total] {
         assert!(check_wire_case(case).len() >= 2, "{:?}", case.args);
@@ -709,7 +712,7 @@ fn a_dead_weight_rests_the_cold_wire_where_martensite_formed_under_it_carries_it
     let d = &v["designs"][0];
     let sigma = 2.0 / (2.0 * std::f64::consts::PI * 100e-6 * 100e-6);
     let want = flexinol_lt_cold_strain(sigma, 20.0);
-    assert!((want - 0.036308).abs() < 1e-6, "{want}");
+    assert!((want - 0.0369142).abs() < 1e-6, "{want}");
     let got = d["prestrain"].as_f64().unwrap();
     assert!((got - want).abs() < 1e-9, "{got} vs {want}");
     // and the length is the shortest that gives the stroke fully hot, plus the 10 % margin:
@@ -733,8 +736,14 @@ fn cold_rest_strain(preset: &str, sigma: f64, ambient: f64) -> f64 {
     let p = smasim::config::preset(preset).unwrap();
     let m = &p.material;
     let (e_a, e_m) = (m.austenite_modulus, m.martensite_modulus);
-    let u = ambient - (sigma - m.reference_stress) / m.stress_slope_martensite;
+    // the cooling band at σ mapped onto the quoted one (PHYSICS §2.1): M_f + s/C_M, M_s + s/C_Ms
     let (ms, mf) = (m.martensite_start, m.martensite_finish);
+    let s = sigma - m.reference_stress;
+    let (mf_s, ms_s) = (
+        mf + s / m.stress_slope_martensite,
+        ms + s / m.stress_slope_martensite_start,
+    );
+    let u = mf + (ms - mf) * (ambient - mf_s) / (ms_s - mf_s);
     let xi = 1.0 / (1.0 + (p.kappa.unwrap() * (u - 0.5 * (ms + mf)) / (ms - mf)).exp());
     let h = m.transformation_strain_max * (1.0 - (-sigma / m.orientation_stress).exp());
     let (sy, et, el, ed) = (
@@ -849,7 +858,7 @@ fn ordinary_wire_jobs_get_designs_at_the_stress_vendors_rate() {
             max_length: None,
             max_total_strain: None,
             law: Sublayers::Transformation,
-            kappa: 3.0,
+            kappa: 4.3944,
         };
         for d in check_wire_case(&case) {
             let what = format!("{:?}: {} × {} m", case.args, d["count"], d["diameter_m"]);
@@ -953,20 +962,20 @@ fn wire_infeasibility_says_how_far_the_nearest_candidate_misses_each_limit() {
         )),
         "{err}"
     );
-    // total strain, where asked: 2 N on two 200 µm wires rest at 3.6308 % (the hand calculation
+    // total strain, where asked: 2 N on two 200 µm wires rest at 3.6914 % (the hand calculation
     // of the dead-weight test above)
     let sigma = 2.0 / (2.0 * std::f64::consts::PI * 100e-6 * 100e-6);
     let e_e = flexinol_lt_cold_strain(sigma, 20.0);
-    assert!((e_e - 0.036308).abs() < 1e-6);
+    assert!((e_e - 0.0369142).abs() < 1e-6);
     let err = infeasible_weight("2 N", "4 mm", "200 um", "2", &["--max-total-strain", "3 %"]);
     assert!(
-        err.contains("1 strain beyond --max-total-strain 3 % cold (the nearest needs 3.63 %")
-            && err.contains("--max-total-strain 3.64 % would pass it"),
+        err.contains("1 strain beyond --max-total-strain 3 % cold (the nearest needs 3.69 %")
+            && err.contains("--max-total-strain 3.7 % would pass it"),
         "{err}"
     );
-    // length: the same wires are l_A (1 + ε_e) = 1.1 S/(ε_e − σ/E_A) (1 + ε_e) = 128.7 mm long
+    // length: the same wires are l_A (1 + ε_e) = 1.1 S/(ε_e − σ/E_A) (1 + ε_e) = 126.6 mm long
     let length = 1.1 * 4e-3 / (e_e - sigma / 35.9e9) * (1.0 + e_e);
-    assert!((length - 0.12873).abs() < 1e-5, "{length}");
+    assert!((length - 0.126637).abs() < 1e-5, "{length}");
     let err = infeasible_weight("2 N", "4 mm", "200 um", "2", &["--max-length", "100 mm"]);
     assert!(
         err.contains(&format!(

@@ -18,10 +18,15 @@ fn noise(rng: &mut fastrand::Rng, sd: f64) -> f64 {
     sd * (-2.0 * u1.ln()).sqrt() * (std::f64::consts::TAU * u2).cos()
 }
 
-/// The wire that makes the synthetic data: the flexinol-lt preset on its default law (the
+/// The wire that makes the synthetic data: the flexinol-datasheet preset (rigid bands) on its default law (the
 /// transformation-strain law, σ_ref = 172 MPa, κ = 3) with other temperatures, slopes and H(σ).
 fn truth() -> Scenario {
-    let cfg = Config::from_str("rig", &calibrate::rig_config_text("flexinol-lt"), None).unwrap();
+    let cfg = Config::from_str(
+        "rig",
+        &calibrate::rig_config_text("flexinol-datasheet"),
+        None,
+    )
+    .unwrap();
     let mut sc = cfg.build().unwrap().scenario;
     assert_eq!(
         sc.simulation.sublayers,
@@ -94,7 +99,12 @@ fn isobaric_files(truth: &Scenario, n: usize, sd: f64, seed: u64) -> Vec<(Datase
 }
 
 fn start_from_preset() -> Scenario {
-    let cfg = Config::from_str("rig", &calibrate::rig_config_text("flexinol-lt"), None).unwrap();
+    let cfg = Config::from_str(
+        "rig",
+        &calibrate::rig_config_text("flexinol-datasheet"),
+        None,
+    )
+    .unwrap();
     cfg.build().unwrap().scenario
 }
 
@@ -349,12 +359,56 @@ fn a_fragment_round_trips_its_values_and_covariance() {
         }
     }
     // merged over the preset rig, the fitted material builds
-    let mut base =
-        Config::from_str("rig", &calibrate::rig_config_text("flexinol-lt"), None).unwrap();
+    let mut base = Config::from_str(
+        "rig",
+        &calibrate::rig_config_text("flexinol-datasheet"),
+        None,
+    )
+    .unwrap();
     base.merge(&frag);
     let sc = base.build().unwrap().scenario;
     assert_eq!(
         Param::AusteniteStart.get(&sc).unwrap(),
         cal.config_values()[0].1
+    );
+}
+
+/// A wire whose bands widen with stress (the flexinol-lt preset's model): the fit of the default
+/// isobaric spec varies every boundary's slope and recovers a truth unlike the preset.
+#[test]
+fn an_isobaric_fit_of_widening_bands_recovers_every_boundary_slope() {
+    let cfg = Config::from_str("rig", &calibrate::rig_config_text("flexinol-lt"), None).unwrap();
+    let start = cfg.build().unwrap().scenario;
+    assert!(!start.material.rigid_bands(), "the preset's bands widen");
+    let mut t = start.clone();
+    t.material.austenite_start += 3.0;
+    t.material.martensite_finish -= 2.0;
+    t.material.stress_slope_austenite = 11e6;
+    t.material.stress_slope_austenite_finish = 6.0e6;
+    t.material.stress_slope_martensite = 9.8e6;
+    t.material.stress_slope_martensite_start = 5.8e6;
+    let files = isobaric_files(&t, 60, 0.0, 11);
+    let cal =
+        calibrate::isobaric(&start, &files, &IsobaricSpec::default(), &fast_settings()).unwrap();
+    for p in [
+        Param::StressSlopeAustenite,
+        Param::StressSlopeAusteniteFinish,
+        Param::StressSlopeMartensite,
+        Param::StressSlopeMartensiteStart,
+        Param::AusteniteStart,
+        Param::MartensiteFinish,
+    ] {
+        let want = p.get(&t).unwrap();
+        let got = value(&cal, p).value;
+        let tol = match p.dimension() {
+            smasim::units::Dimension::Temperature => 0.05,
+            _ => 2e-3 * want.abs(),
+        };
+        assert!((got - want).abs() < tol, "{p}: fitted {got}, truth {want}");
+    }
+    assert!(
+        cal.solution.residual_rms < 1e-6,
+        "{}",
+        cal.solution.residual_rms
     );
 }

@@ -72,8 +72,9 @@ fn an_isobaric_fit_prints_the_json_contract_and_writes_a_fragment() {
     ]);
     let j = json(&smasim(&args));
     let params = j["parameters"].as_array().unwrap();
-    // 8 material parameters (the transformation-strain law's) and one offset per file
-    assert_eq!(params.len(), 10);
+    // 10 material parameters (the transformation-strain law's, with a slope per boundary since the
+    // preset's bands widen with stress) and one offset per file
+    assert_eq!(params.len(), 12);
     for p in params {
         for k in ["key", "value", "unit", "std_error", "ci95"] {
             assert!(p.get(k).is_some(), "{p} lacks {k}");
@@ -88,9 +89,13 @@ fn an_isobaric_fit_prints_the_json_contract_and_writes_a_fragment() {
     }
     assert_eq!(params[0]["key"], "material.austenite_start");
     assert_eq!(params[0]["unit"], "K");
-    // the truth moved A_s by +4 K from the preset's 68 °C, the ripple is ±0.01 %
+    // the truth moved A_s by +4 K from the preset's, the ripple is ±0.01 %
+    let preset_a_s = smasim::config::preset("flexinol-lt")
+        .unwrap()
+        .material
+        .austenite_start;
     let a_s = params[0]["value"].as_f64().unwrap();
-    assert!((a_s - (341.15 + 4.0)).abs() < 0.5, "A_s = {a_s}");
+    assert!((a_s - (preset_a_s + 4.0)).abs() < 0.5, "A_s = {a_s}");
     let rms = j["residual_rms"].as_f64().unwrap();
     assert!(rms > 1e-5 && rms < 1.2e-4, "{rms}");
     assert!(j["evaluations"].as_u64().unwrap() > 10);
@@ -212,10 +217,10 @@ fn bad_data_is_refused_at_its_file_line_and_column() {
     let files = isobaric_files(d, &[150e6], 20);
     let e = iso(&files[0]);
     assert!(e.contains("two or more stresses"), "{e}");
-    // fewer points than parameters: 2 files of 4 points for 8 + 2 parameters
+    // fewer points than parameters: 2 files of 4 points for 10 + 2 parameters (a slope per boundary)
     let files = isobaric_files(d, &[50e6, 200e6], 4);
     let e = failure(&["fit", "isobaric", &files[0], &files[1], "--no-plots"]);
-    assert!(e.contains("8 data points for 10 parameters"), "{e}");
+    assert!(e.contains("8 data points for 12 parameters"), "{e}");
     // non-increasing time in a trace
     let cfg = examples_dir().join("flexinol-weight.toml");
     let c = cfg.to_str().unwrap();

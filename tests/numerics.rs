@@ -126,7 +126,7 @@ fn hold_then_off(diameter_um: f64, current: f64, hold: f64, extra: &[&str]) -> S
     let text = format!(
         r#"
 [material]
-preset = "flexinol-lt"
+preset = "flexinol-datasheet"
 [actuator]
 kind = "wire"
 diameter = "{diameter_um} um"
@@ -191,7 +191,7 @@ fn summary_does_not_depend_on_the_output_interval() {
     // a 150 µm wire, one 0.4 A pulse of 1.5 s: before, 80.7 °C at a 1 ms interval and 34.3 °C at 4 s
     let text = r#"
 [material]
-preset = "flexinol-lt"
+preset = "flexinol-datasheet"
 [actuator]
 kind = "wire"
 diameter = "150 um"

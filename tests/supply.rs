@@ -115,7 +115,7 @@ fn a_voltage_drive_follows_the_wires_resistance() {
     // as the wire transforms, and V = I (R_s + R) holds on every row
     let text = r#"
 [material]
-preset = "flexinol-lt"
+preset = "flexinol-datasheet"
 [actuator]
 kind = "wire"
 diameter = "250 um"

@@ -142,7 +142,7 @@ pub fn scenario_from(text: &str, sets: &[impl AsRef<str>]) -> Scenario {
 /// R = ρ L (1 + ε)/s = 2.0983 Ω ([`constant_r_ohm`]). Driven by 0.2 A PWM at 1 ms, 50 %, for 10 s.
 pub const CONSTANT_R_WIRE: &str = r#"
 [material]
-preset = "flexinol-lt"
+preset = "flexinol-datasheet"
 resistivity_martensite = "100 uohm cm"
 resistivity_austenite = "100 uohm cm"
 [actuator]
@@ -190,13 +190,13 @@ pub fn isobaric_cycle(rig: &Scenario, s: f64, n: usize) -> (Vec<f64>, Vec<f64>) 
     (t, e)
 }
 
-/// Configuration text of one 150 µm × 100 mm wire of the flexinol-lt preset, then `rest` (more
+/// Configuration text of one 150 µm × 100 mm wire of the flexinol-datasheet preset (the numbers these tests' closed forms use), then `rest` (more
 /// `[actuator]` keys, from the prestrain, and the other tables): a `&'static str`, for a `const`.
 #[allow(unused_macros)]
 macro_rules! flexinol_wire {
     ($($rest:literal),* $(,)?) => {
         concat!(
-            "\n[material]\npreset = \"flexinol-lt\"\n[actuator]\nkind = \"wire\"\n",
+            "\n[material]\npreset = \"flexinol-datasheet\"\n[actuator]\nkind = \"wire\"\n",
             "diameter = \"150 um\"\nlength = \"100 mm\"\n",
             $($rest),*
         )
@@ -220,14 +220,14 @@ macro_rules! heated_wire {
 #[allow(unused_imports)]
 pub(crate) use heated_wire;
 
-/// Configuration text of a blocked 250 µm × 100 mm wire of the flexinol-lt preset at 3 % with no
+/// Configuration text of a blocked 250 µm × 100 mm wire of the flexinol-datasheet preset at 3 % with no
 /// latent heat and the paper's lumped cooling (C = 3000 K/(A² s), a = 1.14 1/s, T∞ = 20 °C): its
 /// temperature obeys dT/dt = C i² − a (T − T∞) exactly. Then `rest` (the `[drive]`, `[simulation]`…).
 #[allow(unused_macros)]
 macro_rules! lumped_wire {
     ($($rest:literal),* $(,)?) => {
         concat!(
-            "\n[material]\npreset = \"flexinol-lt\"\nlatent_heat = \"0 kJ/kg\"\n",
+            "\n[material]\npreset = \"flexinol-datasheet\"\nlatent_heat = \"0 kJ/kg\"\n",
             "[actuator]\nkind = \"wire\"\ndiameter = \"250 um\"\nlength = \"100 mm\"\n",
             "count = 1\nprestrain = \"3 %\"\n",
             "[environment]\nambient = \"20 degC\"\nthermal_C = \"3000 K/A^2/s\"\n",

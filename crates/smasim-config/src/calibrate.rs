@@ -630,6 +630,27 @@ pub fn isobaric(
     let rig = isobaric_rig(base)?;
     // the parameter table
     let mut params: Vec<Param> = isobaric_params(rig.simulation.sublayers).to_vec();
+    // a configuration whose bands widen with stress fits each boundary's slope (PHYSICS §2.1); a
+    // rigid one fits one slope per phase, which carries the other boundary with it
+    let m = &rig.material;
+    for (own, other, own_value, other_value) in [
+        (
+            Param::StressSlopeAustenite,
+            Param::StressSlopeAusteniteFinish,
+            m.stress_slope_austenite,
+            m.stress_slope_austenite_finish,
+        ),
+        (
+            Param::StressSlopeMartensite,
+            Param::StressSlopeMartensiteStart,
+            m.stress_slope_martensite,
+            m.stress_slope_martensite_start,
+        ),
+    ] {
+        if own_value != other_value && params.contains(&own) && !params.contains(&other) {
+            params.push(other);
+        }
+    }
     if spec.moduli {
         params.extend_from_slice(ISOBARIC_MODULI);
     }

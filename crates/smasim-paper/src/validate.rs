@@ -372,9 +372,9 @@ fn isobaric_rows(preset: &'static str, stress: f64) -> Result<Vec<Row>> {
     Ok(rows)
 }
 
-/// Runs every case on the `flexinol-lt-measured` preset (in parallel) and judges each row.
+/// Runs every case on the `flexinol-lt` preset (in parallel) and judges each row.
 pub fn validate() -> Result<Validation> {
-    let preset = "flexinol-lt-measured";
+    let preset = "flexinol-lt";
     let stresses = [50e6, 100e6, 150e6, 172e6, 200e6];
     let jobs: Vec<Box<dyn Fn() -> Result<Vec<Row>> + Send + Sync>> = DATASHEET
         .iter()

@@ -53,8 +53,8 @@ const FILES: &[(&str, &str)] = &[
         include_str!("../../../../data/materials/lgh97.toml"),
     ),
     (
-        "flexinol-lt-measured",
-        include_str!("../../../../data/materials/flexinol-lt-measured.toml"),
+        "flexinol-datasheet",
+        include_str!("../../../../data/materials/flexinol-datasheet.toml"),
     ),
 ];
 

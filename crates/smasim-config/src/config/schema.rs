@@ -88,12 +88,7 @@ const fn k(key: &'static str, kind: KeyKind, default: &'static str, doc: &'stati
 }
 
 /// Names of the material presets (files `data/materials/NAME.toml`).
-pub const PRESET_NAMES: &[&str] = &[
-    "flexinol-lt",
-    "flexinol-ht",
-    "lgh97",
-    "flexinol-lt-measured",
-];
+pub const PRESET_NAMES: &[&str] = &["flexinol-lt", "flexinol-ht", "lgh97", "flexinol-datasheet"];
 pub(crate) const ACTUATOR_KINDS: &[&str] = &["woven", "wire"];
 pub(crate) const MEDIA: &[&str] = &["air", "water", "oil"];
 pub(crate) const LOAD_KINDS: &[&str] = &["none", "force", "spring", "antagonist", "blocked"];
