@@ -79,7 +79,12 @@ fn mask(line: &str) -> String {
             && w.chars().all(|c| c.is_ascii_digit() || c == '.')
             && w.chars().any(|c| c.is_ascii_digit());
         let time_unit = |u: &str| matches!(u.trim_end_matches([',', ';', ')']), "ms" | "s" | "µs");
-        if numeric && time_unit(next) && (after.starts_with("wall") || prev == "in") {
+        // "3.2 ms wall", "in 3.2 ms", "18.25 s in all", and a fit's closing ", 6.92 s"
+        let fit_time = prev.ends_with(',') && words.first() == Some(&"fit") && after.is_empty();
+        if numeric
+            && time_unit(next)
+            && (after.starts_with("wall") || prev == "in" || after == "in" || fit_time)
+        {
             out.push("#".into());
         } else {
             out.push(w.to_string());
@@ -136,6 +141,11 @@ fn the_readme_masks_and_elides_as_it_says() {
         "9072 candidates in # ms (125 feasible)"
     );
     assert_eq!(mask("rise time 22.5 ms"), "rise time 22.5 ms");
+    assert_eq!(mask("35 figure simulations, 18.25 s in all"), "35 figure simulations, # s in all");
+    assert_eq!(
+        mask("fit thermal: 3 parameters from 1002 points, 266 evaluations, 6.92 s"),
+        "fit thermal: 3 parameters from 1002 points, 266 evaluations, # s"
+    );
     let v = |s: &[&str]| s.iter().map(|x| x.to_string()).collect::<Vec<_>>();
     assert!(matches(&v(&["a", "  ...", "d"]), &v(&["a", "b", "c", "d"])));
     assert!(matches(&v(&["a", "...", "d"]), &v(&["a", "d"])));
@@ -150,9 +160,23 @@ fn every_readme_transcript_is_what_the_program_prints() {
     assert!(all.len() >= 15, "only {} transcripts found", all.len());
     let bin = PathBuf::from(env!("CARGO_BIN_EXE_smasim"));
     let bin_dir = bin.parent().unwrap().to_path_buf();
-    let results: Vec<(usize, String, Vec<String>, bool)> = std::thread::scope(|s| {
-        let handles: Vec<_> = all
-            .iter()
+    // transcripts that share a file (the fragment `fit … --write fitted.toml` writes and `--with
+    // fitted.toml` reads) run one after the other, in the README's order, on one thread
+    let (chained, free): (Vec<&Transcript>, Vec<&Transcript>) =
+        all.iter().partition(|t| t.command.contains("fitted.toml"));
+    let mut results: Vec<(usize, String, Vec<String>, bool)> = std::thread::scope(|s| {
+        let chain = s.spawn(|| {
+            chained
+                .iter()
+                .map(|t| {
+                    let actual = run(t, &bin_dir);
+                    let ok = matches(&t.expected, &actual);
+                    (t.line, t.command.clone(), actual, ok)
+                })
+                .collect::<Vec<_>>()
+        });
+        let handles: Vec<_> = free
+            .into_iter()
             .map(|t| {
                 let bin_dir = &bin_dir;
                 s.spawn(move || {
@@ -162,15 +186,18 @@ fn every_readme_transcript_is_what_the_program_prints() {
                 })
             })
             .collect();
-        handles.into_iter().map(|h| h.join().unwrap()).collect()
+        let mut r: Vec<_> = handles.into_iter().map(|h| h.join().unwrap()).collect();
+        r.extend(chain.join().unwrap());
+        r
     });
+    results.sort_by_key(|r| r.0);
     let bless = std::env::var_os("SMASIM_BLESS").is_some();
     let failed: Vec<String> = results
         .iter()
         .filter(|r| !r.3)
         .map(|(line, cmd, actual, _)| {
             if bless {
-                println!("==== README.md:{line}: $ {cmd}\n{}\n", actual.join("\n"));
+                println!("==== README.md:{line}: $ {cmd}\n{}\n==== end", actual.join("\n"));
             }
             format!("README.md:{line}: $ {cmd}")
         })
