@@ -141,7 +141,10 @@ fn the_readme_masks_and_elides_as_it_says() {
         "9072 candidates in # ms (125 feasible)"
     );
     assert_eq!(mask("rise time 22.5 ms"), "rise time 22.5 ms");
-    assert_eq!(mask("35 figure simulations, 18.25 s in all"), "35 figure simulations, # s in all");
+    assert_eq!(
+        mask("35 figure simulations, 18.25 s in all"),
+        "35 figure simulations, # s in all"
+    );
     assert_eq!(
         mask("fit thermal: 3 parameters from 1002 points, 266 evaluations, 6.92 s"),
         "fit thermal: 3 parameters from 1002 points, 266 evaluations, # s"
@@ -197,7 +200,10 @@ fn every_readme_transcript_is_what_the_program_prints() {
         .filter(|r| !r.3)
         .map(|(line, cmd, actual, _)| {
             if bless {
-                println!("==== README.md:{line}: $ {cmd}\n{}\n==== end", actual.join("\n"));
+                println!(
+                    "==== README.md:{line}: $ {cmd}\n{}\n==== end",
+                    actual.join("\n")
+                );
             }
             format!("README.md:{line}: $ {cmd}")
         })
