@@ -114,7 +114,13 @@ proptest! {
         if series {
             sc.simulation.sublayers = smasim::model::constitutive::Sublayers::Series;
         }
-        let out = simulate(&sc).expect("a valid scenario simulates");
+        // a drawn drive may overheat a thin fibre: the run then stops at simulation.max_temperature
+        // with its reason (exit 1), which is an answer, not a failure of the engine
+        let out = match simulate(&sc) {
+            Ok(out) => out,
+            Err(smasim::Error::Run(m)) if m.contains("simulation.max_temperature") => return Ok(()),
+            Err(e) => panic!("a valid scenario simulates: {e}"),
+        };
         for s in &out.samples {
             prop_assert!((0.0..=1.0).contains(&s.martensite_fraction));
             for v in [s.time, s.current, s.voltage, s.power, s.temperature, s.stress, s.strain, s.force, s.length, s.stroke, s.resistance] {
