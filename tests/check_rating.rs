@@ -84,3 +84,56 @@ fn a_pulse_train_is_rated_by_its_rms_current() {
     let w = rated_current_warning(&sc.drive, &sc.actuator, "").unwrap();
     assert!(w.contains("RMS current per fibre, 283 mA"), "{w}");
 }
+
+/// Issue 22 item 16: the "held at its rest length" warning only where the output is held, and the
+/// 4 % prestrain warning above 4 %, not at it.
+#[test]
+fn check_warns_only_what_applies() {
+    let weighted = |prestrain: &str| {
+        let text = format!(
+            "[actuator]\nkind = \"wire\"\ndiameter = \"150 um\"\nlength = \"100 mm\"\nprestrain = \"{prestrain}\"\n\
+             [load]\nkind = \"force\"\nforce = \"2 N\"\n[drive]\nkind = \"constant\"\ncurrent = \"300 mA\"\n"
+        );
+        Config::from_str("t", &text, None).unwrap().build().unwrap()
+    };
+    let b = weighted("3 %");
+    let rep = check(&b.scenario).unwrap();
+    assert!(
+        !rep.warnings
+            .iter()
+            .any(|w| w.contains("held at its rest length")),
+        "{:?}",
+        rep.warnings
+    );
+    // at exactly 4 % neither the configuration nor check warns of the prestrain; above, both do
+    let at = weighted("4 %");
+    assert!(
+        !at.warnings.iter().any(|w| w.contains("above 4 %")),
+        "{:?}",
+        at.warnings
+    );
+    let rep = check(&at.scenario).unwrap();
+    assert!(
+        !rep.warnings.iter().any(|w| w.contains("exceeds 4 %")),
+        "{:?}",
+        rep.warnings
+    );
+    let above = weighted("4.1 %");
+    assert!(above.warnings.iter().any(|w| w.contains("above 4 %")));
+    // a blocked wire at 3 % is held: heated, it would carry E_A ε = 35.9 GPa × 3 % ≈ 1077 MPa
+    let text = "[actuator]\nkind = \"wire\"\ndiameter = \"150 um\"\nlength = \"100 mm\"\nprestrain = \"3 %\"\n\
+                [load]\nkind = \"blocked\"\n[drive]\nkind = \"constant\"\ncurrent = \"300 mA\"\n";
+    let sc = Config::from_str("t", text, None)
+        .unwrap()
+        .build()
+        .unwrap()
+        .scenario;
+    let rep = check(&sc).unwrap();
+    assert!(
+        rep.warnings
+            .iter()
+            .any(|w| w.contains("held at its rest length")),
+        "{:?}",
+        rep.warnings
+    );
+}

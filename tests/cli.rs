@@ -147,14 +147,17 @@ fn check_json_has_the_contract_fields_and_hand_values() {
         "C = {c}"
     );
     assert!(a > 0.9 && a < 1.4, "a = {a}");
-    // the hot stress at rest (17 GPa × 1.775 % ≈ 302 MPa) is above the long-life figure: a warning
+    // the hot stress at rest (17 GPa × 1.775 % ≈ 302 MPa) is above the long-life figure, but the
+    // output is not held (a 2 N force): no warning of it (issue 22 item 16); the figure is reported
     let warnings = v["warnings"].as_array().unwrap();
     assert!(
-        warnings
+        !warnings
             .iter()
-            .any(|w| w.as_str().unwrap().contains("172 MPa")),
+            .any(|w| w.as_str().unwrap().contains("held at its rest length")),
         "{warnings:?}"
     );
+    let hot = v["hot_stress_Pa"].as_f64().unwrap();
+    assert!((hot / (17e9 * 0.01775) - 1.0).abs() < 0.01, "{hot}");
 }
 
 #[test]

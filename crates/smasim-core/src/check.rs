@@ -214,7 +214,10 @@ pub fn check(sc: &Scenario) -> Result<CheckReport> {
         Geometry::Wire(w) => w.rest_length,
     };
     let mut warnings = Vec::new();
-    if hot.stress > LONG_LIFE_STRESS {
+    // only where the output is held (blocked): a free, weighted or sprung output moves, and the
+    // stress against the load below is the one that applies
+    let held = matches!(sc.load, crate::model::load::Load::Blocked);
+    if held && hot.stress > LONG_LIFE_STRESS * (1.0 + 1e-9) {
         warnings.push(format!(
             "held at its rest length, the hot fibres would carry {:.0} MPa, above the {:.0} MPa long-life limit",
             hot.stress / 1e6,
@@ -222,17 +225,17 @@ pub fn check(sc: &Scenario) -> Result<CheckReport> {
         ));
     }
     match hot_loaded {
-        Some(s) if s > LONG_LIFE_STRESS && !matches!(sc.load, crate::model::load::Load::Blocked) => {
-            warnings.push(format!(
-                "against its load the hot fibres carry {:.0} MPa, above the {:.0} MPa long-life limit",
-                s / 1e6,
-                LONG_LIFE_STRESS / 1e6
-            ))
-        }
-        None => warnings.push("no hot equilibrium against the load (the load is too heavy or too stiff)".into()),
+        Some(s) if s > LONG_LIFE_STRESS * (1.0 + 1e-9) && !held => warnings.push(format!(
+            "against its load the hot fibres carry {:.0} MPa, above the {:.0} MPa long-life limit",
+            s / 1e6,
+            LONG_LIFE_STRESS / 1e6
+        )),
+        None => warnings.push(
+            "no hot equilibrium against the load (the load is too heavy or too stiff)".into(),
+        ),
         _ => {}
     }
-    if strain > LONG_LIFE_STRAIN {
+    if strain > LONG_LIFE_STRAIN * (1.0 + 1e-9) {
         warnings.push(format!(
             "fibre strain at rest {:.2} % exceeds {:.0} %",
             strain * 100.0,

@@ -1074,7 +1074,8 @@ impl<'a> B<'a> {
         } else {
             &k.free_stroke
         };
-        if rest_strain > 0.04 {
+        // above 4 %, not at it (a "4 %" prestrain is 0.04 to the last bit or within rounding of it)
+        if rest_strain > 0.04 * (1.0 + 1e-9) {
             self.warn(
                 strain_key,
                 format!(
