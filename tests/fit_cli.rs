@@ -270,8 +270,9 @@ fn bad_data_is_refused_at_its_file_line_and_column() {
 /// Writes the example data of the README's "Calibrating a wire" section into data/fit/ (run
 /// with `cargo test --test fit_cli -- --ignored write_example_data`): isobaric cycles
 /// (−10 → 130 → −10 °C, 250 points) at 50, 100 and 200 MPa of a wire that is the flexinol-lt preset
-/// on its default transformation-strain law (σ_ref = 172 MPa, κ = 3) with A_s +4 K, A_f +6 K,
-/// M_s −3 K, M_f −5 K, C_A = 8 MPa/K, C_M = 7 MPa/K, H_sat = 4.4 %, σ_H = 25 MPa, each zeroed at
+/// on its default transformation-strain law (zero-stress temperatures, κ = 2 ln 9) with A_s +4 K,
+/// A_f +6 K, M_s −3 K, M_f −5 K, bands that widen with stress (C_A = 11, C_Af = 6, C_M = 9.8,
+/// C_Ms = 5.8 MPa/K), H_sat = 4.4 %, σ_H = 25 MPa, each zeroed at
 /// the hot end, with seeded N(0, 0.01 %²) strain noise; and a 3 s heating trace of
 /// examples/flexinol-weight.toml's wire with h = 60 W/(m²·K) driven by its PWM current as logged
 /// at 100 Hz, sampled at 100 Hz with N(0, 0.2 K²) and N(0, 2 mΩ²) noise.
@@ -287,10 +288,10 @@ fn write_example_data() {
     m.austenite_finish += 6.0;
     m.martensite_start -= 3.0;
     m.martensite_finish -= 5.0;
-    m.stress_slope_austenite = 8e6;
-    m.stress_slope_austenite_finish = 8e6;
-    m.stress_slope_martensite = 7e6;
-    m.stress_slope_martensite_start = 7e6;
+    m.stress_slope_austenite = 11e6;
+    m.stress_slope_austenite_finish = 6e6;
+    m.stress_slope_martensite = 9.8e6;
+    m.stress_slope_martensite_start = 5.8e6;
     m.transformation_strain_max = 0.044;
     m.orientation_stress = 25e6;
     let rig = calibrate::isobaric_rig(&truth).unwrap();
@@ -610,4 +611,44 @@ fn a_key_the_data_do_not_move_is_reported_with_a_remedy_the_command_has() {
     for f in flags_in(&e) {
         assert!(known.contains(&f), "the error suggests {f}: {e}");
     }
+}
+
+/// Issue 22 item 6: a still-air configuration has no cooling key, so `fit thermal` fits a constant h
+/// started from the correlation's value and says so; on the shipped heating trace (made with
+/// h = 60 W/(m²·K), `write_example_data`) it recovers that h.
+#[test]
+fn a_thermal_fit_of_a_still_air_configuration_fits_a_constant_h() {
+    let tmp = tempfile::tempdir().unwrap();
+    let cfg = examples_dir().join("flexinol-weight.toml");
+    let data = Path::new(env!("CARGO_MANIFEST_DIR")).join("data/fit/heating.csv");
+    let out = smasim(&[
+        "fit",
+        "thermal",
+        cfg.to_str().unwrap(),
+        data.to_str().unwrap(),
+        "--json",
+        "--out",
+        tmp.path().to_str().unwrap(),
+    ]);
+    assert_eq!(
+        out.status.code(),
+        Some(0),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(
+        err.contains("fitting a constant environment.heat_transfer"),
+        "{err}"
+    );
+    let j: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    let h = j["parameters"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .find(|p| p["key"] == "environment.heat_transfer")
+        .unwrap()["value"]
+        .as_f64()
+        .unwrap();
+    assert!((h / 60.0 - 1.0).abs() < 0.01, "h = {h}");
 }

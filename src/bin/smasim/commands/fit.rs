@@ -270,9 +270,12 @@ fn isobaric(a: IsobaricArgs) -> anyhow::Result<u8> {
 
 fn thermal(a: ThermalArgs) -> anyhow::Result<u8> {
     let (sargs, data_path) = scenario_args(&a.inputs, &a.source)?;
-    let loaded = sargs.load()?;
+    let mut loaded = sargs.load()?;
     warn_all(&loaded.warnings);
     let data = Dataset::from_file(&data_path).map_err(smasim::Error::from)?;
+    if a.param.is_empty() {
+        still_air_to_constant_h(&mut loaded, &data)?;
+    }
     let reqs = if a.param.is_empty() {
         let keys = calibrate::thermal_keys(&loaded.scenario, &data);
         if keys.is_empty() {
@@ -635,4 +638,41 @@ fn plots(command: &str, cal: &Calibration, dir: &Path) -> Result<Vec<PathBuf>, s
         )?);
     }
     Ok(written)
+}
+
+/// A configuration cooled by a medium's natural convection has no cooling key to fit: `fit thermal`
+/// then fits a constant h (`environment.heat_transfer`, radiation kept) started from the correlation's
+/// convective h at the data's mean temperature (ambient + 50 K without a temperature column), and
+/// says so on stderr (issue 22 item 6).
+fn still_air_to_constant_h(
+    loaded: &mut super::common::Loaded,
+    data: &Dataset,
+) -> anyhow::Result<()> {
+    use smasim::model::thermal::Cooling;
+    let sc = &loaded.scenario;
+    let Cooling::Natural(fluid) = sc.environment.cooling else {
+        return Ok(());
+    };
+    if sc.environment.lumped.is_some() {
+        return Ok(());
+    }
+    let ambient = sc.environment.ambient;
+    let surface = data
+        .column(Quantity::Temperature)
+        .filter(|t| !t.is_empty())
+        .map(|t| t.iter().sum::<f64>() / t.len() as f64)
+        .unwrap_or(ambient + 50.0)
+        .max(ambient + 1.0);
+    let d = sc.actuator.geometry.fiber_diameter();
+    let h0 = sc.environment.cooling.convective_h(surface, ambient, d);
+    loaded
+        .config
+        .set_number("environment.heat_transfer", h0)
+        .map_err(smasim::Error::from)?;
+    loaded.scenario = loaded.config.build().map_err(smasim::Error::from)?.scenario;
+    eprintln!(
+        "note: {fluid:?} natural convection has no key to fit: fitting a constant environment.heat_transfer, started from the correlation's {h0:.1} W/m^2/K at {:.1} °C (the data's mean temperature)",
+        surface - smasim::model::thermal::ZERO_CELSIUS
+    );
+    Ok(())
 }
