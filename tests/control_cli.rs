@@ -506,3 +506,24 @@ fn bad_control_input_exits_2_naming_the_key() {
     assert_eq!(out.status.code(), Some(2));
     assert!(String::from_utf8_lossy(&out.stderr).contains("control.kp"));
 }
+
+/// Issue 22 item 15: the overshoot and the settling time describe the set-point's last move, and the
+/// human summary says so.
+#[test]
+fn the_summary_labels_the_last_move_figures_as_such() {
+    let tmp = tempfile::tempdir().unwrap();
+    let cfg = Path::new(env!("CARGO_MANIFEST_DIR")).join("examples/wire-pwm-pid.toml");
+    let out = smasim(&[
+        "simulate",
+        cfg.to_str().unwrap(),
+        "--set",
+        "simulation.duration=1 s",
+        "--no-plots",
+        "--out",
+        tmp.path().to_str().unwrap(),
+    ]);
+    assert_eq!(out.status.code(), Some(0));
+    let text = String::from_utf8_lossy(&out.stdout);
+    assert!(text.contains("overshoot (last set-point move)"), "{text}");
+    assert!(text.contains("settling time (2 %, last move)"), "{text}");
+}

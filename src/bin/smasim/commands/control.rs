@@ -251,7 +251,7 @@ fn print_human(
     outln!("  tracking rms error {:.4e} {u}", s.tracking_rms_error);
     outln!("  tracking max error {:.4e} {u}", s.tracking_max_error);
     outln!(
-        "  overshoot          {}",
+        "  overshoot (last set-point move)     {}",
         s.overshoot
             .map_or("— (periodic set-point)".into(), |o| format!(
                 "{:.2} %",
@@ -259,7 +259,7 @@ fn print_human(
             ))
     );
     outln!(
-        "  settling time (2 %) {}",
+        "  settling time (2 %, last move)      {}",
         s.settling_time_s
             .map_or("—".into(), |t| format!("{:.4} s", t))
     );
