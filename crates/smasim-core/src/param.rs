@@ -165,15 +165,14 @@ impl Param {
     /// Sets the value (SI) and re-validates the scenario; on a refusal `s` is left unchanged and
     /// the error names the key. A parameter that does not apply is an `Error::Invalid` too.
     pub fn set(self, s: &mut Scenario, value: f64) -> Result<()> {
-        let Some(slot) = self.slot(s) else {
+        if self.slot(s).is_none() {
             return Err(Error::Invalid {
                 file: String::new(),
                 line: None,
                 key: Some(self.key().to_string()),
                 message: "does not apply to this scenario".to_string(),
             });
-        };
-        let _ = slot;
+        }
         let before = s.clone();
         self.write(s, value);
         if let Err(e) = s.validate() {

@@ -170,7 +170,8 @@ impl Band {
     /// u = lo + (hi − lo) (T − lo(σ))/(hi(σ) − lo(σ)) with X(σ) = X + s/C_X, s = σ − σ_ref: the
     /// temperature mapped linearly from the band at σ onto the band at σ_ref, K; with one slope this
     /// is T − s/C (evaluated as such, unclamped) [PHYSICS §2.1]. `s` is the shift, `sc` the shift of
-    /// the stress clamped at [`BAND_STRESS_LIMIT`]. Returns (u, ∂u/∂T, ∂u/∂σ).
+    /// the stress clamped at [`BAND_STRESS_LIMIT`]; a band narrowing with stress keeps 5 % of its
+    /// quoted width. Returns (u, ∂u/∂T, ∂u/∂σ).
     #[inline]
     fn map(&self, t: f64, s: f64, sc: f64) -> (f64, f64, f64) {
         if self.slope_low == self.slope_high {
@@ -179,7 +180,11 @@ impl Band {
         let a = 1.0 / self.slope_low;
         let b = 1.0 / self.slope_high - a;
         let w0 = self.high - self.low;
-        let w = w0 + sc * b;
+        // a band narrowing with stress keeps at least 5 % of its quoted width (its boundaries then
+        // move together, at the slope of the lower one)
+        let open = w0 + sc * b;
+        let w = open.max(0.05 * w0);
+        let b = if open < w { 0.0 } else { b };
         let z = (t - self.low - sc * a) / w;
         let g = w0 / w;
         let clamped = sc < s;
@@ -488,5 +493,16 @@ mod tests {
         assert_eq!(narrow.validate(), Ok(()));
         let (ua, _) = narrow.effective_temperatures(400.0, 1.5e9);
         assert!(ua.is_finite());
+        // there the band is 5 % of its quoted 10 K wide, starting at A_s + σ/C_A: its start maps
+        // onto A_s, 0.5 K above onto A_f, and the inverse agrees
+        let a_s = narrow.austenite_start + 1.5e9 / 5e6;
+        let (u0, _) = narrow.effective_temperatures(a_s, 1.5e9);
+        let (u1, _) = narrow.effective_temperatures(a_s + 0.5, 1.5e9);
+        assert!((u0 - narrow.austenite_start).abs() < 1e-9, "{u0}");
+        assert!((u1 - narrow.austenite_finish).abs() < 1e-9, "{u1}");
+        assert!(
+            (narrow.austenite_temperature(narrow.austenite_finish, 1.5e9) - (a_s + 0.5)).abs()
+                < 1e-9
+        );
     }
 }
