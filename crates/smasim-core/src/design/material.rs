@@ -137,23 +137,7 @@ pub fn solve_material(
             "--range {lo}..{hi} K: expected A..B with A < B, at most 1000 K apart"
         )));
     }
-    let goal = match target {
-        MaterialTarget::CycleTime { time, min_stroke } => {
-            if !(time > 0.0 && time.is_finite() && min_stroke >= 0.0 && min_stroke.is_finite()) {
-                return Err(Error::Input(
-                    "the cycle time must be > 0 and the stroke ≥ 0".into(),
-                ));
-            }
-            time
-        }
-        MaterialTarget::Stroke(x) => {
-            if !(x > 0.0 && x.is_finite()) {
-                return Err(Error::Input("the stroke must be > 0".into()));
-            }
-            x
-        }
-        MaterialTarget::Hold => HOLD_FRACTION,
-    };
+    let goal = goal(target)?;
     let count = std::cell::Cell::new(0u32);
     let failure: std::cell::RefCell<Option<Error>> = std::cell::RefCell::new(None);
     let g = |x: f64| -> f64 {
@@ -166,23 +150,7 @@ pub fn solve_material(
             }
         }
     };
-    let n = ((hi - lo) / SCAN_STEP).ceil().max(1.0) as usize;
-    let xs: Vec<f64> = (0..=n)
-        .map(|k| lo + (hi - lo) * k as f64 / n as f64)
-        .collect();
-    let mut vals = Vec::with_capacity(xs.len());
-    let mut bracket = None;
-    for (k, &x) in xs.iter().enumerate() {
-        let v = g(x);
-        if let Some(e) = failure.borrow_mut().take() {
-            return Err(e);
-        }
-        vals.push(v);
-        if k > 0 && meets(target, vals[k - 1] + goal) != meets(target, v + goal) {
-            bracket = Some((xs[k - 1], x, meets(target, v + goal)));
-            break;
-        }
-    }
+    let (vals, bracket) = scan(&g, &failure, target, goal, lo, hi)?;
     let Some((a, b, ok_hi)) = bracket else {
         let all = meets(target, vals[0] + goal);
         return Err(Error::Run(format!(
@@ -202,12 +170,92 @@ pub fn solve_material(
     }
     // a metric that jumps (the cycle that starts to return) has no zero but a sign change
     let root = root.unwrap_or(if ok_hi { b } else { a });
-    // the answer on the side that meets the target, to 0.01 K: bisection on "meets" from a
-    // 0.1 K bracket around Brent's root (or the scanned step, where that is no bracket)
-    let shift_is_minimum = ok_hi;
     let mut count = count.get();
+    let (shift, v) = meeting_side(sc, target, (a, b), root, ok_hi, &mut count)?;
+    let unshifted = metric(sc, target, 0.0)?;
+    let m = shifted(&sc.material, shift);
+    let c = |k: f64| k - crate::constants::ZERO_CELSIUS;
+    Ok(MaterialAnswer {
+        target,
+        shift_K: shift,
+        austenite_start_C: c(m.austenite_start),
+        austenite_finish_C: c(m.austenite_finish),
+        martensite_start_C: c(m.martensite_start),
+        martensite_finish_C: c(m.martensite_finish),
+        metric_at_answer: v,
+        metric_unshifted: unshifted,
+        meets: meets(target, v),
+        shift_is_minimum: ok_hi,
+        simulations: count + 1 + vals.len() as u32,
+    })
+}
+
+/// The metric's target value, the target validated.
+fn goal(target: MaterialTarget) -> Result<f64> {
+    Ok(match target {
+        MaterialTarget::CycleTime { time, min_stroke } => {
+            if !(time > 0.0 && time.is_finite() && min_stroke >= 0.0 && min_stroke.is_finite()) {
+                return Err(Error::Input(
+                    "the cycle time must be > 0 and the stroke ≥ 0".into(),
+                ));
+            }
+            time
+        }
+        MaterialTarget::Stroke(x) => {
+            if !(x > 0.0 && x.is_finite()) {
+                return Err(Error::Input("the stroke must be > 0".into()));
+            }
+            x
+        }
+        MaterialTarget::Hold => HOLD_FRACTION,
+    })
+}
+
+/// A scanned step (a, b) where meeting the target changes, and whether b meets it.
+type Bracket = (f64, f64, bool);
+
+/// Scans [lo, hi] in equal steps of at most [`SCAN_STEP`] for the first change between missing and
+/// meeting the target: the values of metric − goal scanned, and the step (a, b) where it changes
+/// with whether b meets it.
+fn scan(
+    g: &impl Fn(f64) -> f64,
+    failure: &std::cell::RefCell<Option<Error>>,
+    target: MaterialTarget,
+    goal: f64,
+    lo: f64,
+    hi: f64,
+) -> Result<(Vec<f64>, Option<Bracket>)> {
+    let n = ((hi - lo) / SCAN_STEP).ceil().max(1.0) as usize;
+    let xs: Vec<f64> = (0..=n)
+        .map(|k| lo + (hi - lo) * k as f64 / n as f64)
+        .collect();
+    let mut vals = Vec::with_capacity(xs.len());
+    for (k, &x) in xs.iter().enumerate() {
+        let v = g(x);
+        if let Some(e) = failure.borrow_mut().take() {
+            return Err(e);
+        }
+        vals.push(v);
+        if k > 0 && meets(target, vals[k - 1] + goal) != meets(target, v + goal) {
+            return Ok((vals, Some((xs[k - 1], x, meets(target, v + goal)))));
+        }
+    }
+    Ok((vals, None))
+}
+
+/// The answer on the side that meets the target, to 0.01 K, and its metric: bisection on "meets"
+/// from a 0.1 K bracket around Brent's root (or the scanned step (a, b), where that is no
+/// bracket). `count` counts the simulations.
+fn meeting_side(
+    sc: &Scenario,
+    target: MaterialTarget,
+    (a, b): (f64, f64),
+    root: f64,
+    ok_hi: bool,
+    count: &mut u32,
+) -> Result<(f64, f64)> {
     let mut meets_at = |x: f64| -> Result<(bool, f64)> {
-        count += 1;
+        *count += 1;
         let v = metric(sc, target, x)?;
         Ok((meets(target, v), v))
     };
@@ -237,24 +285,8 @@ pub fn solve_material(
             miss = mid;
         }
     }
-    let shift = hit;
     if v.is_nan() {
-        v = meets_at(shift)?.1;
+        v = meets_at(hit)?.1;
     }
-    let unshifted = metric(sc, target, 0.0)?;
-    let m = shifted(&sc.material, shift);
-    let c = |k: f64| k - crate::constants::ZERO_CELSIUS;
-    Ok(MaterialAnswer {
-        target,
-        shift_K: shift,
-        austenite_start_C: c(m.austenite_start),
-        austenite_finish_C: c(m.austenite_finish),
-        martensite_start_C: c(m.martensite_start),
-        martensite_finish_C: c(m.martensite_finish),
-        metric_at_answer: v,
-        metric_unshifted: unshifted,
-        meets: meets(target, v),
-        shift_is_minimum,
-        simulations: count + 1 + vals.len() as u32,
-    })
+    Ok((hit, v))
 }

@@ -378,60 +378,16 @@ struct Grid {
     total: u64,
 }
 
+/// The grid of a search: the requirement and the space validated, and the default notch and disk
+/// ranges resolved.
 fn grid(req: &Requirement, space: &SearchSpace) -> Result<Grid, DesignError> {
     req.validate()?;
     space.angles.validate()?;
-    let d_notch_max = req.max_notch_diameter();
-    if space.fiber_diameters.is_empty() {
-        return Err(invalid("fiber_diameters", "the list is empty"));
-    }
-    if let Some(d) = space
-        .fiber_diameters
-        .iter()
-        .find(|d| !(d.is_finite() && **d > 0.0))
-    {
-        return Err(invalid("fiber_diameters", format!("{d} m is not > 0")));
-    }
-    if !(space.disk_thickness.is_finite() && space.disk_thickness >= 0.0) {
-        return Err(invalid("disk_thickness", "must be ≥ 0 m"));
-    }
-    if let Some(g) = space.min_memorized_gap {
-        if !(g.is_finite() && g >= 0.0) {
-            return Err(invalid("min_memorized_gap", "must be ≥ 0 m"));
-        }
-    }
-    if space.top == 0 {
-        return Err(invalid("top", "must be at least 1"));
-    }
-    let diameters = match &space.notch_diameters {
-        NotchDiameters::Envelope => vec![d_notch_max],
-        NotchDiameters::List(v) => {
-            if v.is_empty() {
-                return Err(invalid("notch_diameters", "the list is empty"));
-            }
-            if let Some(d) = v
-                .iter()
-                .find(|d| !(d.is_finite() && **d > 0.0 && **d <= d_notch_max * (1.0 + 1e-12)))
-            {
-                return Err(invalid(
-                    "notch_diameters",
-                    format!("{d} m is not in (0, {d_notch_max}] (envelope less clearance)"),
-                ));
-            }
-            v.clone()
-        }
-    };
+    validate_space(space)?;
+    let diameters = notch_diameters(space, req.max_notch_diameter())?;
     let d_big = diameters.iter().cloned().fold(0.0, f64::max);
     let notches = match space.notches {
-        Some((a, b)) => {
-            if !(2 <= a && a <= b && b <= 100_000) {
-                return Err(invalid(
-                    "notches",
-                    format!("range {a}..={b} must satisfy 2 ≤ min ≤ max ≤ 100000"),
-                ));
-            }
-            (a, b)
-        }
+        Some(range) => checked_range("notches", range)?,
         None => {
             let p = space
                 .fiber_diameters
@@ -443,15 +399,7 @@ fn grid(req: &Requirement, space: &SearchSpace) -> Result<Grid, DesignError> {
         }
     };
     let disks = match space.disks {
-        Some((a, b)) => {
-            if !(2 <= a && a <= b && b <= 100_000) {
-                return Err(invalid(
-                    "disks",
-                    format!("range {a}..={b} must satisfy 2 ≤ min ≤ max ≤ 100000"),
-                ));
-            }
-            (a, b)
-        }
+        Some(range) => checked_range("disks", range)?,
         None => (2, default_max_disks(req, space.disk_thickness)),
     };
     let angles = match &space.angles {
@@ -482,12 +430,75 @@ fn grid(req: &Requirement, space: &SearchSpace) -> Result<Grid, DesignError> {
     })
 }
 
+/// The search space's own values: fibre diameters, disk thickness, memorized gap and `top`.
+fn validate_space(space: &SearchSpace) -> Result<(), DesignError> {
+    if space.fiber_diameters.is_empty() {
+        return Err(invalid("fiber_diameters", "the list is empty"));
+    }
+    if let Some(d) = space
+        .fiber_diameters
+        .iter()
+        .find(|d| !(d.is_finite() && **d > 0.0))
+    {
+        return Err(invalid("fiber_diameters", format!("{d} m is not > 0")));
+    }
+    if !(space.disk_thickness.is_finite() && space.disk_thickness >= 0.0) {
+        return Err(invalid("disk_thickness", "must be ≥ 0 m"));
+    }
+    if let Some(g) = space.min_memorized_gap {
+        if !(g.is_finite() && g >= 0.0) {
+            return Err(invalid("min_memorized_gap", "must be ≥ 0 m"));
+        }
+    }
+    if space.top == 0 {
+        return Err(invalid("top", "must be at least 1"));
+    }
+    Ok(())
+}
+
+/// The notch circle diameters searched: the envelope's (less clearance, `d_notch_max`) or a list
+/// within it.
+fn notch_diameters(space: &SearchSpace, d_notch_max: f64) -> Result<Vec<f64>, DesignError> {
+    match &space.notch_diameters {
+        NotchDiameters::Envelope => Ok(vec![d_notch_max]),
+        NotchDiameters::List(v) => {
+            if v.is_empty() {
+                return Err(invalid("notch_diameters", "the list is empty"));
+            }
+            if let Some(d) = v
+                .iter()
+                .find(|d| !(d.is_finite() && **d > 0.0 && **d <= d_notch_max * (1.0 + 1e-12)))
+            {
+                return Err(invalid(
+                    "notch_diameters",
+                    format!("{d} m is not in (0, {d_notch_max}] (envelope less clearance)"),
+                ));
+            }
+            Ok(v.clone())
+        }
+    }
+}
+
+/// A given range of notches or disks, 2 ≤ min ≤ max ≤ 100000.
+fn checked_range(name: &'static str, (a, b): (u32, u32)) -> Result<(u32, u32), DesignError> {
+    if !(2 <= a && a <= b && b <= 100_000) {
+        return Err(invalid(
+            name,
+            format!("range {a}..={b} must satisfy 2 ≤ min ≤ max ≤ 100000"),
+        ));
+    }
+    Ok((a, b))
+}
+
 /// Number of candidates a search of this space examines (its `evaluated`), for sizing a progress
 /// bar before the search starts; the same validation as [`search`].
 pub fn candidate_count(req: &Requirement, space: &SearchSpace) -> Result<u64, DesignError> {
     Ok(grid(req, space)?.total)
 }
 
+/// The search's context: its grid, the strain cap (the strain limit, or the stress limit's
+/// strain on the hot branch where that is lower), the fibres and the (notches, fibre) pairs in the
+/// order the objective visits them.
 fn prepare<'a>(
     material: &'a Material,
     req: &'a Requirement,
@@ -502,19 +513,7 @@ fn prepare<'a>(
         n_classes,
         total: _,
     } = grid(req, space)?;
-    if let Some(sp) = &space.speed {
-        if !(sp.current_per_fiber.is_finite() && sp.current_per_fiber > 0.0) {
-            return Err(invalid("current_per_fiber", "must be > 0 A"));
-        }
-        if !(sp.ambient.is_finite() && sp.ambient > 0.0) {
-            return Err(invalid("ambient", "must be > 0 K"));
-        }
-    } else if objective == Objective::RiseTime {
-        return Err(invalid(
-            "objective",
-            "rise-time needs a current per fibre (SearchSpace::speed)",
-        ));
-    }
+    validate_speed(space, objective)?;
     let law = Constitutive::new(material);
     let hot = Hot::new(law);
     let mut eps_cap = req.max_strain;
@@ -529,43 +528,7 @@ fn prepare<'a>(
     if !(eps_cap > 0.0 && eps_cap.is_finite()) {
         return Err(invalid("max_stress", "allows no strain at all"));
     }
-    let fibers: Vec<Fiber> = space
-        .fiber_diameters
-        .iter()
-        .map(|&d| {
-            let (t_lb, heat) = match &space.speed {
-                Some(sp) => (
-                    speed::rise_time_lower_bound(material, d, sp),
-                    Some(speed::heating_constants(material, d, sp)),
-                ),
-                None => (0.0, None),
-            };
-            let speed_ok = match (req.max_rise_time, &space.speed) {
-                (Some(t), Some(_)) => t_lb <= t,
-                _ => true,
-            };
-            Fiber {
-                d,
-                area: PI * d * d / 4.0,
-                pitch: req.min_pitch(d),
-                g_min: space
-                    .min_memorized_gap
-                    .unwrap_or(MEMORIZED_GAP_PER_DIAMETER * d)
-                    .max(MIN_MEMORIZED_GAP),
-                group: 0,
-                t_lb,
-                speed_ok,
-                heat,
-            }
-        })
-        .collect();
-    let mut fibers = fibers;
-    let mut gaps: Vec<f64> = fibers.iter().map(|f| f.g_min).collect();
-    gaps.sort_by(f64::total_cmp);
-    gaps.dedup();
-    for f in &mut fibers {
-        f.group = gaps.iter().position(|&g| g == f.g_min).unwrap_or(0);
-    }
+    let (fibers, gaps) = fibers(material, req, space);
     let notches: Vec<u32> = (notches.0..=notches.1).collect();
     let mut order: Vec<Pair> = notches
         .iter()
@@ -601,6 +564,67 @@ fn prepare<'a>(
         diameters,
         n_classes,
     })
+}
+
+/// The speed inputs: a positive current per fibre and ambient where given, and given where the
+/// objective is the rise time.
+fn validate_speed(space: &SearchSpace, objective: Objective) -> Result<(), DesignError> {
+    if let Some(sp) = &space.speed {
+        if !(sp.current_per_fiber.is_finite() && sp.current_per_fiber > 0.0) {
+            return Err(invalid("current_per_fiber", "must be > 0 A"));
+        }
+        if !(sp.ambient.is_finite() && sp.ambient > 0.0) {
+            return Err(invalid("ambient", "must be > 0 K"));
+        }
+    } else if objective == Objective::RiseTime {
+        return Err(invalid(
+            "objective",
+            "rise-time needs a current per fibre (SearchSpace::speed)",
+        ));
+    }
+    Ok(())
+}
+
+/// The fibres searched, with their pitch, least memorized gap and rise-time bound, and the
+/// distinct least gaps (ascending) that group them.
+fn fibers(material: &Material, req: &Requirement, space: &SearchSpace) -> (Vec<Fiber>, Vec<f64>) {
+    let mut fibers: Vec<Fiber> = space
+        .fiber_diameters
+        .iter()
+        .map(|&d| {
+            let (t_lb, heat) = match &space.speed {
+                Some(sp) => (
+                    speed::rise_time_lower_bound(material, d, sp),
+                    Some(speed::heating_constants(material, d, sp)),
+                ),
+                None => (0.0, None),
+            };
+            let speed_ok = match (req.max_rise_time, &space.speed) {
+                (Some(t), Some(_)) => t_lb <= t,
+                _ => true,
+            };
+            Fiber {
+                d,
+                area: PI * d * d / 4.0,
+                pitch: req.min_pitch(d),
+                g_min: space
+                    .min_memorized_gap
+                    .unwrap_or(MEMORIZED_GAP_PER_DIAMETER * d)
+                    .max(MIN_MEMORIZED_GAP),
+                group: 0,
+                t_lb,
+                speed_ok,
+                heat,
+            }
+        })
+        .collect();
+    let mut gaps: Vec<f64> = fibers.iter().map(|f| f.g_min).collect();
+    gaps.sort_by(f64::total_cmp);
+    gaps.dedup();
+    for f in &mut fibers {
+        f.group = gaps.iter().position(|&g| g == f.g_min).unwrap_or(0);
+    }
+    (fibers, gaps)
 }
 
 /// Most disks the envelope allows: rest gaps of at least max(0.5 mm, S/N_s), at most 200.
@@ -1113,80 +1137,98 @@ fn shortfall(ctx: &Ctx, c: &Closest) -> Shortfall {
                 design: None,
             }
         }
-        _ => {
-            // Force or rise time: the candidate at its strongest point.
-            let class = ctx
-                .class(&spec)
-                .and_then(|b| {
-                    b.restrict(
-                        &ctx.hot,
-                        (b.delta + fib.g_min).max(ctx.gap_floor(spec.disks)),
-                    )
-                })
-                .ok();
-            let (design, limited_by) = match &class {
-                Some(cl) => {
-                    let d = cl.d_psi_max;
-                    let chord = cl.chord_hat(d);
-                    let lim = if d >= cl.d_max {
-                        Limit::Length
-                    } else if d <= cl.d_lo {
-                        Limit::MemorizedGap
-                    } else if chord > cl.c_lo
-                        || point(d, chord, cl.delta).strain >= cl.eps_cap * (1.0 - 1e-9)
-                    {
-                        if ctx.cap_is_stress {
-                            Limit::Stress
-                        } else {
-                            Limit::Strain
-                        }
-                    } else {
-                        Limit::Peak
-                    };
-                    (
-                        Some(design_at(ctx, c.class, c.notches, c.fiber, d, chord)),
-                        Some(lim),
-                    )
-                }
-                None => (None, None),
-            };
-            if c.stage == STAGE_RISE {
-                let t = req.max_rise_time.unwrap_or(f64::NAN);
-                Shortfall {
-                    requirement: Failing::RiseTime,
-                    required: t,
-                    achieved: fib.t_lb,
-                    limited_by: None,
-                    message: format!(
-                        "rise time: the candidates that pull {:.3} N use {:.0} µm fibre or thicker, which cannot heat to A_s in under {:.1} ms at this current (needs ≥ {:.1} ms)",
-                        req.force, fib.d * 1e6, t * 1e3, fib.t_lb * 1e3
-                    ),
-                    candidate,
-                    design,
+        _ => speed_or_force_shortfall(ctx, c, &spec, candidate),
+    }
+}
+
+/// The shortfall of a candidate that fails on force or rise time, with the candidate at its
+/// strongest point.
+fn speed_or_force_shortfall(
+    ctx: &Ctx,
+    c: &Closest,
+    spec: &ClassSpec,
+    candidate: Candidate,
+) -> Shortfall {
+    let fib = &ctx.fibers[c.fiber];
+    let mm = |x: f64| x * 1e3;
+    let req = ctx.req;
+    let (design, limited_by) = strongest(ctx, c, spec);
+    if c.stage == STAGE_RISE {
+        let t = req.max_rise_time.unwrap_or(f64::NAN);
+        Shortfall {
+            requirement: Failing::RiseTime,
+            required: t,
+            achieved: fib.t_lb,
+            limited_by: None,
+            message: format!(
+                "rise time: the candidates that pull {:.3} N use {:.0} µm fibre or thicker, which cannot heat to A_s in under {:.1} ms at this current (needs ≥ {:.1} ms)",
+                req.force, fib.d * 1e6, t * 1e3, fib.t_lb * 1e3
+            ),
+            candidate,
+            design,
+        }
+    } else {
+        let achieved = c.metric * req.force;
+        let why = match limited_by {
+            Some(Limit::Length) => "limited by the envelope length",
+            Some(Limit::Strain) => "limited by the fibre strain limit",
+            Some(Limit::Stress) => "limited by the fibre stress limit",
+            Some(Limit::Peak) => "at the peak of its force-length curve",
+            Some(Limit::MemorizedGap) => "limited by the least memorized gap",
+            None => "",
+        };
+        Shortfall {
+            requirement: Failing::Force,
+            required: req.force,
+            achieved,
+            limited_by,
+            message: format!(
+                "force: the strongest buildable candidate ({} disks, {} notches, {:.0} µm fibre) pulls {:.3} N at {:.3} mm stroke, {:.3} N ({:.1} %) short of {:.3} N, {why}",
+                spec.disks, c.notches, fib.d * 1e6, achieved, mm(req.stroke), req.force - achieved, (1.0 - c.metric) * 100.0, req.force
+            ),
+            candidate,
+            design,
+        }
+    }
+}
+
+/// A candidate at its strongest point (its class restricted to the buildable gaps), and what
+/// stops it pulling more there; none where the class cannot be built.
+fn strongest(ctx: &Ctx, c: &Closest, spec: &ClassSpec) -> (Option<Design>, Option<Limit>) {
+    let fib = &ctx.fibers[c.fiber];
+    let class = ctx
+        .class(spec)
+        .and_then(|b| {
+            b.restrict(
+                &ctx.hot,
+                (b.delta + fib.g_min).max(ctx.gap_floor(spec.disks)),
+            )
+        })
+        .ok();
+    match &class {
+        Some(cl) => {
+            let d = cl.d_psi_max;
+            let chord = cl.chord_hat(d);
+            let lim = if d >= cl.d_max {
+                Limit::Length
+            } else if d <= cl.d_lo {
+                Limit::MemorizedGap
+            } else if chord > cl.c_lo
+                || point(d, chord, cl.delta).strain >= cl.eps_cap * (1.0 - 1e-9)
+            {
+                if ctx.cap_is_stress {
+                    Limit::Stress
+                } else {
+                    Limit::Strain
                 }
             } else {
-                let achieved = c.metric * req.force;
-                let why = match limited_by {
-                    Some(Limit::Length) => "limited by the envelope length",
-                    Some(Limit::Strain) => "limited by the fibre strain limit",
-                    Some(Limit::Stress) => "limited by the fibre stress limit",
-                    Some(Limit::Peak) => "at the peak of its force-length curve",
-                    Some(Limit::MemorizedGap) => "limited by the least memorized gap",
-                    None => "",
-                };
-                Shortfall {
-                    requirement: Failing::Force,
-                    required: req.force,
-                    achieved,
-                    limited_by,
-                    message: format!(
-                        "force: the strongest buildable candidate ({} disks, {} notches, {:.0} µm fibre) pulls {:.3} N at {:.3} mm stroke, {:.3} N ({:.1} %) short of {:.3} N, {why}",
-                        spec.disks, c.notches, fib.d * 1e6, achieved, mm(req.stroke), req.force - achieved, (1.0 - c.metric) * 100.0, req.force
-                    ),
-                    candidate,
-                    design,
-                }
-            }
+                Limit::Peak
+            };
+            (
+                Some(design_at(ctx, c.class, c.notches, c.fiber, d, chord)),
+                Some(lim),
+            )
         }
+        None => (None, None),
     }
 }

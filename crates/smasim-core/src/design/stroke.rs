@@ -173,7 +173,29 @@ pub fn search_whole_stroke(
         // no pre-extension fits: the plain search says why
         return search(material, req, space, objective, progress);
     }
-    // ties (the mass optimum is degenerate) prefer fewer disks, then fewer notches, as `search`
+    rank(&mut all, objective, space.top);
+    let infeasible = if all.is_empty() {
+        Some(
+            closest
+                .filter(|_| stats.feasible == 0 && stats.solved == 0)
+                .unwrap_or_else(|| extended_end_shortfall(req, space, cap)),
+        )
+    } else {
+        None
+    };
+    Ok(SearchOutcome {
+        designs: all,
+        evaluated: stats.candidates,
+        stats,
+        objective,
+        infeasible,
+    })
+}
+
+/// The designs best first by the objective, one per discrete choice (the pre-extensions find the
+/// same one several times), the first `top` kept; ties (the mass optimum is degenerate) prefer
+/// fewer disks, then fewer notches, as `search`.
+fn rank(all: &mut Vec<Design>, objective: Objective, top: usize) {
     all.sort_by(|a, b| {
         let (sa, sb) = (score(a, objective), score(b, objective));
         if (sa - sb).abs() <= 1e-9 * sa.abs().max(sb.abs()) {
@@ -182,7 +204,6 @@ pub fn search_whole_stroke(
             sa.total_cmp(&sb)
         }
     });
-    // one design per discrete choice (the pre-extensions find the same one several times)
     let mut seen: Vec<(u32, u32, u64, u64, u64)> = Vec::new();
     all.retain(|d| {
         let key = (
@@ -198,35 +219,29 @@ pub fn search_whole_stroke(
         }
         !dup
     });
-    all.truncate(space.top);
-    let infeasible = if all.is_empty() {
-        Some(closest.filter(|_| stats.feasible == 0 && stats.solved == 0).unwrap_or_else(|| Shortfall {
-            requirement: Failing::Strain,
-            required: cap,
-            achieved: 0.0,
-            limited_by: None,
-            candidate: Candidate {
-                disks: 0,
-                notches: 0,
-                offset_angle_deg: None,
-                notch_diameter_m: req.max_notch_diameter(),
-                fiber_diameter_m: space.fiber_diameters[0],
-            },
-            design: None,
-            message: format!(
-                "strain or length at the extended end: every design that pulls {:.3} N at the contracted end of the stroke is over the strain or stress limit, the length or the contraction limit once extended by the {:.3} mm stroke",
-                req.force,
-                req.stroke * 1e3
-            ),
-        }))
-    } else {
-        None
-    };
-    Ok(SearchOutcome {
-        designs: all,
-        evaluated: stats.candidates,
-        stats,
-        objective,
-        infeasible,
-    })
+    all.truncate(top);
+}
+
+/// Why no design takes the whole stroke when some pull the force at its contracted end: the
+/// extension by the stroke puts each over a limit.
+fn extended_end_shortfall(req: &Requirement, space: &SearchSpace, cap: f64) -> Shortfall {
+    Shortfall {
+        requirement: Failing::Strain,
+        required: cap,
+        achieved: 0.0,
+        limited_by: None,
+        candidate: Candidate {
+            disks: 0,
+            notches: 0,
+            offset_angle_deg: None,
+            notch_diameter_m: req.max_notch_diameter(),
+            fiber_diameter_m: space.fiber_diameters[0],
+        },
+        design: None,
+        message: format!(
+            "strain or length at the extended end: every design that pulls {:.3} N at the contracted end of the stroke is over the strain or stress limit, the length or the contraction limit once extended by the {:.3} mm stroke",
+            req.force,
+            req.stroke * 1e3
+        ),
+    }
 }

@@ -471,6 +471,234 @@ fn root<G: FnMut(f64) -> f64>(g: G, a: f64, b: f64) -> Option<f64> {
     roots::find_root_brent(a, b, g, &mut conv).ok()
 }
 
+/// The static laws a candidate bundle is sized on: its area and the cold and hot branches of its
+/// wire.
+struct Sizing<'a> {
+    m: &'a Material,
+    law: &'a Constitutive,
+    req: &'a WireRequirement,
+    kin: Kinetics,
+    /// Bundle area n s, m².
+    ns: f64,
+    /// The memorized length's factor over the module's sizing, and the margin.
+    lengthen: f64,
+    margin: f64,
+}
+
+/// A sized rest: the strain change u over the stroke fully hot, the cold rest strain, the spring's
+/// stiffness (N/m) and preload (N), the peak stress at the hot equilibrium and the cold rest
+/// stress, Pa.
+struct Rest {
+    u: f64,
+    prestrain: f64,
+    stiffness: f64,
+    preload: f64,
+    peak_stress: f64,
+    rest_stress: f64,
+}
+
+impl Sizing<'_> {
+    /// The hot branch σ_A(ε) = SS(ε, 0).
+    fn hot(&self, e: f64) -> f64 {
+        self.law.stress(e, 0.0).stress
+    }
+
+    /// The cold fraction at rest stress σ, as a run starts: ξ_c(σ) = F_M(T∞ − (σ − σ_ref)/C_M) on
+    /// the major cooling branch of the kinetics simulated [PHYSICS §2].
+    fn xi_cold(&self, sig: f64) -> f64 {
+        cold_fraction(self.m, self.req, &self.kin, sig)
+    }
+
+    /// The cold rest strain at σ, martensite formed under σ: ε = c(ξ_c) σ + ξ_c max(H(σ), D(σ)) on
+    /// the transformation-strain law, SS⁻¹(σ, ξ_c) on the sublayer laws [PHYSICS §3, §3.6].
+    fn cold_strain(&self, sig: f64) -> f64 {
+        self.law.strain_at(sig, self.xi_cold(sig))
+    }
+
+    /// The cold rest stress at strain ε, the inverse of `cold_strain` (increasing: ξ_c and ε grow
+    /// with σ; σ ≤ E_A ε).
+    fn cold(&self, e: f64) -> Option<f64> {
+        let m = self.m;
+        root(
+            |sig| self.cold_strain(sig) - e,
+            0.0,
+            m.austenite_modulus.max(m.martensite_modulus) * e,
+        )
+    }
+
+    /// The cold wire at rest at strain ε_r: its fraction ξ_c and the transformation strain it
+    /// formed at rest, ε_t = ξ_c max(H, D), kept when it is stretched (the sublayer laws ignore
+    /// ε_t).
+    fn rest_state(&self, rest: f64) -> Option<(f64, f64)> {
+        self.cold(rest).map(|sig| {
+            let xi = self.xi_cold(sig);
+            (xi, self.law.formed_strain(sig, xi))
+        })
+    }
+
+    /// The stress of the cold wire at rest in state (ξ_c, ε_t), stretched to ε.
+    fn stretched(&self, e: f64, (xi, eps_t): (f64, f64)) -> f64 {
+        self.law.stress_with(e, xi, eps_t).stress
+    }
+
+    /// The memorized length for a strain change u over the stroke, fully hot: l_A = (1 + margin)
+    /// S / min(u, ε_w,max), the shortest that gives the stroke, and no shorter than the one whose
+    /// stroke is within the working-strain limit.
+    fn memorized(&self, u: f64) -> f64 {
+        self.lengthen * (1.0 + self.margin) * self.req.stroke / u.min(self.req.max_strain)
+    }
+
+    /// A dead weight: the cold wire rests where n s σ_M(ε_e) = F.
+    fn weight_rest(&self) -> std::result::Result<Rest, Reject> {
+        let sig = self.req.force / self.ns;
+        if self.req.max_stress.is_some_and(|l| sig > l) {
+            return Err(Reject::Stress(sig));
+        }
+        let e_e = self.cold_strain(sig);
+        if self.req.max_total_strain.is_some_and(|l| e_e > l) {
+            return Err(Reject::TotalStrain(e_e));
+        }
+        let u = e_e - self.law.strain_at(sig, 0.0);
+        Ok(Rest {
+            u,
+            prestrain: e_e,
+            stiffness: 0.0,
+            preload: 0.0,
+            peak_stress: sig,
+            rest_stress: sig,
+        })
+    }
+
+    /// A bias spring of preload deflection `travel` strokes, its cold rest stress the one whose
+    /// hot equilibrium is at `sig_t`, or the one at the total-strain limit `e_tot`, the lower.
+    fn spring_rest(
+        &self,
+        travel: f64,
+        sig_t: Option<f64>,
+        e_tot: Option<f64>,
+    ) -> std::result::Result<Rest, Reject> {
+        let (m, ns, f, s) = (self.m, self.ns, self.req.force, self.req.stroke);
+        // at cold rest stress σ_e: P = n s σ_e − F, k = P/(r S), the strain change to the
+        // contracted end u = ε_e − σ_A⁻¹(σ_e + k S/(n s)), and the peak stress at the hot
+        // equilibrium on the linear branch, E_A (ε_e − x/l_A) = σ_e + k x/(n s)
+        let at = |sig_e: f64| {
+            let p = ns * sig_e - f;
+            let k = p / (travel * s);
+            let e_e = self.cold_strain(sig_e);
+            let u = e_e - self.law.strain_at(sig_e + k * s / ns, 0.0);
+            let la = self.memorized(u.max(1e-9));
+            let x = (m.austenite_modulus * e_e - sig_e)
+                / (m.austenite_modulus / la + k / ns).max(1e-300);
+            (u, e_e, k, p, sig_e + k * x.max(0.0) / ns)
+        };
+        let sig_f = f / ns;
+        if self.req.max_stress.is_some_and(|l| sig_f > l) {
+            return Err(Reject::Stress(sig_f));
+        }
+        let by_stress = sig_t.map(|t| {
+            if at(sig_f).4 >= t {
+                sig_f
+            } else {
+                // in units of t, so Brent's tolerance is reachable
+                root(|z| at(z * t).4 / t - 1.0, sig_f / t, 1.0).map_or(sig_f, |z| z * t)
+            }
+        });
+        let by_strain = match e_tot {
+            Some(l) => {
+                let sig = self.cold(l).ok_or(Reject::TotalStrain(f64::NAN))?;
+                if sig < sig_f {
+                    return Err(Reject::TotalStrain(self.cold_strain(sig_f)));
+                }
+                Some(sig)
+            }
+            None => None,
+        };
+        // the lower of the two rests (one of them is always set)
+        let sig_e = by_stress
+            .into_iter()
+            .chain(by_strain)
+            .reduce(f64::min)
+            .unwrap_or(sig_f);
+        let (u, e_e, k, p, peak) = at(sig_e);
+        if u <= 0.0 {
+            return Err(Reject::Force);
+        }
+        Ok(Rest {
+            u,
+            prestrain: e_e,
+            stiffness: k,
+            preload: p,
+            peak_stress: peak,
+            rest_stress: sig_e,
+        })
+    }
+
+    /// An identical antagonist wire, both cold at ε₀, ε₀ chosen as the spring's rest; the hot
+    /// equilibrium u_h(ε₀) solves σ_A(ε₀ − u) = σ_M(ε₀ + u; ε_t formed at ε₀).
+    fn antagonist_rest(
+        &self,
+        sig_t: Option<f64>,
+        e_tot: Option<f64>,
+    ) -> std::result::Result<Rest, Reject> {
+        let (ns, f) = (self.ns, self.req.force);
+        let u_h = |e0: f64| {
+            let Some(st) = self.rest_state(e0) else {
+                return 0.0;
+            };
+            root(|u| self.hot(e0 - u) - self.stretched(e0 + u, st), 0.0, e0).unwrap_or(0.0)
+        };
+        // the stress there, which grows with ε₀
+        let hot_eq = |e0: f64| {
+            self.rest_state(e0)
+                .map_or(f64::INFINITY, |st| self.stretched(e0 + u_h(e0), st))
+        };
+        let by_stress = match sig_t {
+            Some(t) => {
+                let low = 1e-9;
+                Some(if hot_eq(low) >= t {
+                    if self.req.max_stress.is_some() {
+                        return Err(Reject::Stress(hot_eq(low)));
+                    }
+                    low
+                } else if hot_eq(MAX_REST_STRAIN) <= t {
+                    MAX_REST_STRAIN
+                } else {
+                    root(|e0| hot_eq(e0) / t - 1.0, low, MAX_REST_STRAIN).ok_or(Reject::Force)?
+                })
+            }
+            None => None,
+        };
+        let by_strain = match e_tot {
+            Some(l) => {
+                Some(root(|e0| e0 + u_h(e0) - l, 1e-9, l).ok_or(Reject::TotalStrain(f64::NAN))?)
+            }
+            None => None,
+        };
+        // the lower of the two rests (one of them is always set)
+        let e0 = by_stress
+            .into_iter()
+            .chain(by_strain)
+            .reduce(f64::min)
+            .ok_or(Reject::Force)?;
+        let et = self.rest_state(e0).ok_or(Reject::Force)?;
+        let net = |u: f64| ns * (self.hot(e0 - u) - self.stretched(e0 + u, et)) - f;
+        if net(0.0) <= 0.0 {
+            return Err(Reject::Force);
+        }
+        let uh = u_h(e0);
+        let u = root(net, 0.0, uh).ok_or(Reject::Force)?;
+        let sig0 = self.cold(e0).ok_or(Reject::Force)?;
+        Ok(Rest {
+            u,
+            prestrain: e0,
+            stiffness: 0.0,
+            preload: 0.0,
+            peak_stress: self.stretched(e0 + uh, et),
+            rest_stress: sig0,
+        })
+    }
+}
+
 /// Sizes a bundle of `count` wires of `diameter` (and a spring of preload deflection `travel`
 /// strokes) statically, its memorized length `lengthen` times the one of the module's sizing.
 #[allow(clippy::too_many_arguments)]
@@ -484,33 +712,16 @@ fn size(
     travel: f64,
     lengthen: f64,
 ) -> std::result::Result<Sized, Reject> {
-    let ns = count as f64 * PI * diameter * diameter / 4.0;
-    let hot = |e: f64| law.stress(e, 0.0).stress;
-    // the cold fraction at rest stress σ, as a run starts: ξ_c(σ) = F_M(T∞ − (σ − σ_ref)/C_M) on
-    // the major cooling branch of the kinetics simulated [PHYSICS §2]
-    let kin = Kinetics::new(req.model.kinetics, m);
-    let xi_cold = |sig: f64| cold_fraction(m, req, &kin, sig);
-    // the cold rest strain at σ, martensite formed under σ: ε = c(ξ_c) σ + ξ_c max(H(σ), D(σ)) on
-    // the transformation-strain law, SS⁻¹(σ, ξ_c) on the sublayer laws [PHYSICS §3, §3.6]
-    let cold_strain = |sig: f64| law.strain_at(sig, xi_cold(sig));
-    // its inverse, the cold rest stress at strain ε (increasing: ξ_c and ε grow with σ; σ ≤ E_A ε)
-    let cold = |e: f64| {
-        root(
-            |sig| cold_strain(sig) - e,
-            0.0,
-            m.austenite_modulus.max(m.martensite_modulus) * e,
-        )
+    let sz = Sizing {
+        m,
+        law,
+        req,
+        kin: Kinetics::new(req.model.kinetics, m),
+        ns: count as f64 * PI * diameter * diameter / 4.0,
+        lengthen,
+        margin: space.margin,
     };
-    // the cold wire at rest at strain ε_r, stretched to ε: its fraction ξ_c and the transformation
-    // strain it formed at rest, ε_t = ξ_c max(H, D), kept (the sublayer laws ignore ε_t)
-    let rest_state = |rest: f64| {
-        cold(rest).map(|sig| {
-            let xi = xi_cold(sig);
-            (xi, law.formed_strain(sig, xi))
-        })
-    };
-    let stretched = |e: f64, (xi, eps_t): (f64, f64)| law.stress_with(e, xi, eps_t).stress;
-    let f = req.force;
+    let ns = sz.ns;
     let s = req.stroke;
     let sig_max = req.max_stress;
     // the stress the spring and antagonist are sized to at their hot equilibrium: the limit, or
@@ -521,121 +732,17 @@ fn size(
         (None, Some(_)) => None,
     };
     let e_tot = req.max_total_strain.map(|e| e * STRAIN_USE);
-    // the memorized length for a strain change u over the stroke, fully hot: l_A = (1 + margin) S /
-    // min(u, ε_w,max), the shortest that gives the stroke, and no shorter than the one whose stroke
-    // is within the working-strain limit
-    let memorized = |u: f64| lengthen * (1.0 + space.margin) * s / u.min(req.max_strain);
-    let (u, prestrain, stiffness, preload, peak_stress, rest_stress) = match req.bias {
-        Bias::Weight => {
-            let sig = f / ns;
-            if sig_max.is_some_and(|l| sig > l) {
-                return Err(Reject::Stress(sig));
-            }
-            let e_e = cold_strain(sig);
-            if req.max_total_strain.is_some_and(|l| e_e > l) {
-                return Err(Reject::TotalStrain(e_e));
-            }
-            let u = e_e - law.strain_at(sig, 0.0);
-            (u, e_e, 0.0, 0.0, sig, sig)
-        }
-        Bias::Spring => {
-            // at cold rest stress σ_e: P = n s σ_e − F, k = P/(r S), the strain change to the
-            // contracted end u = ε_e − σ_A⁻¹(σ_e + k S/(n s)), and the peak stress at the hot
-            // equilibrium on the linear branch, E_A (ε_e − x/l_A) = σ_e + k x/(n s)
-            let at = |sig_e: f64| {
-                let p = ns * sig_e - f;
-                let k = p / (travel * s);
-                let e_e = cold_strain(sig_e);
-                let u = e_e - law.strain_at(sig_e + k * s / ns, 0.0);
-                let la = memorized(u.max(1e-9));
-                let x = (m.austenite_modulus * e_e - sig_e)
-                    / (m.austenite_modulus / la + k / ns).max(1e-300);
-                (u, e_e, k, p, sig_e + k * x.max(0.0) / ns)
-            };
-            let sig_f = f / ns;
-            if sig_max.is_some_and(|l| sig_f > l) {
-                return Err(Reject::Stress(sig_f));
-            }
-            let by_stress = sig_t.map(|t| {
-                if at(sig_f).4 >= t {
-                    sig_f
-                } else {
-                    // in units of t, so Brent's tolerance is reachable
-                    root(|z| at(z * t).4 / t - 1.0, sig_f / t, 1.0).map_or(sig_f, |z| z * t)
-                }
-            });
-            let by_strain = match e_tot {
-                Some(l) => {
-                    let sig = cold(l).ok_or(Reject::TotalStrain(f64::NAN))?;
-                    if sig < sig_f {
-                        return Err(Reject::TotalStrain(cold_strain(sig_f)));
-                    }
-                    Some(sig)
-                }
-                None => None,
-            };
-            // the lower of the two rests (one of them is always set)
-            let sig_e = by_stress
-                .into_iter()
-                .chain(by_strain)
-                .reduce(f64::min)
-                .unwrap_or(sig_f);
-            let (u, e_e, k, p, peak) = at(sig_e);
-            if u <= 0.0 {
-                return Err(Reject::Force);
-            }
-            (u, e_e, k, p, peak, sig_e)
-        }
-        Bias::Antagonist => {
-            // hot equilibrium u_h(ε₀): σ_A(ε₀ − u) = σ_M(ε₀ + u; ε_t formed at ε₀)
-            let u_h = |e0: f64| {
-                let Some(st) = rest_state(e0) else {
-                    return 0.0;
-                };
-                root(|u| hot(e0 - u) - stretched(e0 + u, st), 0.0, e0).unwrap_or(0.0)
-            };
-            // the stress there, which grows with ε₀
-            let hot_eq =
-                |e0: f64| rest_state(e0).map_or(f64::INFINITY, |st| stretched(e0 + u_h(e0), st));
-            let by_stress = match sig_t {
-                Some(t) => {
-                    let low = 1e-9;
-                    Some(if hot_eq(low) >= t {
-                        if sig_max.is_some() {
-                            return Err(Reject::Stress(hot_eq(low)));
-                        }
-                        low
-                    } else if hot_eq(MAX_REST_STRAIN) <= t {
-                        MAX_REST_STRAIN
-                    } else {
-                        root(|e0| hot_eq(e0) / t - 1.0, low, MAX_REST_STRAIN)
-                            .ok_or(Reject::Force)?
-                    })
-                }
-                None => None,
-            };
-            let by_strain = match e_tot {
-                Some(l) => Some(
-                    root(|e0| e0 + u_h(e0) - l, 1e-9, l).ok_or(Reject::TotalStrain(f64::NAN))?,
-                ),
-                None => None,
-            };
-            // the lower of the two rests (one of them is always set)
-            let e0 = by_stress
-                .into_iter()
-                .chain(by_strain)
-                .reduce(f64::min)
-                .ok_or(Reject::Force)?;
-            let et = rest_state(e0).ok_or(Reject::Force)?;
-            let net = |u: f64| ns * (hot(e0 - u) - stretched(e0 + u, et)) - f;
-            if net(0.0) <= 0.0 {
-                return Err(Reject::Force);
-            }
-            let uh = u_h(e0);
-            let u = root(net, 0.0, uh).ok_or(Reject::Force)?;
-            let sig0 = cold(e0).ok_or(Reject::Force)?;
-            (u, e0, 0.0, 0.0, stretched(e0 + uh, et), sig0)
-        }
+    let Rest {
+        u,
+        prestrain,
+        stiffness,
+        preload,
+        peak_stress,
+        rest_stress,
+    } = match req.bias {
+        Bias::Weight => sz.weight_rest()?,
+        Bias::Spring => sz.spring_rest(travel, sig_t, e_tot)?,
+        Bias::Antagonist => sz.antagonist_rest(sig_t, e_tot)?,
     };
     if u <= 1e-5 {
         return Err(Reject::Force);
@@ -643,7 +750,7 @@ fn size(
     if sig_max.is_some_and(|l| peak_stress > l) {
         return Err(Reject::Stress(peak_stress));
     }
-    let la = memorized(u);
+    let la = sz.memorized(u);
     let length = la * (1.0 + prestrain);
     if req.max_length.is_some_and(|l| length > l) {
         return Err(Reject::Length(length));
@@ -651,10 +758,10 @@ fn size(
     // the least net pull over the stroke is at its contracted end
     let e_c = prestrain - s / la;
     let least_pull = match req.bias {
-        Bias::Weight | Bias::Spring => ns * hot(e_c) - preload - stiffness * s,
+        Bias::Weight | Bias::Spring => ns * sz.hot(e_c) - preload - stiffness * s,
         Bias::Antagonist => {
-            let st = rest_state(prestrain).ok_or(Reject::Force)?;
-            ns * (hot(e_c) - stretched(2.0 * prestrain - e_c, st))
+            let st = sz.rest_state(prestrain).ok_or(Reject::Force)?;
+            ns * (sz.hot(e_c) - sz.stretched(2.0 * prestrain - e_c, st))
         }
     };
     Ok(Sized {
@@ -837,27 +944,40 @@ fn wiring(n: u32, i_nominal: f64, r_wire: f64, req: &WireRequirement) -> (u32, f
     }
 }
 
-fn evaluate(
+/// A sized candidate's wiring and cold terminals.
+struct Terminals {
+    /// Parallel paths P.
+    paths: u32,
+    /// Current per wire and at the terminals, A.
+    i: f64,
+    i_t: f64,
+    /// Cold terminal resistance as a run starts, Ω.
+    r_cold: f64,
+    /// The drive's level: the terminal current, or the voltage that drives it cold.
+    level: f64,
+}
+
+/// The wiring and cold terminal resistance of a sized candidate: R = ρ_e l_A (1 + ε)²/s per wire
+/// at its largest resistivity for the wiring (constant volume, as `check` computes it), and cold
+/// as a run starts for the terminals (ξ_c at the rest stress, on the transformation-strain law its
+/// martensite formed under that stress and oriented by it, the resistivity's detwinned share)
+/// [PHYSICS §1].
+fn terminals(
     m: &Material,
     req: &WireRequirement,
     space: &WireSpace,
     c: &Sized,
-) -> std::result::Result<WireDesign, Reject> {
+) -> std::result::Result<Terminals, Reject> {
     let area = PI * c.diameter * c.diameter / 4.0;
     let length = c.la * (1.0 + c.prestrain);
-    // one wire, as `check` computes it: R = ρ_e l_A (1 + ε)²/s (constant volume)
     let stretch = (1.0 + c.prestrain).powi(2);
     let r_max = max_resistivity(m, req) * c.la * stretch / area;
     let i_nom = space
         .current_per_wire
         .unwrap_or_else(|| default_current(m, c.diameter, req.ambient, &req.cooling));
     let (paths, i) = wiring(c.count, i_nom, r_max, req);
-    let n = c.count as f64;
-    let p = paths as f64;
-    let i_t = p * i;
+    let i_t = paths as f64 * i;
     let sp = spec(c, paths).map_err(|_| Reject::Length(length))?;
-    // cold as a run starts: ξ_c at the rest stress, on the transformation-strain law its martensite
-    // formed under that stress and oriented by it (the resistivity's detwinned share) [PHYSICS §1]
     let law = Constitutive::with_sublayers(m, req.model.sublayers);
     let xi_c = cold_fraction(m, req, &Kinetics::new(req.model.kinetics, m), c.rest_stress);
     let share = if req.model.sublayers == Sublayers::Transformation {
@@ -873,28 +993,43 @@ fn evaluate(
         c.prestrain,
         share,
     ));
-    let w = match space.source {
+    let level = match space.source {
         DriveSource::Current => i_t,
         DriveSource::Voltage => i_t * r_cold,
     };
-    // a run sampled `samples` times (the search's probes coarser than the written file: sampling,
-    // not stepping, is most of a run's work)
-    let run = |drive: Drive, duration: f64, samples: f64| {
-        scenario(m, req, c, paths, space.source, drive, duration, samples)
-            .and_then(|sc| simulate(&sc))
-            .map_err(|_| Reject::Supply)
-    };
-    // 1. heat from cold: when does the stroke reach S?
+    Ok(Terminals {
+        paths,
+        i,
+        i_t,
+        r_cold,
+        level,
+    })
+}
+
+/// A candidate's run at a drive for a duration, sampled `samples` times.
+type Run<'a> = dyn Fn(Drive, f64, f64) -> std::result::Result<crate::sim::Outcome, Reject> + 'a;
+
+/// Heated from cold at the drive's level: the time t_S the stroke first reaches S (interpolated
+/// between samples), and the heating rate constant a of the probe, 1/s.
+fn time_to_stroke(
+    m: &Material,
+    req: &WireRequirement,
+    c: &Sized,
+    t: &Terminals,
+    run: &Run,
+) -> std::result::Result<(f64, f64), Reject> {
     let probe = super::Speed {
-        current_per_fiber: i,
+        current_per_fiber: t.i,
         ambient: req.ambient,
         cooling: req.cooling.clone(),
         model: req.model,
     };
     let (cc, a) = super::speed::heating_constants(m, c.diameter, &probe);
     let need = (m.austenite_finish + 40.0 - req.ambient).max(1.0);
-    let horizon = (6.0 * need / (cc * i * i)).min(10.0 / a).clamp(1e-3, 600.0);
-    let heat = run(Drive::Constant { current: w }, horizon, HEAT_SAMPLES)?;
+    let horizon = (6.0 * need / (cc * t.i * t.i))
+        .min(10.0 / a)
+        .clamp(1e-3, 600.0);
+    let heat = run(Drive::Constant { current: t.level }, horizon, HEAT_SAMPLES)?;
     let s = req.stroke;
     let k = heat
         .samples
@@ -907,11 +1042,106 @@ fn evaluate(
         let (a0, b0) = (&heat.samples[k - 1], &heat.samples[k]);
         a0.time + (s - a0.stroke) / (b0.stroke - a0.stroke) * (b0.time - a0.time)
     };
+    Ok((t_s, a))
+}
+
+/// The cycles as written at an on-time, at `period` or, without a required frequency, a longer
+/// one where a later cycle has not returned within it (×1.3, up to six tries).
+fn cycles_at(
+    req: &WireRequirement,
+    level: f64,
+    run: &Run,
+    on: f64,
+    mut period: f64,
+    samples: f64,
+) -> std::result::Result<Trial, Reject> {
+    let s = req.stroke;
+    for _attempt in 0..6 {
+        let duty = (on / period).min(1.0);
+        let out = run(pwm(level, period, duty), CYCLES as f64 * period, samples)?;
+        let cycles = cycle_strokes(&out.samples, period);
+        if !cycles.iter().all(|&(mx, _)| mx >= s) {
+            return Err(Reject::Supply);
+        }
+        if !cycles.iter().all(|&(_, end)| end <= RETURN_FRACTION * s) {
+            if req.frequency.is_some() {
+                return Err(Reject::Cycle(None));
+            }
+            period *= 1.3;
+            continue;
+        }
+        let max_strain = out.samples.iter().map(|x| x.strain).fold(0.0, f64::max);
+        let min_strain = out
+            .samples
+            .iter()
+            .map(|x| x.strain)
+            .fold(f64::INFINITY, f64::min);
+        return Ok(Trial {
+            on,
+            period,
+            duty,
+            out,
+            cycles,
+            max_strain,
+            working: max_strain - min_strain,
+        });
+    }
+    Err(Reject::Return)
+}
+
+/// The on-time and period: 1.1 × t_S; where those cycles stroke more working strain than the limit
+/// (a wire longer than its full stroke needs, stopped by the drive), shorter, down to the time that
+/// reaches the stroke from cold, interpolated between the two; probed on coarse runs (kept a
+/// little inside the limit).
+fn on_time(
+    req: &WireRequirement,
+    cycles: &dyn Fn(f64, f64, f64) -> std::result::Result<Trial, Reject>,
+    on: f64,
+    t_s: f64,
+    period: f64,
+) -> std::result::Result<(f64, f64), Reject> {
+    let probe_lim = req.max_strain * PROBE_STRAIN_USE;
+    let full = cycles(on, period, PROBE_SAMPLES)?;
+    if full.working <= probe_lim {
+        return Ok((full.on, full.period));
+    }
+    let least = cycles(ON_TIME_MIN_FACTOR * t_s.max(1e-6), period, PROBE_SAMPLES)?;
+    if least.working > probe_lim {
+        return Err(Reject::Strain(least.working));
+    }
+    let rise = full.working - least.working;
+    let between = least.on + 0.8 * (full.on - least.on) * (probe_lim - least.working) / rise;
+    Ok(
+        match (rise > 0.0).then(|| cycles(between, period, PROBE_SAMPLES)) {
+            Some(Ok(t)) if t.working <= probe_lim => (t.on, t.period),
+            _ => (least.on, least.period),
+        },
+    )
+}
+
+/// Simulates a sized candidate as it will be written: heated from cold to time the stroke, one
+/// pulse to time its return, then its cycles at the chosen on-time and period, held to the limits.
+fn evaluate(
+    m: &Material,
+    req: &WireRequirement,
+    space: &WireSpace,
+    c: &Sized,
+) -> std::result::Result<WireDesign, Reject> {
+    let t = terminals(m, req, space, c)?;
+    // a run sampled `samples` times (the search's probes coarser than the written file: sampling,
+    // not stepping, is most of a run's work)
+    let run = |drive: Drive, duration: f64, samples: f64| {
+        scenario(m, req, c, t.paths, space.source, drive, duration, samples)
+            .and_then(|sc| simulate(&sc))
+            .map_err(|_| Reject::Supply)
+    };
+    // 1. heat from cold: when does the stroke reach S?
+    let (t_s, a) = time_to_stroke(m, req, c, &t, &run)?;
     let on = ON_TIME_FACTOR * t_s.max(1e-6);
     // 2. one pulse: how long does it take to return?
     let pulse = run(
         Drive::Pulse {
-            current: w,
+            current: t.level,
             width: on,
             start: 0.0,
         },
@@ -922,141 +1152,99 @@ fn evaluate(
     // 3. the cycles as written at an on-time; a longer period where a later cycle has not returned
     let period = match req.frequency {
         Some(f) => {
-            let t = 1.0 / f;
-            if on + fall > t {
+            let p = 1.0 / f;
+            if on + fall > p {
                 return Err(Reject::Cycle(Some(on + fall)));
             }
-            t
+            p
         }
         None => PERIOD_FACTOR * (on + fall),
     };
-    let cycles_at =
-        |on: f64, mut period: f64, samples: f64| -> std::result::Result<Trial, Reject> {
-            for _attempt in 0..6 {
-                let duty = (on / period).min(1.0);
-                let out = run(pwm(w, period, duty), CYCLES as f64 * period, samples)?;
-                let cycles = cycle_strokes(&out.samples, period);
-                if !cycles.iter().all(|&(mx, _)| mx >= s) {
-                    return Err(Reject::Supply);
-                }
-                if !cycles.iter().all(|&(_, end)| end <= RETURN_FRACTION * s) {
-                    if req.frequency.is_some() {
-                        return Err(Reject::Cycle(None));
-                    }
-                    period *= 1.3;
-                    continue;
-                }
-                let max_strain = out.samples.iter().map(|x| x.strain).fold(0.0, f64::max);
-                let min_strain = out
-                    .samples
-                    .iter()
-                    .map(|x| x.strain)
-                    .fold(f64::INFINITY, f64::min);
-                return Ok(Trial {
-                    on,
-                    period,
-                    duty,
-                    out,
-                    cycles,
-                    max_strain,
-                    working: max_strain - min_strain,
-                });
-            }
-            Err(Reject::Return)
-        };
-    // the on-time: 1.1 × t_S; where those cycles stroke more working strain than the limit (a wire
-    // longer than its full stroke needs, stopped by the drive), shorter, down to the time that
-    // reaches the stroke from cold, interpolated between the two; probed on coarse runs (kept a
-    // little inside the limit), then run as written
-    let lim = req.max_strain;
-    let probe_lim = lim * PROBE_STRAIN_USE;
-    let full = cycles_at(on, period, PROBE_SAMPLES)?;
-    let (on, period) = if full.working <= probe_lim {
-        (full.on, full.period)
-    } else {
-        let least = cycles_at(ON_TIME_MIN_FACTOR * t_s.max(1e-6), period, PROBE_SAMPLES)?;
-        if least.working > probe_lim {
-            return Err(Reject::Strain(least.working));
-        }
-        let rise = full.working - least.working;
-        let between = least.on + 0.8 * (full.on - least.on) * (probe_lim - least.working) / rise;
-        match (rise > 0.0).then(|| cycles_at(between, period, PROBE_SAMPLES)) {
-            Some(Ok(t)) if t.working <= probe_lim => (t.on, t.period),
-            _ => (least.on, least.period),
-        }
-    };
-    let trial = cycles_at(on, period, SAMPLES)?;
-    if trial.working > lim {
+    let cycles =
+        |on: f64, period: f64, samples: f64| cycles_at(req, t.level, &run, on, period, samples);
+    let (on, period) = on_time(req, &cycles, on, t_s, period)?;
+    let trial = cycles(on, period, SAMPLES)?;
+    if trial.working > req.max_strain {
         return Err(Reject::Strain(trial.working));
     }
-    {
-        let Trial {
-            on,
-            period,
-            duty,
-            out,
-            cycles,
-            max_strain,
-            working,
-        } = trial;
-        let sm = &out.summary;
-        let (Some(rise), Some(fall)) = (sm.rise_time_s, sm.fall_time_s) else {
-            return Err(Reject::Return);
-        };
-        if req.max_rise_time.is_some_and(|t| rise > t) {
-            return Err(Reject::Rise(rise));
-        }
-        if req.max_fall_time.is_some_and(|t| fall > t) {
-            return Err(Reject::Fall(fall));
-        }
-        // the limits on the cycles as simulated: the peak stress, the working strain (what the
-        // wire strokes, largest less least strain; within the limit above) and, where asked, the
-        // total strain
-        if req.max_stress.is_some_and(|lim| sm.peak_stress_Pa > lim) {
-            return Err(Reject::Stress(sm.peak_stress_Pa));
-        }
-        if req.max_total_strain.is_some_and(|lim| max_strain > lim) {
-            return Err(Reject::TotalStrain(max_strain));
-        }
-        let peak_power = out.samples.iter().map(|x| x.power).fold(0.0, f64::max);
-        let energy = sm.energy_J / CYCLES as f64;
-        Ok(WireDesign {
-            bias: req.bias,
-            diameter_m: c.diameter,
-            count: c.count,
-            paths,
-            length_m: length,
-            memorized_length_m: c.la,
-            prestrain: c.prestrain,
-            stroke_m: s,
-            force_N: req.force,
-            least_pull_N: c.least_pull,
-            spring_stiffness_N_per_m: c.stiffness,
-            spring_preload_N: c.preload,
-            source: space.source,
-            current_per_wire_A: i,
-            terminal_current_A: i_t,
-            terminal_voltage_V: i_t * r_cold,
-            terminal_resistance_ohm: r_cold,
-            period_s: period,
-            duty,
-            on_time_s: on,
-            rise_time_s: rise,
-            fall_time_s: fall,
-            cycle_time_s: period,
-            simulated_stroke_m: cycles.iter().map(|c| c.0).fold(f64::INFINITY, f64::min),
-            peak_stress_Pa: sm.peak_stress_Pa,
-            rest_stress_Pa: c.rest_stress,
-            max_strain,
-            recoverable_strain: working,
-            peak_temperature_C: sm.peak_temperature_C,
-            energy_per_cycle_J: energy,
-            average_power_W: energy / period,
-            peak_power_W: peak_power,
-            mass_kg: m.density * area * c.la * n,
-            short_lived: sm.peak_stress_Pa > crate::constants::LONG_LIFE_STRESS * (1.0 + 1e-9),
-        })
+    design_of(m, req, space, c, &t, trial)
+}
+
+/// The design of a candidate's written cycles, where they meet the limits on the cycles as
+/// simulated: the rise and fall times, the peak stress and, where asked, the total strain (the
+/// working strain, largest less least strain, is held within its limit by `evaluate`).
+fn design_of(
+    m: &Material,
+    req: &WireRequirement,
+    space: &WireSpace,
+    c: &Sized,
+    t: &Terminals,
+    trial: Trial,
+) -> std::result::Result<WireDesign, Reject> {
+    let Trial {
+        on,
+        period,
+        duty,
+        out,
+        cycles,
+        max_strain,
+        working,
+    } = trial;
+    let sm = &out.summary;
+    let (Some(rise), Some(fall)) = (sm.rise_time_s, sm.fall_time_s) else {
+        return Err(Reject::Return);
+    };
+    if req.max_rise_time.is_some_and(|t| rise > t) {
+        return Err(Reject::Rise(rise));
     }
+    if req.max_fall_time.is_some_and(|t| fall > t) {
+        return Err(Reject::Fall(fall));
+    }
+    if req.max_stress.is_some_and(|lim| sm.peak_stress_Pa > lim) {
+        return Err(Reject::Stress(sm.peak_stress_Pa));
+    }
+    if req.max_total_strain.is_some_and(|lim| max_strain > lim) {
+        return Err(Reject::TotalStrain(max_strain));
+    }
+    let area = PI * c.diameter * c.diameter / 4.0;
+    let peak_power = out.samples.iter().map(|x| x.power).fold(0.0, f64::max);
+    let energy = sm.energy_J / CYCLES as f64;
+    Ok(WireDesign {
+        bias: req.bias,
+        diameter_m: c.diameter,
+        count: c.count,
+        paths: t.paths,
+        length_m: c.la * (1.0 + c.prestrain),
+        memorized_length_m: c.la,
+        prestrain: c.prestrain,
+        stroke_m: req.stroke,
+        force_N: req.force,
+        least_pull_N: c.least_pull,
+        spring_stiffness_N_per_m: c.stiffness,
+        spring_preload_N: c.preload,
+        source: space.source,
+        current_per_wire_A: t.i,
+        terminal_current_A: t.i_t,
+        terminal_voltage_V: t.i_t * t.r_cold,
+        terminal_resistance_ohm: t.r_cold,
+        period_s: period,
+        duty,
+        on_time_s: on,
+        rise_time_s: rise,
+        fall_time_s: fall,
+        cycle_time_s: period,
+        simulated_stroke_m: cycles.iter().map(|c| c.0).fold(f64::INFINITY, f64::min),
+        peak_stress_Pa: sm.peak_stress_Pa,
+        rest_stress_Pa: c.rest_stress,
+        max_strain,
+        recoverable_strain: working,
+        peak_temperature_C: sm.peak_temperature_C,
+        energy_per_cycle_J: energy,
+        average_power_W: energy / period,
+        peak_power_W: peak_power,
+        mass_kg: m.density * area * c.la * c.count as f64,
+        short_lived: sm.peak_stress_Pa > crate::constants::LONG_LIFE_STRESS * (1.0 + 1e-9),
+    })
 }
 
 /// One simulated set of cycles at an on-time and period.
@@ -1098,6 +1286,59 @@ fn score(d: &WireDesign, o: WireObjective) -> f64 {
 /// simulated over [`CYCLES`] cycles; best first by the objective.
 pub fn search_wires(m: &Material, req: &WireRequirement, space: &WireSpace) -> Result<WireOutcome> {
     req.validate()?;
+    validate_space(space)?;
+    let law = Constitutive::with_sublayers(m, req.model.sublayers);
+    let travels: Vec<f64> = match req.bias {
+        Bias::Spring => space.spring_travels.clone(),
+        _ => vec![0.0],
+    };
+    let mut cands = Vec::new();
+    for &d in &space.diameters {
+        for n in space.counts.0..=space.counts.1 {
+            for &r in &travels {
+                cands.push((d, n, r));
+            }
+        }
+    }
+    let one = |&(d, n, r): &(f64, u32, f64)| lengthened(m, &law, req, space, d, n, r);
+    #[cfg(feature = "parallel")]
+    let results: Vec<_> = {
+        use rayon::prelude::*;
+        cands.par_iter().map(one).collect()
+    };
+    #[cfg(not(feature = "parallel"))]
+    let results: Vec<_> = cands.iter().map(one).collect();
+    let mut stats = WireStats {
+        candidates: cands.len() as u64,
+        bundles: (space.diameters.len() as u64) * u64::from(space.counts.1 - space.counts.0 + 1),
+        ..WireStats::default()
+    };
+    let mut designs = tally(results, &mut stats);
+    // stable: ties keep the enumeration order (thinner, fewer wires first)
+    designs.sort_by(|a, b| score(a, space.objective).total_cmp(&score(b, space.objective)));
+    // one design per bundle (diameter, count): the best of its spring choices
+    let mut seen = Vec::new();
+    designs.retain(|d| {
+        let k = (d.diameter_m.to_bits(), d.count);
+        if seen.contains(&k) {
+            false
+        } else {
+            seen.push(k);
+            true
+        }
+    });
+    stats.feasible_bundles = designs.len() as u64;
+    designs.truncate(space.top.max(1));
+    Ok(WireOutcome {
+        designs,
+        evaluated: stats.candidates,
+        stats,
+        objective: space.objective,
+    })
+}
+
+/// The search space's own checks: diameters, counts, current and margin.
+fn validate_space(space: &WireSpace) -> Result<()> {
     if space.diameters.is_empty() || space.diameters.iter().any(|d| !(*d > 0.0 && d.is_finite())) {
         return Err(Error::Input("wire diameters must be > 0".into()));
     }
@@ -1115,75 +1356,69 @@ pub fn search_wires(m: &Material, req: &WireRequirement, space: &WireSpace) -> R
     if !(space.margin >= 0.0 && space.margin <= 10.0) {
         return Err(Error::Input("margin must be in [0, 10]".into()));
     }
-    let law = Constitutive::with_sublayers(m, req.model.sublayers);
-    let travels: Vec<f64> = match req.bias {
-        Bias::Spring => space.spring_travels.clone(),
-        _ => vec![0.0],
+    Ok(())
+}
+
+/// One candidate (diameter, count, spring travel), sized, then simulated; where the cycles stroke
+/// more working strain w than the limit even at the least on-time (later cycles start warm and
+/// stroke further), the wire is lengthened by (w/ε_w)^(1/p), w falling about as l_A^-p (p measured
+/// from the last two attempts): the same stroke is then a smaller strain.
+#[allow(clippy::too_many_arguments)]
+fn lengthened(
+    m: &Material,
+    law: &Constitutive,
+    req: &WireRequirement,
+    space: &WireSpace,
+    d: f64,
+    n: u32,
+    r: f64,
+) -> std::result::Result<WireDesign, Reject> {
+    let target = req.max_strain * PROBE_STRAIN_USE * LENGTHEN_AIM;
+    let try_at = |lengthen: f64| {
+        size(m, law, req, space, d, n, r, lengthen).and_then(|c| evaluate(m, req, space, &c))
     };
-    let mut cands = Vec::new();
-    for &d in &space.diameters {
-        for n in space.counts.0..=space.counts.1 {
-            for &r in &travels {
-                cands.push((d, n, r));
+    // (lengthening, working strain) of the last attempt, and the exponent p of w ∝ l_A^-p
+    let mut last: Option<(f64, f64)> = None;
+    let mut p = LENGTHEN_EXPONENT;
+    let mut lengthen = 1.0;
+    let mut nearest = f64::INFINITY;
+    for _ in 0..LENGTHEN_ATTEMPTS {
+        match try_at(lengthen) {
+            Err(Reject::Strain(w)) => {
+                nearest = nearest.min(w);
+                if let Some((l0, w0)) = last {
+                    let q = (w0 / w).ln() / (lengthen / l0).ln();
+                    if q.is_finite() && q > 0.05 {
+                        p = q;
+                    }
+                }
+                last = Some((lengthen, w));
+                lengthen *= (w / target).powf(1.0 / p);
             }
+            // lengthened past the need (w does not fall as a power of l_A everywhere): once
+            // more between the last that stroked too far and this one, kept if it passes
+            Ok(design) => {
+                let w = design.recoverable_strain;
+                return match last {
+                    Some((l0, w0)) if w < LENGTHEN_OVERSHOOT * target && w0 > w => {
+                        let between = l0 + (lengthen - l0) * (w0 - target) / (w0 - w);
+                        try_at(between).or(Ok(design))
+                    }
+                    _ => Ok(design),
+                };
+            }
+            other => return other,
         }
     }
-    // sized, then simulated; where the cycles stroke more working strain w than the limit even at
-    // the least on-time (later cycles start warm and stroke further), the wire is lengthened by
-    // (w/ε_w)^(1/p), w falling about as l_A^-p (p measured from the last two attempts): the same
-    // stroke is then a smaller strain
-    let one = |&(d, n, r): &(f64, u32, f64)| {
-        let target = req.max_strain * PROBE_STRAIN_USE * LENGTHEN_AIM;
-        let try_at = |lengthen: f64| {
-            size(m, &law, req, space, d, n, r, lengthen).and_then(|c| evaluate(m, req, space, &c))
-        };
-        // (lengthening, working strain) of the last attempt, and the exponent p of w ∝ l_A^-p
-        let mut last: Option<(f64, f64)> = None;
-        let mut p = LENGTHEN_EXPONENT;
-        let mut lengthen = 1.0;
-        let mut nearest = f64::INFINITY;
-        for _ in 0..LENGTHEN_ATTEMPTS {
-            match try_at(lengthen) {
-                Err(Reject::Strain(w)) => {
-                    nearest = nearest.min(w);
-                    if let Some((l0, w0)) = last {
-                        let q = (w0 / w).ln() / (lengthen / l0).ln();
-                        if q.is_finite() && q > 0.05 {
-                            p = q;
-                        }
-                    }
-                    last = Some((lengthen, w));
-                    lengthen *= (w / target).powf(1.0 / p);
-                }
-                // lengthened past the need (w does not fall as a power of l_A everywhere): once
-                // more between the last that stroked too far and this one, kept if it passes
-                Ok(design) => {
-                    let w = design.recoverable_strain;
-                    return match last {
-                        Some((l0, w0)) if w < LENGTHEN_OVERSHOOT * target && w0 > w => {
-                            let between = l0 + (lengthen - l0) * (w0 - target) / (w0 - w);
-                            try_at(between).or(Ok(design))
-                        }
-                        _ => Ok(design),
-                    };
-                }
-                other => return other,
-            }
-        }
-        Err(Reject::Strain(nearest))
-    };
-    #[cfg(feature = "parallel")]
-    let results: Vec<_> = {
-        use rayon::prelude::*;
-        cands.par_iter().map(one).collect()
-    };
-    #[cfg(not(feature = "parallel"))]
-    let results: Vec<_> = cands.iter().map(one).collect();
-    let mut stats = WireStats {
-        candidates: cands.len() as u64,
-        bundles: (space.diameters.len() as u64) * u64::from(space.counts.1 - space.counts.0 + 1),
-        ..WireStats::default()
-    };
+    Err(Reject::Strain(nearest))
+}
+
+/// The feasible designs among the candidates' results, in their order; the rejections counted by
+/// limit into `stats`, with the nearest miss of each.
+fn tally(
+    results: Vec<std::result::Result<WireDesign, Reject>>,
+    stats: &mut WireStats,
+) -> Vec<WireDesign> {
     let mut designs = Vec::new();
     let near = &mut stats.closest;
     for r in results {
@@ -1227,27 +1462,7 @@ pub fn search_wires(m: &Material, req: &WireRequirement, space: &WireSpace) -> R
             }
         }
     }
-    // stable: ties keep the enumeration order (thinner, fewer wires first)
-    designs.sort_by(|a, b| score(a, space.objective).total_cmp(&score(b, space.objective)));
-    // one design per bundle (diameter, count): the best of its spring choices
-    let mut seen = Vec::new();
-    designs.retain(|d| {
-        let k = (d.diameter_m.to_bits(), d.count);
-        if seen.contains(&k) {
-            false
-        } else {
-            seen.push(k);
-            true
-        }
-    });
-    stats.feasible_bundles = designs.len() as u64;
-    designs.truncate(space.top.max(1));
-    Ok(WireOutcome {
-        designs,
-        evaluated: stats.candidates,
-        stats,
-        objective: space.objective,
-    })
+    designs
 }
 
 /// `x` at three significant digits, rounded up (or down): a limit printed so it passes `x`.
@@ -1269,12 +1484,75 @@ fn sig3(x: f64) -> String {
     crate::units::fmt_num((x * q).round() / q)
 }
 
+/// A fraction as a percentage at three significant digits.
+fn pct(x: f64) -> String {
+    format!("{} %", sig3(x * 100.0))
+}
+
+/// A stress in MPa at three significant digits.
+fn mpa(x: f64) -> String {
+    format!("{} MPa", sig3(x * 1e-6))
+}
+
 /// Why no design was found: for each limit that rejected candidates, how many it rejected, how far
 /// the nearest of them misses it, and the flag value (or other change) that would pass it there.
 pub fn infeasible_message(s: &WireStats, req: &WireRequirement) -> String {
     let c = &s.closest;
-    let pct = |x: f64| format!("{} %", sig3(x * 100.0));
-    let mpa = |x: f64| format!("{} MPa", sig3(x * 1e-6));
+    let mut parts = strain_stress_misses(s, req);
+    if s.rejected_force > 0 {
+        parts.push(format!(
+            "{} the load is below the detwinning stress (no stroke) or cannot be lifted (other --fiber or --count)",
+            s.rejected_force
+        ));
+    }
+    if s.rejected_length > 0 {
+        let lim = req
+            .max_length
+            .map_or("none".into(), |l| format!("{} mm", sig3(l * 1e3)));
+        let mut t = format!("{} longer than --max-length {lim}", s.rejected_length);
+        if let Some(v) = c.length_m {
+            t += &format!(
+                " (the shortest is {} mm: --max-length {} mm would pass it, or a larger --max-strain or a smaller --margin shortens it)",
+                sig3(v * 1e3),
+                admit(v * 1e3, true)
+            );
+        }
+        parts.push(t);
+    }
+    if s.rejected_supply > 0 {
+        let how = if req.max_current.is_finite() || req.max_voltage.is_finite() {
+            "a larger --max-current or --max-voltage"
+        } else {
+            "a larger --current"
+        };
+        parts.push(format!(
+            "{} the supply cannot heat it to the stroke ({how})",
+            s.rejected_supply
+        ));
+    }
+    if s.rejected_return > 0 {
+        parts.push(format!(
+            "{} do not return when cooled (a lower --ambient, another --bias, or a material whose M_s is higher)",
+            s.rejected_return
+        ));
+    }
+    if s.rejected_speed > 0 {
+        parts.push(format!(
+            "{} too slow: {}",
+            s.rejected_speed,
+            speed_misses(c, req).join("; ")
+        ));
+    }
+    format!(
+        "none of {} candidates meets the requirement: {}",
+        s.candidates,
+        parts.join("; ")
+    )
+}
+
+/// The misses of the working-strain, total-strain and stress limits, and what would pass each.
+fn strain_stress_misses(s: &WireStats, req: &WireRequirement) -> Vec<String> {
+    let c = &s.closest;
     let mut parts: Vec<String> = Vec::new();
     if s.rejected_strain > 0 {
         let mut t = format!(
@@ -1318,82 +1596,44 @@ pub fn infeasible_message(s: &WireStats, req: &WireRequirement) -> String {
         }
         parts.push(t);
     }
-    if s.rejected_force > 0 {
-        parts.push(format!(
-            "{} the load is below the detwinning stress (no stroke) or cannot be lifted (other --fiber or --count)",
-            s.rejected_force
-        ));
-    }
-    if s.rejected_length > 0 {
-        let lim = req
-            .max_length
-            .map_or("none".into(), |l| format!("{} mm", sig3(l * 1e3)));
-        let mut t = format!("{} longer than --max-length {lim}", s.rejected_length);
-        if let Some(v) = c.length_m {
-            t += &format!(
-                " (the shortest is {} mm: --max-length {} mm would pass it, or a larger --max-strain or a smaller --margin shortens it)",
-                sig3(v * 1e3),
-                admit(v * 1e3, true)
-            );
-        }
-        parts.push(t);
-    }
-    if s.rejected_supply > 0 {
-        let how = if req.max_current.is_finite() || req.max_voltage.is_finite() {
-            "a larger --max-current or --max-voltage"
-        } else {
-            "a larger --current"
-        };
-        parts.push(format!(
-            "{} the supply cannot heat it to the stroke ({how})",
-            s.rejected_supply
-        ));
-    }
-    if s.rejected_return > 0 {
-        parts.push(format!(
-            "{} do not return when cooled (a lower --ambient, another --bias, or a material whose M_s is higher)",
-            s.rejected_return
-        ));
-    }
-    if s.rejected_speed > 0 {
-        let mut why = Vec::new();
-        if let Some(f) = req.frequency {
-            why.push(match c.cycle_time_s {
-                Some(v) => format!(
-                    "the fastest cycle (on-time and return) takes {} s > the {} s period at --frequency {} Hz (--frequency {} Hz would pass it)",
-                    sig3(v),
-                    sig3(1.0 / f),
-                    sig3(f),
-                    admit(1.0 / v, false)
-                ),
-                None => format!(
-                    "a later cycle does not return within the {} s period at --frequency {} Hz (a lower --frequency)",
-                    sig3(1.0 / f),
-                    sig3(f)
-                ),
-            });
-        }
-        if let (Some(v), Some(t)) = (c.rise_time_s, req.max_rise_time) {
-            why.push(format!(
-                "the quickest rise takes {} s > --max-rise-time {} s (--max-rise-time {} s would pass it)",
+    parts
+}
+
+/// Why the too-slow candidates are: the fastest cycle against the required frequency's period,
+/// and the quickest rise and fall against their limits, with what would pass each.
+fn speed_misses(c: &WireMisses, req: &WireRequirement) -> Vec<String> {
+    let mut why = Vec::new();
+    if let Some(f) = req.frequency {
+        why.push(match c.cycle_time_s {
+            Some(v) => format!(
+                "the fastest cycle (on-time and return) takes {} s > the {} s period at --frequency {} Hz (--frequency {} Hz would pass it)",
                 sig3(v),
-                sig3(t),
-                admit(v, true)
-            ));
-        }
-        if let (Some(v), Some(t)) = (c.fall_time_s, req.max_fall_time) {
-            why.push(format!(
-                "the quickest fall takes {} s > --max-fall-time {} s (--max-fall-time {} s would pass it)",
-                sig3(v),
-                sig3(t),
-                admit(v, true)
-            ));
-        }
-        parts.push(format!("{} too slow: {}", s.rejected_speed, why.join("; ")));
+                sig3(1.0 / f),
+                sig3(f),
+                admit(1.0 / v, false)
+            ),
+            None => format!(
+                "a later cycle does not return within the {} s period at --frequency {} Hz (a lower --frequency)",
+                sig3(1.0 / f),
+                sig3(f)
+            ),
+        });
     }
-    format!(
-        "none of {} candidates meets the requirement: {}",
-        s.candidates,
-        parts.join("; ")
-    )
+    if let (Some(v), Some(t)) = (c.rise_time_s, req.max_rise_time) {
+        why.push(format!(
+            "the quickest rise takes {} s > --max-rise-time {} s (--max-rise-time {} s would pass it)",
+            sig3(v),
+            sig3(t),
+            admit(v, true)
+        ));
+    }
+    if let (Some(v), Some(t)) = (c.fall_time_s, req.max_fall_time) {
+        why.push(format!(
+            "the quickest fall takes {} s > --max-fall-time {} s (--max-fall-time {} s would pass it)",
+            sig3(v),
+            sig3(t),
+            admit(v, true)
+        ));
+    }
+    why
 }
