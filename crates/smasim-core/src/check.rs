@@ -225,35 +225,10 @@ pub fn check(sc: &Scenario) -> Result<CheckReport> {
         .filter(|_| sc.environment.lumped.is_none());
     let r_cold =
         spec.terminal_resistance(spec.fiber_resistance(m, 1.0, sc.environment.ambient, strain));
-    // the current the supply delivers into the cold wire (a voltage or power drive, limits)
-    let drive = sc.supply.current_drive(&sc.drive, r_cold);
-    let i_peak = peak_current(&drive);
-    let i_f = i_peak / spec.paths as f64;
-    let rise = c * i_f * i_f / a;
-    // the temperature rise the drive itself can reach: steady for a constant current, the end of the
-    // pulse for a single pulse and the end of the last on-time for a pulse train (eq. 3), C i²/a otherwise
-    let reachable = match &drive {
-        Drive::Off => 0.0,
-        Drive::Pulse { width, .. } => rise * (1.0 - (-a * width).exp()),
-        Drive::Pwm {
-            period,
-            duty,
-            count,
-            start,
-            ..
-        } => rise * pwm_peak_factor(a, *period, *duty, *count, sc.simulation.duration - start),
-        _ => rise,
-    };
+    let (drive, i_peak, rise, reachable) = heating(sc, c, a, r_cold);
     let r_hot =
         spec.terminal_resistance(spec.fiber_resistance(m, 0.0, sc.environment.ambient, strain));
-    let mut sys = System::new(sc)?;
-    let y0 = sys.initial_state()?;
-    let initial_length = sys.equilibrium(y0[1], y0[3])?.length;
-    // hot against the load (antagonist as at t = 0); a lost equilibrium here is reported, not fatal
-    let hot_loaded = sys
-        .equilibrium(0.0, y0[3])
-        .ok()
-        .and_then(|e| e.unit(0).map(|m| m.stress));
+    let (initial_length, hot_loaded) = loaded_start(sc)?;
     let seg_len = match g {
         Geometry::Woven(w) => w.segment_length_at_gap(w.rest_gap),
         Geometry::Wire(w) => w.rest_length,
@@ -314,6 +289,49 @@ pub fn check(sc: &Scenario) -> Result<CheckReport> {
         initial_strain: g.kinematics(initial_length).strain,
         warnings,
     })
+}
+
+/// The current the supply delivers into the cold wire (a voltage or power drive, limits) of
+/// terminal resistance `r_cold`, its peak (A), the steady rise C i²/a at that peak per fibre and
+/// the rise the drive reaches (K).
+fn heating(sc: &Scenario, c: f64, a: f64, r_cold: f64) -> (Drive, f64, f64, f64) {
+    let drive = sc.supply.current_drive(&sc.drive, r_cold);
+    let i_peak = peak_current(&drive);
+    let i_f = i_peak / sc.actuator.paths as f64;
+    let rise = c * i_f * i_f / a;
+    let reachable = drive_rise(&drive, rise, a, sc.simulation.duration);
+    (drive, i_peak, rise, reachable)
+}
+
+/// The temperature rise the drive itself can reach, of a steady rise C i²/a: steady for a constant
+/// current, the end of the pulse for a single pulse and the end of the last on-time for a pulse
+/// train (eq. 3) over a run of `duration` s, K.
+fn drive_rise(drive: &Drive, rise: f64, a: f64, duration: f64) -> f64 {
+    match drive {
+        Drive::Off => 0.0,
+        Drive::Pulse { width, .. } => rise * (1.0 - (-a * width).exp()),
+        Drive::Pwm {
+            period,
+            duty,
+            count,
+            start,
+            ..
+        } => rise * pwm_peak_factor(a, *period, *duty, *count, duration - start),
+        _ => rise,
+    }
+}
+
+/// The run's start: its initial length in the static balance, m, and the stress hot against the
+/// load (antagonist as at t = 0), Pa; a lost equilibrium there is reported, not fatal.
+fn loaded_start(sc: &Scenario) -> Result<(f64, Option<f64>)> {
+    let mut sys = System::new(sc)?;
+    let y0 = sys.initial_state()?;
+    let initial_length = sys.equilibrium(y0[1], y0[3])?.length;
+    let hot_loaded = sys
+        .equilibrium(0.0, y0[3])
+        .ok()
+        .and_then(|e| e.unit(0).map(|m| m.stress));
+    Ok((initial_length, hot_loaded))
 }
 
 /// The stress and strain warnings: hot fibres held at the rest length or against the load above

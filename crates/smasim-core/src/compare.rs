@@ -221,6 +221,33 @@ pub fn compare_for(material: &Material, req: &Request, force: Option<f64>) -> Re
             )));
         }
     }
+    let mut actuators = sma_actuators(material, req, force)?;
+    if actuators.is_empty() {
+        return Err(no_design(req, force));
+    }
+    let solenoid = Solenoid::microgripper()
+        .scaled(req.diameter, req.length)
+        .map_err(|e| Error::Input(format!("solenoid: {e}")))?;
+    actuators.push(Box::new(solenoid));
+    let muscle = McKibben::bridgestone()
+        .scaled(req.length, req.diameter, req.pressure)
+        .map_err(|e| Error::Input(format!("McKibben muscle: {e}")))?;
+    actuators.push(Box::new(muscle));
+    let rows: Vec<Row> = actuators
+        .iter()
+        .map(|a| row(a.as_ref(), req.stroke))
+        .collect();
+    finite_rows(&rows)?;
+    Ok(Comparison { actuators, rows })
+}
+
+/// The SMA designs compared, the best `top` of each fibre: by margin over a nominal 0.1 N, or
+/// with a required force the lightest that pull it.
+fn sma_actuators(
+    material: &Material,
+    req: &Request,
+    force: Option<f64>,
+) -> Result<Vec<Box<dyn Comparable>>> {
     let objective = match force {
         Some(_) => design::Objective::Mass,
         None => design::Objective::Margin,
@@ -253,8 +280,13 @@ pub fn compare_for(material: &Material, req: &Request, force: Option<f64>) -> Re
             )?));
         }
     }
-    if let (true, Some(f)) = (actuators.is_empty(), force) {
-        return Err(Error::Run(format!(
+    Ok(actuators)
+}
+
+/// Why there is nothing to compare: no SMA design pulls the force, or gives the stroke.
+fn no_design(req: &Request, force: Option<f64>) -> Error {
+    match force {
+        Some(f) => Error::Run(format!(
             "no SMA design pulls {} at a stroke of {} in a Ø{} × {} envelope{}: nothing to compare (try a smaller --force, a longer --length or other --fiber diameters)",
             format_quantity(f, Dimension::Force),
             format_quantity(req.stroke, Dimension::Length),
@@ -263,29 +295,19 @@ pub fn compare_for(material: &Material, req: &Request, force: Option<f64>) -> Re
             req.max_stress
                 .map(|s| format!(" within {}", format_quantity(s, Dimension::Pressure)))
                 .unwrap_or_default()
-        )));
-    }
-    if actuators.is_empty() {
-        return Err(Error::Run(format!(
+        )),
+        None => Error::Run(format!(
             "no SMA design gives a stroke of {} in a Ø{} × {} envelope: nothing to compare (try a shorter --stroke, a longer --length or other --fiber diameters)",
             format_quantity(req.stroke, Dimension::Length),
             format_quantity(req.diameter, Dimension::Length),
             format_quantity(req.length, Dimension::Length)
-        )));
+        )),
     }
-    let solenoid = Solenoid::microgripper()
-        .scaled(req.diameter, req.length)
-        .map_err(|e| Error::Input(format!("solenoid: {e}")))?;
-    actuators.push(Box::new(solenoid));
-    let muscle = McKibben::bridgestone()
-        .scaled(req.length, req.diameter, req.pressure)
-        .map_err(|e| Error::Input(format!("McKibben muscle: {e}")))?;
-    actuators.push(Box::new(muscle));
-    let rows: Vec<Row> = actuators
-        .iter()
-        .map(|a| row(a.as_ref(), req.stroke))
-        .collect();
-    for r in &rows {
+}
+
+/// Refuses a table with a figure that is not a finite number, naming its row and column.
+fn finite_rows(rows: &[Row]) -> Result<()> {
+    for r in rows {
         let figures = [
             ("force_at_stroke_N", r.force_at_stroke_N),
             ("max_force_N", r.max_force_N),
@@ -306,7 +328,7 @@ pub fn compare_for(material: &Material, req: &Request, force: Option<f64>) -> Re
             )));
         }
     }
-    Ok(Comparison { actuators, rows })
+    Ok(())
 }
 
 /// The envelope, stroke and drive of a request within what the models accept (exit 2 naming the

@@ -337,25 +337,9 @@ fn trial(sc: &Scenario, pulse: Pulse, f: f64, full: f64, work: &mut Work) -> Res
                 work.simulations
             )));
         }
-        run.advance_to(t_off)
-            .map_err(|e| during(e, &what, capped))?;
-        let at_off = run.sample().map_err(|e| during(e, &what, capped))?.stroke;
-        run.advance_to(t1).map_err(|e| during(e, &what, capped))?;
-        let at_end = run.sample().map_err(|e| during(e, &what, capped))?;
-        // the peak: the end of the pulse, or a later trace row (a mass on the output overshoots)
-        let rows = &run.samples()[seen..];
-        seen += rows.len();
-        let peak = rows
-            .iter()
-            .filter(|r| r.time >= t0)
-            .map(|r| r.stroke)
-            .fold(at_off, f64::max);
-        let (end, end_temperature) = (at_end.stroke, at_end.temperature);
-        let c = Cycle {
-            peak,
-            end,
-            end_temperature,
-        };
+        let err = |e| during(e, &what, capped);
+        let c = run_cycle(&mut run, t0, t_off, t1, &mut seen, &err)?;
+        let (peak, end) = (c.peak, c.end);
         cycles.push(c);
         if peak < REACH_FRACTION * full {
             failure = Some("reach");
@@ -365,16 +349,9 @@ fn trial(sc: &Scenario, pulse: Pulse, f: f64, full: f64, work: &mut Work) -> Res
             failure = Some("return");
             break;
         }
-        if let [.., a, b] = cycles.as_slice() {
-            let tol = PERIODIC_TOLERANCE * full;
-            if cycles.len() >= MIN_CYCLES as usize
-                && (b.peak - a.peak).abs() <= tol
-                && (b.end - a.end).abs() <= tol
-                && (b.end_temperature - a.end_temperature).abs() <= PERIODIC_TEMPERATURE
-            {
-                periodic = true;
-                break;
-            }
+        if settled(&cycles, full) {
+            periodic = true;
+            break;
         }
     }
     let reached = run.time();
@@ -389,6 +366,51 @@ fn trial(sc: &Scenario, pulse: Pulse, f: f64, full: f64, work: &mut Work) -> Res
         periodic,
         peak_temperature_c: out.summary.peak_temperature_C,
     })
+}
+
+/// One cycle of a train, advanced through its pulse (ending at `t_off`) and its cooling (ending at
+/// `t1`): its peak (the end of the pulse, or a later trace row: a mass on the output overshoots),
+/// its end stroke and temperature. `seen` counts the trace rows already looked at.
+fn run_cycle(
+    run: &mut Simulation,
+    t0: f64,
+    t_off: f64,
+    t1: f64,
+    seen: &mut usize,
+    err: &dyn Fn(Error) -> Error,
+) -> Result<Cycle> {
+    run.advance_to(t_off).map_err(err)?;
+    let at_off = run.sample().map_err(err)?.stroke;
+    run.advance_to(t1).map_err(err)?;
+    let at_end = run.sample().map_err(err)?;
+    let rows = &run.samples()[*seen..];
+    *seen += rows.len();
+    let peak = rows
+        .iter()
+        .filter(|r| r.time >= t0)
+        .map(|r| r.stroke)
+        .fold(at_off, f64::max);
+    Ok(Cycle {
+        peak,
+        end: at_end.stroke,
+        end_temperature: at_end.temperature,
+    })
+}
+
+/// Whether a train has settled to its periodic cycle: at least [`MIN_CYCLES`], and the last two
+/// cycles' peak and end strokes within [`PERIODIC_TOLERANCE`] of the full stroke `full` and their
+/// end temperatures within [`PERIODIC_TEMPERATURE`].
+fn settled(cycles: &[Cycle], full: f64) -> bool {
+    let tol = PERIODIC_TOLERANCE * full;
+    match cycles {
+        [.., a, b] => {
+            cycles.len() >= MIN_CYCLES as usize
+                && (b.peak - a.peak).abs() <= tol
+                && (b.end - a.end).abs() <= tol
+                && (b.end_temperature - a.end_temperature).abs() <= PERIODIC_TEMPERATURE
+        }
+        _ => false,
+    }
 }
 
 /// The highest frequency at which a train of the scenario's heating pulse (its amplitude and on-time
@@ -406,26 +428,128 @@ pub fn max_frequency(sc: &Scenario) -> Result<CycleRate> {
     let mut warnings = Vec::new();
 
     // 1. the reference: one pulse from the relaxed start, followed for 20 time constants
-    let horizon = t_on + REFERENCE_TIME_CONSTANTS * tau;
-    if !(horizon.is_finite() && horizon <= MAX_SIMULATED_TIME / 10.0) {
-        return Err(Error::Run(format!(
-            "the reference pulse would need {horizon:.4e} s of simulation ({t_on:.4} s on, then {REFERENCE_TIME_CONSTANTS} time constants of {tau:.4} s): more than the cycle-rate search's {:.0} s allows for it",
-            MAX_SIMULATED_TIME / 10.0
-        )));
+    let reference = reference(sc, pulse, tau, &mut work, &mut warnings)?;
+    let Reference { full, t_return, .. } = reference;
+    let single = 1.0 / (t_on + t_return);
+
+    // 2. the lower end: a slower train must pass; the first cycle's bound is the upper end
+    let (mut pass, mut fail_f, mut limited_by) =
+        lower_end(sc, pulse, &reference, single, &mut work)?;
+
+    // 3. geometric bisection between the passing and the failing frequency
+    while fail_f / pass.frequency - 1.0 > FREQUENCY_TOLERANCE {
+        if work.simulations >= MAX_SIMULATIONS {
+            warnings.push(format!(
+                "the search stopped at its {MAX_SIMULATIONS} simulations with the limit between {:.4} Hz (passes) and {fail_f:.4} Hz (fails)",
+                pass.frequency
+            ));
+            break;
+        }
+        let f = (pass.frequency * fail_f).sqrt();
+        let t = trial(sc, pulse, f, full, &mut work)?;
+        if t.pass {
+            pass = t;
+        } else {
+            fail_f = f;
+            limited_by = t.failure.unwrap_or("return");
+        }
     }
-    work.next()?;
-    let mut r = sc.clone();
-    r.drive = Drive::Pulse {
-        current: pulse.amplitude,
-        width: t_on,
-        start: 0.0,
-    };
-    r.simulation.duration = horizon;
-    r.simulation.output_interval = horizon / 2000.0;
-    r.simulation.max_steps = work.max_steps(sc);
-    let reference = simulate(&r).map_err(|e| during(e, "the cycle-rate reference pulse", None))?;
-    work.simulated_time += horizon;
-    work.steps += reference.stats.steps + reference.stats.rejected;
+    if !pass.periodic {
+        warnings.push(format!(
+            "at {:.4} Hz the train had not settled to a periodic cycle after {MAX_CYCLES} cycles (strokes still changing by more than {:.2} % of the full stroke a cycle); later cycles may return less",
+            pass.frequency,
+            PERIODIC_TOLERANCE * 100.0
+        ));
+    }
+    let f = pass.frequency;
+    Ok(CycleRate {
+        rule: "pulse kept (amplitude and on-time), off-time shortened",
+        max_frequency_Hz: f,
+        period_s: 1.0 / f,
+        off_time_s: 1.0 / f - t_on,
+        duty: t_on * f,
+        failing_frequency_Hz: fail_f,
+        limited_by,
+        single_cycle_frequency_Hz: single,
+        pulse_amplitude: pulse.amplitude,
+        pulse_unit: unit(sc),
+        on_time_s: t_on,
+        configured_frequency_Hz: pulse.configured_frequency,
+        full_stroke_m: full,
+        return_time_s: t_return,
+        time_constant_s: tau,
+        start_martensite_fraction: reference.xi0,
+        pulse_martensite_fraction: reference.xi_min,
+        reference_peak_temperature_C: reference.peak_temperature_c,
+        stroke_at_max_m: pass.least_peak(),
+        return_at_max_m: pass.largest_end(),
+        peak_temperature_at_max_C: pass.peak_temperature_c,
+        cycles_at_max: pass.cycles.len() as u32,
+        periodic_at_max: pass.periodic,
+        simulations: work.simulations,
+        simulated_time_s: work.simulated_time,
+        steps: work.steps,
+        warnings,
+    })
+}
+
+/// A passing train at the lower end of the bracket, its off-time twice the reference's return
+/// and doubled until it passes ([`LOWER_END_ATTEMPTS`] tries), with the lowest frequency known to
+/// fail (the single-cycle bound `single` where none did) and what failed there.
+fn lower_end(
+    sc: &Scenario,
+    pulse: Pulse,
+    reference: &Reference,
+    single: f64,
+    work: &mut Work,
+) -> Result<(Trial, f64, &'static str)> {
+    let (t_on, t_return) = (pulse.on_time, reference.t_return);
+    let mut fail_f = single;
+    let mut limited_by = "first cycle";
+    let mut t_off = 2.0 * t_return.max(1e-3 * t_on);
+    for _ in 0..LOWER_END_ATTEMPTS {
+        let t = trial(sc, pulse, 1.0 / (t_on + t_off), reference.full, work)?;
+        if t.pass {
+            return Ok((t, fail_f, limited_by));
+        }
+        fail_f = t.frequency;
+        limited_by = t.failure.unwrap_or("return");
+        t_off *= 2.0;
+    }
+    Err(Error::Run(format!(
+        "a train of {} fails even with {:.4} s off ({:.1} times the single pulse's {t_return:.4} s return): the heat the wire keeps from cycle to cycle stops it returning at any rate the search tried",
+        reference.pulse_text,
+        t_off / 2.0,
+        t_off / 2.0 / t_return.max(1e-300)
+    )))
+}
+
+/// What the reference pulse did from the relaxed start.
+struct Reference {
+    /// Its peak stroke, the full stroke, m.
+    full: f64,
+    /// Its return time t_r (from the end of the pulse until the stroke is under 10 % of it), s.
+    t_return: f64,
+    /// The martensite fraction at the start and at the end of the pulse, –.
+    xi0: f64,
+    xi_min: f64,
+    peak_temperature_c: f64,
+    /// "the pulse (… for … s)", for the messages.
+    pulse_text: String,
+}
+
+/// The reference pulse's full stroke and return ([`reference_run`]); refused where it gives no
+/// stroke or does not return, warned where it transforms only part of the martensite or strokes
+/// little.
+fn reference(
+    sc: &Scenario,
+    pulse: Pulse,
+    tau: f64,
+    work: &mut Work,
+    warnings: &mut Vec<String>,
+) -> Result<Reference> {
+    let t_on = pulse.on_time;
+    let (reference, horizon) = reference_run(sc, pulse, tau, work)?;
     let sm = &reference.summary;
     let full = sm.max_stroke_m;
     let xi0 = reference
@@ -474,87 +598,46 @@ pub fn max_frequency(sc: &Scenario) -> Result<CycleRate> {
             last / full * 100.0
         )));
     };
-    let t_return = t_return.max(0.0);
-    let single = 1.0 / (t_on + t_return);
-
-    // 2. the lower end: a slower train must pass; the first cycle's bound is the upper end
-    let mut fail_f = single;
-    let mut limited_by = "first cycle";
-    let mut t_off = 2.0 * t_return.max(1e-3 * t_on);
-    let mut pass: Option<Trial> = None;
-    for _ in 0..LOWER_END_ATTEMPTS {
-        let t = trial(sc, pulse, 1.0 / (t_on + t_off), full, &mut work)?;
-        if t.pass {
-            pass = Some(t);
-            break;
-        }
-        fail_f = t.frequency;
-        limited_by = t.failure.unwrap_or("return");
-        t_off *= 2.0;
-    }
-    let Some(mut pass) = pass else {
-        return Err(Error::Run(format!(
-            "a train of {pulse_text} fails even with {:.4} s off ({:.1} times the single pulse's {t_return:.4} s return): the heat the wire keeps from cycle to cycle stops it returning at any rate the search tried",
-            t_off / 2.0,
-            t_off / 2.0 / t_return.max(1e-300)
-        )));
-    };
-
-    // 3. geometric bisection between the passing and the failing frequency
-    while fail_f / pass.frequency - 1.0 > FREQUENCY_TOLERANCE {
-        if work.simulations >= MAX_SIMULATIONS {
-            warnings.push(format!(
-                "the search stopped at its {MAX_SIMULATIONS} simulations with the limit between {:.4} Hz (passes) and {fail_f:.4} Hz (fails)",
-                pass.frequency
-            ));
-            break;
-        }
-        let f = (pass.frequency * fail_f).sqrt();
-        let t = trial(sc, pulse, f, full, &mut work)?;
-        if t.pass {
-            pass = t;
-        } else {
-            fail_f = f;
-            limited_by = t.failure.unwrap_or("return");
-        }
-    }
-    if !pass.periodic {
-        warnings.push(format!(
-            "at {:.4} Hz the train had not settled to a periodic cycle after {MAX_CYCLES} cycles (strokes still changing by more than {:.2} % of the full stroke a cycle); later cycles may return less",
-            pass.frequency,
-            PERIODIC_TOLERANCE * 100.0
-        ));
-    }
-    let f = pass.frequency;
-    Ok(CycleRate {
-        rule: "pulse kept (amplitude and on-time), off-time shortened",
-        max_frequency_Hz: f,
-        period_s: 1.0 / f,
-        off_time_s: 1.0 / f - t_on,
-        duty: t_on * f,
-        failing_frequency_Hz: fail_f,
-        limited_by,
-        single_cycle_frequency_Hz: single,
-        pulse_amplitude: pulse.amplitude,
-        pulse_unit: unit(sc),
-        on_time_s: t_on,
-        configured_frequency_Hz: pulse.configured_frequency,
-        full_stroke_m: full,
-        return_time_s: t_return,
-        time_constant_s: tau,
-        start_martensite_fraction: xi0,
-        pulse_martensite_fraction: xi_min,
-        reference_peak_temperature_C: sm.peak_temperature_C,
-        stroke_at_max_m: pass.least_peak(),
-        return_at_max_m: pass.largest_end(),
-        peak_temperature_at_max_C: pass.peak_temperature_c,
-        cycles_at_max: pass.cycles.len() as u32,
-        periodic_at_max: pass.periodic,
-        simulations: work.simulations,
-        simulated_time_s: work.simulated_time,
-        steps: work.steps,
-        warnings,
+    Ok(Reference {
+        full,
+        t_return: t_return.max(0.0),
+        xi0,
+        xi_min,
+        peak_temperature_c: sm.peak_temperature_C,
+        pulse_text,
     })
+}
+
+/// The reference run: one pulse from the relaxed start, followed for
+/// [`REFERENCE_TIME_CONSTANTS`] time constants τ; its outcome and duration, s.
+fn reference_run(
+    sc: &Scenario,
+    pulse: Pulse,
+    tau: f64,
+    work: &mut Work,
+) -> Result<(crate::sim::Outcome, f64)> {
+    let t_on = pulse.on_time;
+    let horizon = t_on + REFERENCE_TIME_CONSTANTS * tau;
+    if !(horizon.is_finite() && horizon <= MAX_SIMULATED_TIME / 10.0) {
+        return Err(Error::Run(format!(
+            "the reference pulse would need {horizon:.4e} s of simulation ({t_on:.4} s on, then {REFERENCE_TIME_CONSTANTS} time constants of {tau:.4} s): more than the cycle-rate search's {:.0} s allows for it",
+            MAX_SIMULATED_TIME / 10.0
+        )));
+    }
+    work.next()?;
+    let mut r = sc.clone();
+    r.drive = Drive::Pulse {
+        current: pulse.amplitude,
+        width: t_on,
+        start: 0.0,
+    };
+    r.simulation.duration = horizon;
+    r.simulation.output_interval = horizon / 2000.0;
+    r.simulation.max_steps = work.max_steps(sc);
+    let reference = simulate(&r).map_err(|e| during(e, "the cycle-rate reference pulse", None))?;
+    work.simulated_time += horizon;
+    work.steps += reference.stats.steps + reference.stats.rejected;
+    Ok((reference, horizon))
 }
 
 /// The unit of the drive's waveform under its supply: A, V or W.

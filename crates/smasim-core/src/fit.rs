@@ -153,32 +153,7 @@ pub fn least_squares_observed<R: Residuals + ?Sized>(
     opts: &Options,
     observe: &(dyn Fn(usize) + Sync),
 ) -> Result<Solution, FitError> {
-    let n = x0.len();
-    if n == 0 {
-        return Err(FitError::NoParameters);
-    }
-    if bounds.len() != n {
-        return Err(FitError::BadBounds {
-            index: bounds.len().min(n),
-            lo: f64::NAN,
-            hi: f64::NAN,
-        });
-    }
-    for (i, b) in bounds.iter().enumerate() {
-        if !(b.lo.is_finite() && b.hi.is_finite() && b.lo < b.hi) {
-            return Err(FitError::BadBounds {
-                index: i,
-                lo: b.lo,
-                hi: b.hi,
-            });
-        }
-    }
-    if m < n {
-        return Err(FitError::TooFewPoints {
-            points: m,
-            parameters: n,
-        });
-    }
+    validate_problem(m, x0.len(), bounds)?;
     let count = AtomicUsize::new(0);
     let first: Vec<f64> = x0
         .iter()
@@ -216,6 +191,45 @@ pub fn least_squares_observed<R: Residuals + ?Sized>(
     };
     #[cfg(not(feature = "parallel"))]
     let results: Vec<Result<Start, String>> = starts.iter().map(run).collect();
+    let (best_start, s) = best_start(results)?;
+    let evaluations = count.load(Ordering::Relaxed);
+    finish(f, m, bounds, opts, s, best_start, evaluations)
+}
+
+/// The problem's shape: at least one parameter, a finite lo < hi bound for each, at least as many
+/// points as parameters.
+fn validate_problem(m: usize, n: usize, bounds: &[Bound]) -> Result<(), FitError> {
+    if n == 0 {
+        return Err(FitError::NoParameters);
+    }
+    if bounds.len() != n {
+        return Err(FitError::BadBounds {
+            index: bounds.len().min(n),
+            lo: f64::NAN,
+            hi: f64::NAN,
+        });
+    }
+    for (i, b) in bounds.iter().enumerate() {
+        if !(b.lo.is_finite() && b.hi.is_finite() && b.lo < b.hi) {
+            return Err(FitError::BadBounds {
+                index: i,
+                lo: b.lo,
+                hi: b.hi,
+            });
+        }
+    }
+    if m < n {
+        return Err(FitError::TooFewPoints {
+            points: m,
+            parameters: n,
+        });
+    }
+    Ok(())
+}
+
+/// The start with the least sum of squares (the first of equals) and its index; where every start
+/// failed, the last failure.
+fn best_start(results: Vec<Result<Start, String>>) -> Result<(usize, Start), FitError> {
     let mut best: Option<(usize, Start)> = None;
     let mut last_err = String::new();
     for (i, r) in results.into_iter().enumerate() {
@@ -231,9 +245,7 @@ pub fn least_squares_observed<R: Residuals + ?Sized>(
             Err(e) => last_err = e,
         }
     }
-    let (best_start, s) = best.ok_or(FitError::Failed(last_err))?;
-    let evaluations = count.load(Ordering::Relaxed);
-    finish(f, m, bounds, opts, s, best_start, evaluations)
+    best.ok_or(FitError::Failed(last_err))
 }
 
 struct Start {
@@ -482,64 +494,21 @@ fn finish<R: Residuals + ?Sized>(
     let free: Vec<usize> = (0..n)
         .filter(|&j| !at_bound[j] && col_norm[j] > 0.0)
         .collect();
-    let k = free.len();
-    let mut a = vec![vec![0.0; k]; k];
-    for (ia, &i) in free.iter().enumerate() {
-        for (ib, &j) in free.iter().enumerate() {
-            let dot: f64 = cols[i].iter().zip(&cols[j]).map(|(x, y)| x * y).sum();
-            a[ia][ib] = dot / (col_norm[i] * col_norm[j]);
-        }
-    }
     let dof = m.saturating_sub(n);
     let s2 = if dof > 0 {
         sum_squares / dof as f64
     } else {
         f64::NAN
     };
-    let inv = invert_spd(&a);
-    let mut covariance = vec![vec![0.0; n]; n];
-    let mut std_error = vec![None; n];
-    if let (Some(inv), true) = (inv, s2.is_finite()) {
-        for (ia, &i) in free.iter().enumerate() {
-            for (ib, &j) in free.iter().enumerate() {
-                covariance[i][j] = s2 * inv[ia][ib] / (col_norm[i] * col_norm[j]);
-            }
-            let v = covariance[i][i];
-            if v.is_finite() && v > 0.0 {
-                std_error[i] = Some(v.sqrt());
-            }
-        }
-    }
-    let mut correlation = vec![vec![0.0; n]; n];
-    for i in 0..n {
-        for j in 0..n {
-            correlation[i][j] = match (std_error[i], std_error[j]) {
-                _ if i == j => 1.0,
-                (Some(a), Some(b)) => (covariance[i][j] / (a * b)).clamp(-1.0, 1.0),
-                _ => 0.0,
-            };
-        }
-    }
+    let (covariance, std_error) = covariance(&cols, &col_norm, &free, s2);
+    let correlation = correlation(&covariance, &std_error);
     let t = student_t_975(dof.max(1));
     let ci95 = std_error
         .iter()
         .zip(&s.x)
         .map(|(se, x)| se.map(|se| [x - t * se, x + t * se]))
         .collect();
-    let unidentified = (0..n)
-        .map(|j| {
-            if at_bound[j] {
-                return false;
-            }
-            match std_error[j] {
-                None => true,
-                Some(se) => {
-                    let range = bounds[j].hi - bounds[j].lo;
-                    se > 0.5 * range || (s.x[j] != 0.0 && se > s.x[j].abs())
-                }
-            }
-        })
-        .collect();
+    let unidentified = unidentified(&s.x, bounds, &at_bound, &std_error);
     Ok(Solution {
         x: s.x,
         std_error,
@@ -555,6 +524,82 @@ fn finish<R: Residuals + ?Sized>(
         best_start,
         converged: s.converged,
     })
+}
+
+/// The covariance s² (JᵀJ)⁻¹ over the `free` parameters (zero elsewhere), JᵀJ scaled to unit
+/// diagonal by the column norms before it is inverted, and the standard errors, its diagonal's
+/// roots (none where JᵀJ is singular or s² is not finite).
+fn covariance(
+    cols: &[Vec<f64>],
+    col_norm: &[f64],
+    free: &[usize],
+    s2: f64,
+) -> (Vec<Vec<f64>>, Vec<Option<f64>>) {
+    let n = cols.len();
+    let k = free.len();
+    let mut a = vec![vec![0.0; k]; k];
+    for (ia, &i) in free.iter().enumerate() {
+        for (ib, &j) in free.iter().enumerate() {
+            let dot: f64 = cols[i].iter().zip(&cols[j]).map(|(x, y)| x * y).sum();
+            a[ia][ib] = dot / (col_norm[i] * col_norm[j]);
+        }
+    }
+    let inv = invert_spd(&a);
+    let mut covariance = vec![vec![0.0; n]; n];
+    let mut std_error = vec![None; n];
+    if let (Some(inv), true) = (inv, s2.is_finite()) {
+        for (ia, &i) in free.iter().enumerate() {
+            for (ib, &j) in free.iter().enumerate() {
+                covariance[i][j] = s2 * inv[ia][ib] / (col_norm[i] * col_norm[j]);
+            }
+            let v = covariance[i][i];
+            if v.is_finite() && v > 0.0 {
+                std_error[i] = Some(v.sqrt());
+            }
+        }
+    }
+    (covariance, std_error)
+}
+
+/// The correlation matrix, cov_ij/(σ_i σ_j) clamped to [−1, 1], 1 on the diagonal and 0 where a
+/// standard error is unknown.
+fn correlation(covariance: &[Vec<f64>], std_error: &[Option<f64>]) -> Vec<Vec<f64>> {
+    let n = std_error.len();
+    let mut correlation = vec![vec![0.0; n]; n];
+    for i in 0..n {
+        for j in 0..n {
+            correlation[i][j] = match (std_error[i], std_error[j]) {
+                _ if i == j => 1.0,
+                (Some(a), Some(b)) => (covariance[i][j] / (a * b)).clamp(-1.0, 1.0),
+                _ => 0.0,
+            };
+        }
+    }
+    correlation
+}
+
+/// The parameters the data do not identify: off their bounds, with no standard error or one over
+/// half their range or over their own magnitude.
+fn unidentified(
+    x: &[f64],
+    bounds: &[Bound],
+    at_bound: &[bool],
+    std_error: &[Option<f64>],
+) -> Vec<bool> {
+    (0..x.len())
+        .map(|j| {
+            if at_bound[j] {
+                return false;
+            }
+            match std_error[j] {
+                None => true,
+                Some(se) => {
+                    let range = bounds[j].hi - bounds[j].lo;
+                    se > 0.5 * range || (x[j] != 0.0 && se > x[j].abs())
+                }
+            }
+        })
+        .collect()
 }
 
 #[allow(clippy::needless_range_loop)] // index-form Cholesky reads as the textbook does

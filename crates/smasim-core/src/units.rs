@@ -643,21 +643,8 @@ fn lex(s: &str) -> Result<Vec<Tok>, UnitError> {
             out.push(Tok::Exp(n));
             i = j;
         } else if c == '⁻' || superscript_digit(c).is_some() {
-            let neg = c == '⁻';
-            let mut j = if neg { i + 1 } else { i };
-            let mut n = 0i32;
-            let start = j;
-            while j < cs.len() {
-                match superscript_digit(cs[j]) {
-                    Some(d) => n = n.saturating_mul(10).saturating_add(d),
-                    None => break,
-                }
-                j += 1;
-            }
-            if j == start {
-                return err(format!("cannot read the exponent in \"{s}\""));
-            }
-            out.push(Tok::Exp(if neg { -n } else { n }));
+            let (n, j) = lex_superscript(&cs, i, s)?;
+            out.push(Tok::Exp(n));
             i = j;
         } else if c == '(' {
             out.push(Tok::Open);
@@ -677,20 +664,7 @@ fn lex(s: &str) -> Result<Vec<Tok>, UnitError> {
             out.push(Tok::Int(n));
             i = j;
         } else if is_ident_char(c) {
-            let mut j = i;
-            // '%' and '°' stand alone unless '°' begins °C / °F
-            if c == '%' {
-                j += 1;
-            } else if c == '°' {
-                j += 1;
-                if j < cs.len() && (cs[j] == 'C' || cs[j] == 'F') {
-                    j += 1;
-                }
-            } else {
-                while j < cs.len() && is_ident_char(cs[j]) && cs[j] != '%' && cs[j] != '°' {
-                    j += 1;
-                }
-            }
+            let j = ident_end(&cs, i);
             out.push(Tok::Ident(cs[i..j].iter().collect()));
             i = j;
         } else {
@@ -698,6 +672,44 @@ fn lex(s: &str) -> Result<Vec<Tok>, UnitError> {
         }
     }
     Ok(out)
+}
+
+/// A superscript exponent at `i` (an optional `⁻` and superscript digits) and the index after it.
+fn lex_superscript(cs: &[char], i: usize, s: &str) -> Result<(i32, usize), UnitError> {
+    let neg = cs[i] == '⁻';
+    let mut j = if neg { i + 1 } else { i };
+    let mut n = 0i32;
+    let start = j;
+    while j < cs.len() {
+        match superscript_digit(cs[j]) {
+            Some(d) => n = n.saturating_mul(10).saturating_add(d),
+            None => break,
+        }
+        j += 1;
+    }
+    if j == start {
+        return err(format!("cannot read the exponent in \"{s}\""));
+    }
+    Ok((if neg { -n } else { n }, j))
+}
+
+/// The end of the unit name starting at `i`: '%' and '°' stand alone unless '°' begins °C / °F.
+fn ident_end(cs: &[char], i: usize) -> usize {
+    let c = cs[i];
+    let mut j = i;
+    if c == '%' {
+        j += 1;
+    } else if c == '°' {
+        j += 1;
+        if j < cs.len() && (cs[j] == 'C' || cs[j] == 'F') {
+            j += 1;
+        }
+    } else {
+        while j < cs.len() && is_ident_char(cs[j]) && cs[j] != '%' && cs[j] != '°' {
+            j += 1;
+        }
+    }
+    j
 }
 
 /// Exponent after `^` or `**`: optional spaces and parentheses, sign (`-`, `−`, `+`), digits.
