@@ -34,10 +34,6 @@ impl System {
         let Heating { a0, latent } = heating;
         let n = self.units.len();
         let mat = &self.material;
-        let (ca, cm) = (mat.stress_slope_austenite, mat.stress_slope_martensite);
-        let sigma_ref = mat.reference_stress;
-        // one slope per phase: u_X = T − (σ − σ_ref)/C_X, written as before widening bands existed
-        // so the paper's runs keep their last bits; otherwise the mapped bands' gradients
         let rigid = mat.rigid_bands();
         // dL/dt = Σ_k w_k ξ̇_k, with w by the direction of ξ̇_k (0: forming, 1: reverting)
         let w = |dg: [f64; 2]| {
@@ -58,16 +54,7 @@ impl System {
         let mut s_vel = [0.0; 2];
         for j in 0..n {
             let m = mech[j].as_ref().expect("unit mechanics");
-            // the quoted temperatures hold at σ_ref: u_X = T − (σ − σ_ref)/C_X [PHYSICS §2]; with
-            // stress-dependent bands u̇_X = ∂u_X/∂T Ṫ + ∂u_X/∂σ σ̇ [PHYSICS §2.1]
-            let (u_a, u_m, ga, gm) = if rigid {
-                let sigma = m.stress - sigma_ref;
-                let (u_a, u_m) = (temp[j] - sigma / ca, temp[j] - sigma / cm);
-                (u_a, u_m, None, None)
-            } else {
-                let [a, mm] = mat.effective_gradients(temp[j], m.stress);
-                (a.0, mm.0, Some((a.1, a.2)), Some((mm.1, mm.2)))
-            };
+            let (u_a, u_m, slopes) = Slopes::at(mat, rigid, temp[j], m.stress);
             self.probe.1[j] = (u_a, u_m);
             let r = match self.memory.get(j) {
                 Some(memory) => self.kinetics.rates_with(u_a, u_m, xi[j], memory),
@@ -79,16 +66,7 @@ impl System {
             let sign = if j == 0 { 1.0 } else { -1.0 };
             let s_len = m.dstress_dstrain * m.kin.dstrain_dlength * sign;
             // a prescribed motion dL/dt = V adds dσ/dt = s_len V to both effective temperatures
-            match (ga, gm) {
-                (Some((ta, sa)), Some((tm, sm))) => {
-                    a0a[j] = ta * a0[j] + sa * s_len * velocity;
-                    a0m[j] = tm * a0[j] + sm * s_len * velocity;
-                }
-                _ => {
-                    a0a[j] -= s_len * velocity / ca;
-                    a0m[j] -= s_len * velocity / cm;
-                }
-            }
+            (a0a[j], a0m[j]) = slopes.driven(a0[j], s_len, velocity);
             s_vel[j] = s_len * velocity;
             for d in 0..2 {
                 let own = if d == 0 {
@@ -103,16 +81,7 @@ impl System {
                     }
                     let diag = if j == k { latent[j] } else { 0.0 };
                     mm[d][j][k] = mjk;
-                    match (ga, gm) {
-                        (Some((ta, sa)), Some((tm, sm))) => {
-                            ka[d][j][k] = ta * diag + sa * mjk;
-                            km[d][j][k] = tm * diag + sm * mjk;
-                        }
-                        _ => {
-                            ka[d][j][k] = diag - mjk / ca;
-                            km[d][j][k] = diag - mjk / cm;
-                        }
-                    }
+                    (ka[d][j][k], km[d][j][k]) = slopes.coupled(diag, mjk);
                 }
             }
         }
@@ -130,6 +99,69 @@ impl System {
             }
         }
         (x, sigma_rate)
+    }
+}
+
+/// How a unit's effective temperatures u_A, u_M move with its temperature and stress.
+#[derive(Debug, Clone, Copy)]
+enum Slopes {
+    /// One slope per phase: u_X = T − (σ − σ_ref)/C_X [PHYSICS §2] (its closed form keeps the
+    /// paper's runs to the last bit).
+    Rigid { ca: f64, cm: f64 },
+    /// Stress-dependent bands: u̇_X = ∂u_X/∂T Ṫ + ∂u_X/∂σ σ̇ [PHYSICS §2.1], with (∂u_A/∂T,
+    /// ∂u_A/∂σ) and (∂u_M/∂T, ∂u_M/∂σ) (1, K/Pa).
+    Mapped { ta: f64, sa: f64, tm: f64, sm: f64 },
+}
+
+impl Slopes {
+    /// The effective temperatures (u_A, u_M) of a unit at temperature T and stress σ, K, and their
+    /// slopes there.
+    #[inline]
+    fn at(
+        mat: &crate::model::material::Material,
+        rigid: bool,
+        t: f64,
+        stress: f64,
+    ) -> (f64, f64, Self) {
+        if rigid {
+            let (ca, cm) = (mat.stress_slope_austenite, mat.stress_slope_martensite);
+            let sigma = stress - mat.reference_stress;
+            (t - sigma / ca, t - sigma / cm, Slopes::Rigid { ca, cm })
+        } else {
+            let [a, mm] = mat.effective_gradients(t, stress);
+            (
+                a.0,
+                mm.0,
+                Slopes::Mapped {
+                    ta: a.1,
+                    sa: a.2,
+                    tm: mm.1,
+                    sm: mm.2,
+                },
+            )
+        }
+    }
+
+    /// (u̇_A, u̇_M) without transformation: dT/dt = `a0` (K/s), and dσ/dt = `s_len` V from a
+    /// prescribed motion dL/dt = V.
+    #[inline]
+    fn driven(self, a0: f64, s_len: f64, velocity: f64) -> (f64, f64) {
+        match self {
+            Slopes::Mapped { ta, sa, tm, sm } => (
+                ta * a0 + sa * s_len * velocity,
+                tm * a0 + sm * s_len * velocity,
+            ),
+            Slopes::Rigid { ca, cm } => (a0 - s_len * velocity / ca, a0 - s_len * velocity / cm),
+        }
+    }
+
+    /// The coupling (K^A_jk, K^M_jk) of a latent term `diag` (K) and M_jk = dσ_j/dξ_k (Pa).
+    #[inline]
+    fn coupled(self, diag: f64, mjk: f64) -> (f64, f64) {
+        match self {
+            Slopes::Mapped { ta, sa, tm, sm } => (ta * diag + sa * mjk, tm * diag + sm * mjk),
+            Slopes::Rigid { ca, cm } => (diag - mjk / ca, diag - mjk / cm),
+        }
     }
 }
 

@@ -3,7 +3,7 @@
 //! and the summary probed on every accepted step (its start, midpoint and end), so that neither depends
 //! on the output interval.
 
-use super::dopri::{integrate, Stats, Tolerances};
+use super::dopri::{integrate, DenseStep, Stats, Tolerances};
 use super::state::{frac, strain, temp, ENERGY_IN, HEAT_LOST, LENGTH, UNITS, VELOCITY};
 use super::summary::{self, Probe};
 use super::{Sample, System, MAX_SAMPLES, N};
@@ -342,16 +342,16 @@ impl Simulation {
         sys.segment = (t, b);
         // the state at a segment's start is the previous segment's end: only the current differs
         let mut p_prev = sys.power_at(t, self.resistances);
-        let (probe, samples, next, resistances) = (
-            &mut self.probe,
-            &mut self.samples,
-            &mut self.next_row,
-            &mut self.resistances,
-        );
-        let (n_out, dt_out, duration, l0) =
-            (self.rows, self.output_interval, self.duration, self.l0);
+        let (probe, resistances) = (&mut self.probe, &mut self.resistances);
+        let mut trace = Trace {
+            samples: &mut self.samples,
+            next: &mut self.next_row,
+            rows: self.rows,
+            dt_out: self.output_interval,
+            duration: self.duration,
+            l0: self.l0,
+        };
         let max_temperature = sys.scenario.simulation.max_temperature;
-        let out_time = |k: usize| (k as f64 * dt_out).min(duration);
         let mut tol = self.tol;
         tol.max_step = tol.max_step.min(sys.ramp_step_limit(t, b));
         // after a discontinuity the step size is chosen afresh (h = 0), never inherited across it
@@ -385,32 +385,7 @@ impl Simulation {
                         }
                     }
                 }
-                // the force balance at the midpoint and the end, and the trace rows in the step, in time
-                // order (the balance's warm start follows): Simpson's rule for the electrical energy on
-                // the written path, extremes and crossings
-                let (tm, t1) = (step.t0 + 0.5 * step.h, step.t1());
-                let mut rows = |sys: &mut System, until: f64, probe: &mut Probe| -> Result<()> {
-                    while *next <= n_out && out_time(*next) <= until * (1.0 + 1e-14) {
-                        let tk = out_time(*next);
-                        if tk < step.t0 {
-                            break;
-                        }
-                        let s = sys.sample(tk, &step.eval(tk), l0)?;
-                        probe.point(&s, step);
-                        samples.push(s);
-                        *next += 1;
-                    }
-                    Ok(())
-                };
-                rows(sys, tm * (1.0 - 1e-15), probe)?;
-                let (sm, rm) = sys.probe_point(tm, &step.eval(tm), l0)?;
-                let pm = sys.power_at(tm, rm);
-                probe.point(&sm, step);
-                rows(sys, t1, probe)?;
-                let (s1, r1) = sys.probe_point(t1, &step.y1, l0)?;
-                let p1 = sys.power_at(t1, r1);
-                probe.point(&s1, step);
-                probe.energy(step.t0, t1, p_prev, pm, p1);
+                let (p1, r1) = trace.step(sys, step, probe, p_prev)?;
                 p_prev = p1;
                 *resistances = r1;
                 Ok(())
@@ -497,5 +472,71 @@ impl Clock {
         {
             0.0
         }
+    }
+}
+
+/// The trace rows of a run as its steps write them: the rows so far, the next row's index and
+/// the output grid (rows + 1 times dt_out apart, the last at the duration).
+struct Trace<'a> {
+    samples: &'a mut Vec<Sample>,
+    next: &'a mut usize,
+    rows: usize,
+    dt_out: f64,
+    duration: f64,
+    l0: f64,
+}
+
+impl Trace<'_> {
+    /// The time of row k, s.
+    #[inline]
+    fn time(&self, k: usize) -> f64 {
+        (k as f64 * self.dt_out).min(self.duration)
+    }
+
+    /// The rows of an accepted step due up to `until`, from its continuous extension, each probed.
+    #[inline]
+    fn rows_until(
+        &mut self,
+        sys: &mut System,
+        step: &DenseStep<N>,
+        until: f64,
+        probe: &mut Probe,
+    ) -> Result<()> {
+        while *self.next <= self.rows && self.time(*self.next) <= until * (1.0 + 1e-14) {
+            let tk = self.time(*self.next);
+            if tk < step.t0 {
+                break;
+            }
+            let s = sys.sample(tk, &step.eval(tk), self.l0)?;
+            probe.point(&s, step);
+            self.samples.push(s);
+            *self.next += 1;
+        }
+        Ok(())
+    }
+
+    /// The force balance at an accepted step's midpoint and end, and the trace rows in it, in time
+    /// order (the balance's warm start follows): Simpson's rule for the electrical energy from the
+    /// power at its start `p0`, on the written path, extremes and crossings. Returns the power and
+    /// the terminal resistances at its end.
+    #[inline]
+    fn step(
+        &mut self,
+        sys: &mut System,
+        step: &DenseStep<N>,
+        probe: &mut Probe,
+        p0: f64,
+    ) -> Result<(f64, [f64; 2])> {
+        let (tm, t1) = (step.t0 + 0.5 * step.h, step.t1());
+        self.rows_until(sys, step, tm * (1.0 - 1e-15), probe)?;
+        let (sm, rm) = sys.probe_point(tm, &step.eval(tm), self.l0)?;
+        let pm = sys.power_at(tm, rm);
+        probe.point(&sm, step);
+        self.rows_until(sys, step, t1, probe)?;
+        let (s1, r1) = sys.probe_point(t1, &step.y1, self.l0)?;
+        let p1 = sys.power_at(t1, r1);
+        probe.point(&s1, step);
+        probe.energy(step.t0, t1, p0, pm, p1);
+        Ok((p1, r1))
     }
 }
