@@ -697,6 +697,16 @@ pub fn html_report_with(
         esc(&provenance.date)
     ));
     h.push_str("<p>Every case study of the paper run from the embedded examples. The reconstructions the paper leaves open are stated in each example file. Relative difference = (smasim − paper)/paper. A figure the paper gives as about (≈) agrees when the difference is within the tolerance; a bound (&gt;, &lt;) is met or missed. smasim's values are shown to three significant figures (table.json has them in full).</p>\n");
+    rows_table(&mut h, rep);
+    speeds_table(&mut h, rep);
+    comparison_tables(&mut h, rep);
+    figures(&mut h, rep, svg);
+    h.push_str("</body></html>\n");
+    h
+}
+
+/// The report's table of the paper's figures beside smasim's, and the reproduction's notes.
+fn rows_table(h: &mut String, rep: &Reproduction) {
     h.push_str("<h2>The paper's figures beside smasim's</h2>\n<table><tr><th>figure</th><th>case</th><th>quantity</th><th>paper</th><th>smasim</th><th>difference</th><th>tolerance</th><th>status</th></tr>\n");
     for r in &rep.rows {
         let class = if r.agrees { "ok" } else { "differs" };
@@ -722,6 +732,10 @@ pub fn html_report_with(
         }
         h.push_str("</ul>\n");
     }
+}
+
+/// The report's table of rise times and the current they need.
+fn speeds_table(h: &mut String, rep: &Reproduction) {
     h.push_str("<h2>Rise times and the current they need (still air, output held at its rest length)</h2>\n<table><tr><th>case</th><th>paper rise</th><th>current per fibre</th><th>terminal current</th><th>simulated rise</th><th>cooling</th><th>steady C i²/a if held</th></tr>\n");
     let unit = |x: Option<f64>, k: f64, u: &str| {
         x.map_or("—".into(), |v| format!("{} {u}", significant(v * k, 3)))
@@ -739,6 +753,10 @@ pub fn html_report_with(
         ));
     }
     h.push_str("</table>\n");
+}
+
+/// The report's tables of the comparisons with the other actuators.
+fn comparison_tables(h: &mut String, rep: &Reproduction) {
     for c in &rep.comparisons {
         h.push_str(&format!("<h2>{}</h2>\n<table><tr><th>kind</th><th>actuator</th><th>force at the stroke (N)</th><th>max force (N)</th><th>stroke (mm)</th><th>mass (g)</th><th>rise (ms)</th><th>work (mJ)</th><th>work/mass (J/kg)</th><th>power (W)</th></tr>\n", esc(&c.title)));
         let f = |x: Option<f64>, k: f64| x.map_or("—".into(), |v| significant(v * k, 3));
@@ -754,6 +772,10 @@ pub fn html_report_with(
         }
         h.push_str("</table>\n");
     }
+}
+
+/// The report's figures, each its SVG inline (where it was written), its note and its files.
+fn figures(h: &mut String, rep: &Reproduction, svg: &dyn Fn(&str) -> Option<String>) {
     h.push_str("<h2>Figures</h2>\n");
     for f in &rep.figures {
         h.push_str(&format!(
@@ -776,8 +798,6 @@ pub fn html_report_with(
             esc(&f.stem)
         ));
     }
-    h.push_str("</body></html>\n");
-    h
 }
 
 #[cfg(test)]
