@@ -79,7 +79,15 @@ fn print_human(report: &smasim_app::check::CheckReport) {
 
 /// The derived quantities in human units: (label, value) lines.
 fn derived_lines(r: &smasim::check::CheckReport) -> Vec<(&'static str, String)> {
-    let mut rows: Vec<(&str, String)> = vec![
+    let mut rows = geometry_lines(r);
+    rows.extend(thermal_lines(r));
+    rows.extend(drive_and_load_lines(r));
+    rows
+}
+
+/// The fibres, lengths and mass.
+fn geometry_lines(r: &smasim::check::CheckReport) -> Vec<(&'static str, String)> {
+    vec![
         (
             "fibres (segments)",
             format!(
@@ -114,6 +122,12 @@ fn derived_lines(r: &smasim::check::CheckReport) -> Vec<(&'static str, String)> 
             format!("{:.3} %", r.prestrain * 100.0),
         ),
         ("fibre mass", eng(r.fiber_mass_kg * 1e3, "g")),
+    ]
+}
+
+/// The resistance and the thermal constants, with the clamped ends' reach and the cross-flow.
+fn thermal_lines(r: &smasim::check::CheckReport) -> Vec<(&'static str, String)> {
+    let mut rows = vec![
         (
             "resistance cold / hot",
             format!(
@@ -156,14 +170,19 @@ fn derived_lines(r: &smasim::check::CheckReport) -> Vec<(&'static str, String)> 
             ),
         ));
     }
-    rows.extend([
-        (
-            "h at 90 °C (with radiation)",
-            r.heat_transfer_W_per_m2K
-                .map_or("— (thermal_C and thermal_a given)".into(), |h| {
-                    format!("{h:.1} W/(m²·K)")
-                }),
-        ),
+    rows.push((
+        "h at 90 °C (with radiation)",
+        r.heat_transfer_W_per_m2K
+            .map_or("— (thermal_C and thermal_a given)".into(), |h| {
+                format!("{h:.1} W/(m²·K)")
+            }),
+    ));
+    rows
+}
+
+/// The drive's current and heating, and the stresses and pulls against the load.
+fn drive_and_load_lines(r: &smasim::check::CheckReport) -> Vec<(&'static str, String)> {
+    vec![
         (
             "drive peak current / C i²/a",
             format!(
@@ -210,8 +229,7 @@ fn derived_lines(r: &smasim::check::CheckReport) -> Vec<(&'static str, String)> 
                 r.initial_strain * 100.0
             ),
         ),
-    ]);
-    rows
+    ]
 }
 
 /// The `[control]` loop's (label, value) lines.
@@ -258,38 +276,8 @@ fn control_lines(c: &smasim_app::check::ControlDescription) -> Vec<(&'static str
 /// The cycle-rate answer in human units (Hz, ms, mm, %).
 fn cycle_rate_lines(c: &smasim::cycle_rate::CycleRate) -> Vec<(&'static str, String)> {
     let pct = |x: f64| format!("{:.1} %", x / c.full_stroke_m * 100.0);
-    let transformed = (c.start_martensite_fraction - c.pulse_martensite_fraction)
-        / c.start_martensite_fraction.max(f64::MIN_POSITIVE);
-    let mut lines = vec![
-        (
-            "pulse (kept)",
-            format!(
-                "{} for {}",
-                eng(c.pulse_amplitude, c.pulse_unit),
-                eng(c.on_time_s, "s")
-            ),
-        ),
-        (
-            "full stroke (one pulse from rest)",
-            format!(
-                "{} (ξ {:.3} → {:.3}, {:.0} % transformed; peak {:.1} °C)",
-                eng(c.full_stroke_m, "m"),
-                c.start_martensite_fraction,
-                c.pulse_martensite_fraction,
-                transformed * 100.0,
-                c.reference_peak_temperature_C
-            ),
-        ),
-        (
-            "return after one pulse",
-            format!(
-                "{} ({:.2} time constants of {}): no train is faster than {}",
-                eng(c.return_time_s, "s"),
-                c.return_time_s / c.time_constant_s,
-                eng(c.time_constant_s, "s"),
-                hz(c.single_cycle_frequency_Hz)
-            ),
-        ),
+    let mut lines = reference_lines(c);
+    lines.extend([
         (
             "highest frequency",
             format!(
@@ -336,26 +324,8 @@ fn cycle_rate_lines(c: &smasim::cycle_rate::CycleRate) -> Vec<(&'static str, Str
                 }
             ),
         ),
-    ];
-    if let Some(f) = c.configured_frequency_Hz {
-        lines.push((
-            "configured PWM",
-            if f <= c.max_frequency_Hz {
-                format!(
-                    "{}: within the limit ({:.2}× below it)",
-                    hz(f),
-                    c.max_frequency_Hz / f
-                )
-            } else {
-                format!(
-                    "{} at duty {:.1} %: {:.2}× too fast for every cycle to return",
-                    hz(f),
-                    c.on_time_s * f * 100.0,
-                    f / c.max_frequency_Hz
-                )
-            },
-        ));
-    }
+    ]);
+    lines.extend(configured_line(c));
     lines.push((
         "search",
         format!(
@@ -366,6 +336,65 @@ fn cycle_rate_lines(c: &smasim::cycle_rate::CycleRate) -> Vec<(&'static str, Str
         ),
     ));
     lines
+}
+
+/// The configured PWM's frequency against the limit, where the drive is a PWM.
+fn configured_line(c: &smasim::cycle_rate::CycleRate) -> Option<(&'static str, String)> {
+    let f = c.configured_frequency_Hz?;
+    Some((
+        "configured PWM",
+        if f <= c.max_frequency_Hz {
+            format!(
+                "{}: within the limit ({:.2}× below it)",
+                hz(f),
+                c.max_frequency_Hz / f
+            )
+        } else {
+            format!(
+                "{} at duty {:.1} %: {:.2}× too fast for every cycle to return",
+                hz(f),
+                c.on_time_s * f * 100.0,
+                f / c.max_frequency_Hz
+            )
+        },
+    ))
+}
+
+/// The pulse kept, and what one pulse from rest does: the full stroke and its return.
+fn reference_lines(c: &smasim::cycle_rate::CycleRate) -> Vec<(&'static str, String)> {
+    let transformed = (c.start_martensite_fraction - c.pulse_martensite_fraction)
+        / c.start_martensite_fraction.max(f64::MIN_POSITIVE);
+    vec![
+        (
+            "pulse (kept)",
+            format!(
+                "{} for {}",
+                eng(c.pulse_amplitude, c.pulse_unit),
+                eng(c.on_time_s, "s")
+            ),
+        ),
+        (
+            "full stroke (one pulse from rest)",
+            format!(
+                "{} (ξ {:.3} → {:.3}, {:.0} % transformed; peak {:.1} °C)",
+                eng(c.full_stroke_m, "m"),
+                c.start_martensite_fraction,
+                c.pulse_martensite_fraction,
+                transformed * 100.0,
+                c.reference_peak_temperature_C
+            ),
+        ),
+        (
+            "return after one pulse",
+            format!(
+                "{} ({:.2} time constants of {}): no train is faster than {}",
+                eng(c.return_time_s, "s"),
+                c.return_time_s / c.time_constant_s,
+                eng(c.time_constant_s, "s"),
+                hz(c.single_cycle_frequency_Hz)
+            ),
+        ),
+    ]
 }
 
 /// A frequency in Hz with four significant digits.

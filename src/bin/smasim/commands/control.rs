@@ -211,12 +211,31 @@ fn plots(
     cl: &ClosedLoop,
     dir: &std::path::Path,
 ) -> anyhow::Result<Vec<PathBuf>> {
-    let (offset, scale, unit) = spec.display();
-    let f = |v: f64| (v - offset) * scale;
     let quantity = match (spec.measure, spec.calibration.is_some()) {
         (Measure::Resistance, true) => "stroke",
         (m, _) => m.name(),
     };
+    let tracking = tracking_chart(spec, cl, quantity);
+    let command = command_chart(spec, cl);
+    let temp = temperature_chart(sc, spec, cl);
+    Ok(write_panels(
+        &format!(
+            "{}: closed loop ({} on {})",
+            sc.name,
+            spec.kind.kind(),
+            quantity
+        ),
+        &[tracking, command, temp],
+        1,
+        &dir.join("control"),
+    )?)
+}
+
+/// The set-point against the response, true and (with a calibration, noise or quantisation)
+/// measured, in the measure's display unit.
+fn tracking_chart(spec: &ControlSpec, cl: &ClosedLoop, quantity: &str) -> Chart {
+    let (offset, scale, unit) = spec.display();
+    let f = |v: f64| (v - offset) * scale;
     let recs = &cl.records;
     let mut tracking = Chart::new(
         "set-point and response",
@@ -248,12 +267,18 @@ fn plots(
             Style::Dashed,
         );
     }
+    tracking
+}
+
+/// The loop's command in its output's unit.
+fn command_chart(spec: &ControlSpec, cl: &ClosedLoop) -> Chart {
+    let recs = &cl.records;
     let (cname, cunit) = match spec.output {
         Output::Current => ("current", "A"),
         Output::Voltage => ("voltage", "V"),
         Output::Duty { .. } => ("duty", "–"),
     };
-    let command = Chart::new(
+    Chart::new(
         if spec.antagonistic {
             "command (< 0 heats the antagonist)"
         } else {
@@ -266,7 +291,15 @@ fn plots(
         "command",
         recs.iter().map(|r| (r.time, r.command)),
         Style::Line,
-    );
+    )
+}
+
+/// The actuator's (and the antagonist's) temperature against the cut-off, °C.
+fn temperature_chart(
+    sc: &smasim::scenario::Scenario,
+    spec: &ControlSpec,
+    cl: &ClosedLoop,
+) -> Chart {
     let samples = &cl.outcome.samples;
     let mut temp = Chart::new("temperature", "time (s)", "temperature (°C)").series(
         "actuator",
@@ -292,15 +325,5 @@ fn plots(
         [0.0, sc.simulation.duration].map(|t| (t, spec.max_temperature - ZERO_CELSIUS)),
         Style::Dashed,
     );
-    Ok(write_panels(
-        &format!(
-            "{}: closed loop ({} on {})",
-            sc.name,
-            spec.kind.kind(),
-            quantity
-        ),
-        &[tracking, command, temp],
-        1,
-        &dir.join("control"),
-    )?)
+    temp
 }

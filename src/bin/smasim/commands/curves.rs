@@ -2,7 +2,7 @@
 
 use super::common::{out_dir, print_json, report_written, warn_all, ScenarioArgs};
 use clap::Args;
-use smasim::curves::Family;
+use smasim::curves::{Curve, Family};
 use smasim::model::thermal::ZERO_CELSIUS;
 use smasim::output::write_csv_records;
 use smasim::plot::{write_chart, Chart, Style};
@@ -42,60 +42,14 @@ pub fn exec(args: CurvesArgs) -> anyhow::Result<u8> {
     let report = req.run(sc)?;
     let cs = &report.curves;
     let rest = report.rest_extension_m;
-    let label = |f: &Family| match f {
-        Family::Fraction(x) => format!("ξ = {x:.2}"),
-        Family::Temperature(t) => format!("{:.1} °C", t - ZERO_CELSIUS),
-    };
     // the files are written as one set: into a staging directory, then moved into place
     let set = smasim::output::OutputSet::begin(&out_dir(&args.out, "curves"))?;
     let dir = set.dir().to_path_buf();
-    let mut rows = Vec::new();
-    let mut chart = Chart::new(
-        format!("{}: force against displacement", sc.name),
-        "extension from the memorized length (mm)",
-        "force (N)",
-    );
-    for c in cs {
-        chart = chart.series(
-            label(&c.family),
-            c.points.iter().map(|p| (p.displacement_m * 1e3, p.force_N)),
-            Style::Line,
-        );
-        let (xi_s, t_s) = match c.family {
-            Family::Fraction(x) => (x.to_string(), String::new()),
-            Family::Temperature(t) => (String::new(), (t - ZERO_CELSIUS).to_string()),
-        };
-        for p in &c.points {
-            rows.push(vec![
-                label(&c.family),
-                xi_s.clone(),
-                t_s.clone(),
-                p.martensite_fraction.to_string(),
-                p.displacement_m.to_string(),
-                p.force_N.to_string(),
-                p.strain.to_string(),
-                p.stress_Pa.to_string(),
-            ]);
-        }
-    }
-    let header: Vec<String> = [
-        "curve",
-        "curve_fraction",
-        "curve_temperature_C",
-        "martensite_fraction",
-        "displacement_m",
-        "force_N",
-        "strain",
-        "stress_Pa",
-    ]
-    .iter()
-    .map(|s| s.to_string())
-    .collect();
     let mut written = Vec::new();
     let csv = dir.join("curves.csv");
-    write_csv_records(&csv, &header, &rows)?;
+    write_csv_records(&csv, &header(), &rows(cs))?;
     written.push(csv);
-    written.extend(write_chart(&chart, &dir.join("curves"))?);
+    written.extend(write_chart(&chart(&sc.name, cs), &dir.join("curves"))?);
     if args.json {
         print_json(&report.json()?)?;
     } else {
@@ -117,4 +71,70 @@ pub fn exec(args: CurvesArgs) -> anyhow::Result<u8> {
     let written = set.commit(&written)?;
     report_written(&written);
     Ok(0)
+}
+
+/// A curve's name: its fraction or its temperature.
+fn label(f: &Family) -> String {
+    match f {
+        Family::Fraction(x) => format!("ξ = {x:.2}"),
+        Family::Temperature(t) => format!("{:.1} °C", t - ZERO_CELSIUS),
+    }
+}
+
+/// The force against displacement chart, a line per curve.
+fn chart(name: &str, cs: &[Curve]) -> Chart {
+    let mut chart = Chart::new(
+        format!("{name}: force against displacement"),
+        "extension from the memorized length (mm)",
+        "force (N)",
+    );
+    for c in cs {
+        chart = chart.series(
+            label(&c.family),
+            c.points.iter().map(|p| (p.displacement_m * 1e3, p.force_N)),
+            Style::Line,
+        );
+    }
+    chart
+}
+
+/// curves.csv's columns.
+fn header() -> Vec<String> {
+    [
+        "curve",
+        "curve_fraction",
+        "curve_temperature_C",
+        "martensite_fraction",
+        "displacement_m",
+        "force_N",
+        "strain",
+        "stress_Pa",
+    ]
+    .iter()
+    .map(|s| s.to_string())
+    .collect()
+}
+
+/// curves.csv's rows: every point of every curve, with the curve's fraction or temperature.
+fn rows(cs: &[Curve]) -> Vec<Vec<String>> {
+    let mut rows = Vec::new();
+    for c in cs {
+        let (xi_s, t_s) = match c.family {
+            Family::Fraction(x) => (x.to_string(), String::new()),
+            Family::Temperature(t) => (String::new(), (t - ZERO_CELSIUS).to_string()),
+        };
+        for p in &c.points {
+            rows.push(vec![
+                label(&c.family),
+                xi_s.clone(),
+                t_s.clone(),
+                p.martensite_fraction.to_string(),
+                p.displacement_m.to_string(),
+                p.force_N.to_string(),
+                p.strain.to_string(),
+                p.stress_Pa.to_string(),
+            ]);
+        }
+    }
+    rows
 }

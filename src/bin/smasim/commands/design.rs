@@ -9,7 +9,8 @@ use smasim::model::material::Material;
 use smasim::output::{csv_f64, csv_opt_f64, write_csv_serialized, write_json};
 use smasim::plot::{write_chart, Chart};
 use smasim::Error;
-use smasim_app::woven::{Terminals, WovenRequest};
+use smasim_app::woven::{Terminals, WovenReport, WovenRequest};
+use std::path::{Path, PathBuf};
 
 pub use super::design_args::{DesignArgs, DesignCommand};
 
@@ -232,18 +233,45 @@ pub fn exec(mut args: DesignArgs) -> anyhow::Result<u8> {
     let search_time = started.elapsed().as_secs_f64();
     let report = search.finish(found)?;
     let (outcome, terms) = (&report.outcome, &report.terminals);
+    // the files are written as one set: into a staging directory, then moved into place
+    let set = smasim::output::OutputSet::begin(&out_dir(&args.out, "design"))?;
+    let json = report.json()?;
+    let written = write_designs(set.dir(), &report, &json)?;
+    if args.json {
+        print_json(&json)?;
+    } else {
+        print_designs(outcome, terms, search_time);
+    }
+    if let Some(why) = report.infeasible_message() {
+        // a failed search writes nothing: the previous designs in --out stay as they were
+        drop(set);
+        match &outcome.infeasible {
+            Some(_) => eprintln!("no feasible design: {why}"),
+            None => eprintln!("{why}"),
+        }
+        return Ok(1);
+    }
+    let written = set.commit(&written)?;
+    report_written(&written);
+    Ok(0)
+}
+
+/// The search's files in `dir`: designs.json, a configuration per design (designs/NN.toml),
+/// designs.csv and, where there are designs, their chart.
+fn write_designs(
+    dir: &Path,
+    report: &WovenReport,
+    json: &serde_json::Value,
+) -> anyhow::Result<Vec<PathBuf>> {
+    let (outcome, terms) = (&report.outcome, &report.terminals);
     let (material, req, speeds) = (
         &report.search.material,
         &report.search.requirement,
         &report.search.speeds,
     );
-    // the files are written as one set: into a staging directory, then moved into place
-    let set = smasim::output::OutputSet::begin(&out_dir(&args.out, "design"))?;
-    let dir = set.dir().to_path_buf();
     let mut written = Vec::new();
-    let json = report.json()?;
     let jp = dir.join("designs.json");
-    write_json(&jp, &json)?;
+    write_json(&jp, json)?;
     written.push(jp);
     // the directory is made by the first file written into it
     let sub = dir.join("designs");
@@ -266,23 +294,7 @@ pub fn exec(mut args: DesignArgs) -> anyhow::Result<u8> {
         let chart = best_designs_chart(material, req, &outcome.designs, speeds)?;
         written.extend(write_chart(&chart, &dir.join("designs"))?);
     }
-    if args.json {
-        print_json(&json)?;
-    } else {
-        print_designs(outcome, terms, search_time);
-    }
-    if let Some(why) = report.infeasible_message() {
-        // a failed search writes nothing: the previous designs in --out stay as they were
-        drop(set);
-        match &outcome.infeasible {
-            Some(_) => eprintln!("no feasible design: {why}"),
-            None => eprintln!("{why}"),
-        }
-        return Ok(1);
-    }
-    let written = set.commit(&written)?;
-    report_written(&written);
-    Ok(0)
+    Ok(written)
 }
 
 #[cfg(test)]

@@ -6,6 +6,8 @@ use super::response::response_plots;
 use clap::Args;
 use smasim::model::thermal::ZERO_CELSIUS;
 use smasim::output::{write_csv_stream, write_json};
+use smasim::scenario::Scenario;
+use smasim::sim::{Outcome, Summary};
 use std::path::PathBuf;
 
 #[derive(Debug, Args)]
@@ -106,57 +108,7 @@ pub fn exec(args: SimulateArgs) -> anyhow::Result<u8> {
     if args.json {
         print_json(&summary)?;
     } else {
-        let s = &out.summary;
-        outln!(
-            "{}: {} samples, {} steps ({} rejected), {:.3} ms wall",
-            sc.name,
-            out.samples.len(),
-            s.steps,
-            s.rejected_steps,
-            s.wall_time_s * 1e3
-        );
-        for (key, label) in &FIGURES[..3] {
-            let v = figure(s, key).unwrap_or(f64::NAN);
-            outln!("  {label:<18} {}", fmt_figure(key, &[v]));
-        }
-        let (rise_from, fall_from) = smasim::sim::drive_onsets(sc, sc.simulation.duration);
-        let oven = matches!(sc.supply.source, smasim::model::drive::Source::Temperature);
-        for (key, t, from) in [
-            ("rise_time_s", s.rise_time_s, rise_from),
-            ("fall_time_s", s.fall_time_s, fall_from),
-        ] {
-            let text = match (t, from) {
-                _ if !smasim::sim::has_stroke(sc, s.max_stroke_m) => format!(
-                    "— (no stroke: the largest is under {} % of the free stroke)",
-                    smasim::units::fmt_num(smasim::sim::MIN_RISE_STROKE * 100.0)
-                ),
-                (None, _) => "—".into(),
-                // a prescribed temperature is never off: say where the times count from, and
-                // the temperature at the crossing
-                (Some(t), Some(t0)) if oven => format!(
-                    "{} (from {} at t = {} s, to {:.2} °C)",
-                    fmt_figure(key, &[t]),
-                    if key == "rise_time_s" {
-                        "the start of heating"
-                    } else {
-                        "the start of cooling"
-                    },
-                    smasim::units::fmt_num(t0),
-                    sc.drive.current(t0 + t) - ZERO_CELSIUS
-                ),
-                (Some(t), _) => fmt_figure(key, &[t]),
-            };
-            outln!(
-                "  {:<18} {text}",
-                FIGURES.iter().find(|f| f.0 == key).map_or("", |f| f.1)
-            );
-        }
-        outln!(
-            "  electrical energy  {:.4} J (heat balance {:.1e}, written V·I {:.1e})",
-            s.energy_J,
-            s.energy_balance_error,
-            s.electrical_energy_error
-        );
+        print_summary(sc, &out);
         if let Some(b) = &bands {
             super::bands::print(b);
         }
@@ -164,4 +116,71 @@ pub fn exec(args: SimulateArgs) -> anyhow::Result<u8> {
     let written = set.commit(&written)?;
     report_written(&written);
     Ok(0)
+}
+
+/// The human summary of a run: its work, the first figures, the rise and fall times and the
+/// electrical energy.
+fn print_summary(sc: &Scenario, out: &Outcome) {
+    let s = &out.summary;
+    outln!(
+        "{}: {} samples, {} steps ({} rejected), {:.3} ms wall",
+        sc.name,
+        out.samples.len(),
+        s.steps,
+        s.rejected_steps,
+        s.wall_time_s * 1e3
+    );
+    for (key, label) in &FIGURES[..3] {
+        let v = figure(s, key).unwrap_or(f64::NAN);
+        outln!("  {label:<18} {}", fmt_figure(key, &[v]));
+    }
+    let (rise_from, fall_from) = smasim::sim::drive_onsets(sc, sc.simulation.duration);
+    for (key, t, from) in [
+        ("rise_time_s", s.rise_time_s, rise_from),
+        ("fall_time_s", s.fall_time_s, fall_from),
+    ] {
+        outln!(
+            "  {:<18} {}",
+            FIGURES.iter().find(|f| f.0 == key).map_or("", |f| f.1),
+            response_time(sc, s, key, t, from)
+        );
+    }
+    outln!(
+        "  electrical energy  {:.4} J (heat balance {:.1e}, written V·I {:.1e})",
+        s.energy_J,
+        s.energy_balance_error,
+        s.electrical_energy_error
+    );
+}
+
+/// A rise or fall time `t` (figure `key`) counted from the drive's onset `from`: a dash without
+/// a stroke or a crossing; under a prescribed temperature (never off), where it counts from and
+/// the temperature at the crossing.
+fn response_time(
+    sc: &Scenario,
+    s: &Summary,
+    key: &str,
+    t: Option<f64>,
+    from: Option<f64>,
+) -> String {
+    let oven = matches!(sc.supply.source, smasim::model::drive::Source::Temperature);
+    match (t, from) {
+        _ if !smasim::sim::has_stroke(sc, s.max_stroke_m) => format!(
+            "— (no stroke: the largest is under {} % of the free stroke)",
+            smasim::units::fmt_num(smasim::sim::MIN_RISE_STROKE * 100.0)
+        ),
+        (None, _) => "—".into(),
+        (Some(t), Some(t0)) if oven => format!(
+            "{} (from {} at t = {} s, to {:.2} °C)",
+            fmt_figure(key, &[t]),
+            if key == "rise_time_s" {
+                "the start of heating"
+            } else {
+                "the start of cooling"
+            },
+            smasim::units::fmt_num(t0),
+            sc.drive.current(t0 + t) - ZERO_CELSIUS
+        ),
+        (Some(t), _) => fmt_figure(key, &[t]),
+    }
 }
