@@ -106,12 +106,24 @@ impl System {
         Ok(eq)
     }
 
-    /// The balance g(L) = 0 at fractions (ξ₁, ξ₂) by safeguarded Newton inside the admissible
-    /// lengths, warm-started from the last solution; refused where it is lost (no root inside, or
-    /// a negative tangent stiffness).
     fn solve_equilibrium(&mut self, xi1: f64, xi2: f64) -> Result<Equilibrium> {
         if matches!(self.load, Load::Blocked) {
-            return Ok(self.blocked(xi1));
+            let u1 = &self.units[0];
+            let m1 = u1.spec.mechanics_with_chord(
+                &self.law,
+                u1.rest_length,
+                xi1,
+                self.eps_t[0],
+                u1.chord,
+            );
+            return Ok(Equilibrium {
+                length: u1.rest_length,
+                stiffness: 0.0,
+                dg_dxi: [m1.dforce_dxi, 0.0],
+                dg_dxi_reverse: [m1.dforce_dxi_reverse, 0.0],
+                units: [Some(m1), None],
+                residual: 0.0,
+            });
         }
         let (lo0, hi0) = self.bracket_limits();
         // NaN bounds fail this too
@@ -158,39 +170,7 @@ impl System {
                 )));
             }
         }
-        self.check_found(x, g, dg, (lo0, hi0), xtol)?;
-        self.guess = x;
-        Ok(self.balanced(x, g, dg, mech))
-    }
-
-    /// A blocked output: the first unit held at its rest length.
-    #[inline]
-    fn blocked(&self, xi1: f64) -> Equilibrium {
-        let u1 = &self.units[0];
-        let m1 =
-            u1.spec
-                .mechanics_with_chord(&self.law, u1.rest_length, xi1, self.eps_t[0], u1.chord);
-        Equilibrium {
-            length: u1.rest_length,
-            stiffness: 0.0,
-            dg_dxi: [m1.dforce_dxi, 0.0],
-            dg_dxi_reverse: [m1.dforce_dxi_reverse, 0.0],
-            units: [Some(m1), None],
-            residual: 0.0,
-        }
-    }
-
-    /// Refuses a root the iteration did not find inside the admissible range (`lo0`, `hi0`): the
-    /// bracket never moved off an end, or the load is stiffer than the actuator there.
-    #[inline]
-    fn check_found(
-        &self,
-        x: f64,
-        g: f64,
-        dg: f64,
-        (lo0, hi0): (f64, f64),
-        xtol: f64,
-    ) -> Result<()> {
+        // the bracket never moved off an end: no equilibrium inside the admissible range
         if (x - hi0).abs() <= xtol && g < 0.0 {
             return Err(Error::Run(format!(
                 "equilibrium lost at t = {:.6} s: the load stretches the fibres beyond {:.0} % strain",
@@ -210,13 +190,7 @@ impl System {
                 self.now, dg
             )));
         }
-        Ok(())
-    }
-
-    /// The balance found at length `x` (residual g, tangent stiffness dg/dL), with the force's
-    /// derivatives in the fractions (the antagonist's pulling the other way).
-    #[inline]
-    fn balanced(&self, x: f64, g: f64, dg: f64, mech: [Option<Mechanics>; 2]) -> Equilibrium {
+        self.guess = x;
         let m1 = mech[0].expect("unit 0");
         let (dg_dxi, dg_dxi_reverse) = match (&self.load, mech[1]) {
             (Load::Antagonist, Some(m2)) => (
@@ -225,14 +199,14 @@ impl System {
             ),
             _ => ([m1.dforce_dxi, 0.0], [m1.dforce_dxi_reverse, 0.0]),
         };
-        Equilibrium {
+        Ok(Equilibrium {
             length: x,
             stiffness: dg,
             dg_dxi,
             dg_dxi_reverse,
             units: mech,
             residual: g,
-        }
+        })
     }
 
     /// The mechanics at a given length (a mass on the output: no balance is solved); the

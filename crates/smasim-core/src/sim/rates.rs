@@ -34,7 +34,11 @@ impl System {
         let Heating { a0, latent } = heating;
         let n = self.units.len();
         let mat = &self.material;
-        let rigid = mat.rigid_bands();
+        let rigid = mat.rigid_bands().then_some((
+            mat.stress_slope_austenite,
+            mat.stress_slope_martensite,
+            mat.reference_stress,
+        ));
         // dL/dt = Σ_k w_k ξ̇_k, with w by the direction of ξ̇_k (0: forming, 1: reverting)
         let w = |dg: [f64; 2]| {
             if eq.stiffness > 0.0 {
@@ -115,17 +119,16 @@ enum Slopes {
 
 impl Slopes {
     /// The effective temperatures (u_A, u_M) of a unit at temperature T and stress σ, K, and their
-    /// slopes there.
+    /// slopes there; `rigid` holds (C_A, C_M, σ_ref) where the bands shift rigidly.
     #[inline]
     fn at(
         mat: &crate::model::material::Material,
-        rigid: bool,
+        rigid: Option<(f64, f64, f64)>,
         t: f64,
         stress: f64,
     ) -> (f64, f64, Self) {
-        if rigid {
-            let (ca, cm) = (mat.stress_slope_austenite, mat.stress_slope_martensite);
-            let sigma = stress - mat.reference_stress;
+        if let Some((ca, cm, sigma_ref)) = rigid {
+            let sigma = stress - sigma_ref;
             (t - sigma / ca, t - sigma / cm, Slopes::Rigid { ca, cm })
         } else {
             let [a, mm] = mat.effective_gradients(t, stress);
