@@ -97,30 +97,136 @@ macro_rules! given_or {
 }
 pub(crate) use given_or;
 
-/// Declares every key, one line each:
+/// The handle of one declared key, `key::drive::source_resistance`: its dotted text (what a file,
+/// `--set` and messages spell), and for a key of a table the antagonist copies (`[actuator]`,
+/// `[electrical]`, `[drive]`) the key of the antagonist's copy. Every handle is made by [`keys!`]
+/// from the key's declaration, so a misspelt key does not compile.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub struct Key {
+    text: &'static str,
+    copy: Option<&'static str>,
+}
+
+impl Key {
+    /// A declared key (what [`keys!`] writes; not for other code).
+    #[doc(hidden)]
+    pub const fn declared(text: &'static str, copy: Option<&'static str>) -> Key {
+        Key { text, copy }
+    }
+
+    /// The dotted key (`table.name`).
+    pub const fn as_str(self) -> &'static str {
+        self.text
+    }
+
+    /// Its table (`drive`).
+    pub fn table(self) -> &'static str {
+        self.text.split_once('.').map_or(self.text, |(t, _)| t)
+    }
+
+    /// Its name within the table (`source_resistance`).
+    pub fn name(self) -> &'static str {
+        self.text.split_once('.').map_or(self.text, |(_, n)| n)
+    }
+
+    /// The antagonist's copy of this key (`[antagonist]`'s for a key of `[actuator]` or
+    /// `[electrical]`, `[antagonist_drive]`'s for one of `[drive]`); None for a key it has no copy of.
+    pub const fn antagonist(self) -> Option<Key> {
+        match self.copy {
+            Some(text) => Some(Key { text, copy: None }),
+            None => None,
+        }
+    }
+}
+
+impl std::ops::Deref for Key {
+    type Target = str;
+    fn deref(&self) -> &str {
+        self.text
+    }
+}
+
+impl AsRef<str> for Key {
+    fn as_ref(&self) -> &str {
+        self.text
+    }
+}
+
+impl std::fmt::Display for Key {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(self.text)
+    }
+}
+
+impl PartialEq<str> for Key {
+    fn eq(&self, other: &str) -> bool {
+        self.text == other
+    }
+}
+
+impl PartialEq<&str> for Key {
+    fn eq(&self, other: &&str) -> bool {
+        self.text == *other
+    }
+}
+
+/// The handles of one table's keys, `pub mod TABLE { pub const NAME: Key = …; }` (for [`keys!`]),
+/// each with the key of its copy when `[COPY]` names the table the antagonist copies it into.
+macro_rules! table_keys {
+    ($table:ident [] $($field:ident)*) => {
+        $crate::config::keydoc::table_keys!(@module $table $($field (None))*);
+    };
+    ($table:ident [$copy:ident] $($field:ident)*) => {
+        $crate::config::keydoc::table_keys!(
+            @module $table
+            $($field (Some(concat!(stringify!($copy), ".", stringify!($field)))))*
+        );
+    };
+    (@module $table:ident $($field:ident $copy:tt)*) => {
+        #[doc = concat!("The keys of `[", stringify!($table), "]`.")]
+        #[allow(non_upper_case_globals)]
+        pub mod $table {
+            use $crate::config::keydoc::Key;
+            $(
+                #[doc = concat!("`", stringify!($table), ".", stringify!($field), "`")]
+                pub const $field: Key =
+                    Key::declared(concat!(stringify!($table), ".", stringify!($field)), $copy);
+            )*
+        }
+    };
+}
+pub(crate) use table_keys;
+
+/// Declares every key, grouped by table, one line each:
 ///
 /// ```text
-/// "table.name" => KIND, default "TEXT" [, for &["kind", …]] [, within(MIN, MAX)]
+/// [table]                     (or [table => copy]: the antagonist's table `copy` repeats its keys)
+/// name => KIND, default "TEXT" [, for &["kind", …]] [, within(MIN, MAX)]
 ///     [, param Handle = |s| FIELD ACCESS] [, label "WORDS"] [, in_percent], doc "MEANING";
 /// ```
 ///
-/// It makes `BASE` (the [`KeyDoc`]s of every table but the generated antagonist copies) and the
-/// `Param` enum of the keys with a `param`: its `ALL`, `key`, `dimension` and the field it is in
-/// a scenario (`slot`, an `Option<&mut f64>`: None when the field is not in that scenario).
+/// It makes `BASE` (the [`KeyDoc`]s of every table but the generated antagonist copies), the
+/// module `key` of the [`Key`] handles (`key::drive::source_resistance`, and `key::ALL` in the
+/// order of `BASE`), and the `Param` enum of the keys with a `param`: its `ALL`, `key`,
+/// `dimension` and the field it is in a scenario (`slot`, an `Option<&mut f64>`: None when the
+/// field is not in that scenario).
 macro_rules! keys {
     ($(
-        $key:literal => $kind:expr, default $default:expr
-        $(, for $kinds:expr)?
-        $(, within($lo:expr, $hi:expr))?
-        $(, param $param:ident = |$s:ident| $slot:expr)?
-        $(, label $label:literal)?
-        $(, in_percent $($percent:ident)?)?
-        , doc $doc:literal;
+        [$table:ident $(=> $copy:ident)?]
+        $(
+            $field:ident => $kind:expr, default $default:expr
+            $(, for $kinds:expr)?
+            $(, within($lo:expr, $hi:expr))?
+            $(, param $param:ident = |$s:ident| $slot:expr)?
+            $(, label $label:literal)?
+            $(, in_percent $($percent:ident)?)?
+            , doc $doc:literal;
+        )*
     )*) => {
         /// The keys of every table except the generated `[antagonist]` and `[antagonist_drive]`.
-        pub(crate) const BASE: &[KeyDoc] = &[$(
+        pub(crate) const BASE: &[KeyDoc] = &[$($(
             KeyDoc {
-                key: $key,
+                key: concat!(stringify!($table), ".", stringify!($field)),
                 kind: $kind,
                 unit: $crate::config::keydoc::unit_of($kind),
                 default: $default,
@@ -132,7 +238,17 @@ macro_rules! keys {
                 label: $crate::config::keydoc::given_or!($(Some($label))?; None),
                 percent: $crate::config::keydoc::given_or!($(true $($percent)?)?; false),
             },
-        )*];
+        )*)*];
+
+        /// The handle of every declared key, `key::TABLE::NAME` (the antagonist's copies are
+        /// [`Key::antagonist`] of the keys they copy).
+        pub mod key {
+            use $crate::config::keydoc::Key;
+            $($crate::config::keydoc::table_keys!($table [$($copy)?] $($field)*);)*
+
+            /// Every declared key, in the order of the declarations.
+            pub const ALL: &[Key] = &[$($($table::$field,)*)*];
+        }
 
         /// A numeric scenario parameter that a sweep, an optimiser or a fit varies:
         /// `Param::AusteniteStart.set(&mut scenario, 330.0)` with no strings, re-validated like a
@@ -144,18 +260,23 @@ macro_rules! keys {
         /// change it through the configuration (`--set`), which derives the memorized length again.
         #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
         pub enum Param {
-            $($(#[doc = $doc] $param,)?)*
+            $($($(#[doc = $doc] $param,)?)*)*
         }
 
         impl Param {
             /// Every parameter, in the order of the configuration keys.
-            pub const ALL: &'static [Param] = &[$($(Param::$param,)?)*];
+            pub const ALL: &'static [Param] = &[$($($(Param::$param,)?)*)*];
 
-            /// The configuration key (`material.austenite_start`).
-            pub const fn key(self) -> &'static str {
+            /// The configuration key's handle.
+            pub const fn handle(self) -> Key {
                 match self {
-                    $($(Param::$param => $key,)?)*
+                    $($($(Param::$param => key::$table::$field,)?)*)*
                 }
+            }
+
+            /// The configuration key (`table.name`).
+            pub const fn key(self) -> &'static str {
+                self.handle().as_str()
             }
 
             /// The parameter of a configuration key, if it is one.
@@ -166,17 +287,17 @@ macro_rules! keys {
             /// The dimension of the value (SI: K, m, A, …).
             pub const fn dimension(self) -> Dimension {
                 match self {
-                    $($(Param::$param => $crate::config::keydoc::dimension_of($kind),)?)*
+                    $($($(Param::$param => $crate::config::keydoc::dimension_of($kind),)?)*)*
                 }
             }
 
             /// The field this parameter is, in `scenario` (None: not in this scenario).
             pub(crate) fn slot(self, scenario: &mut Scenario) -> Option<&mut f64> {
                 match self {
-                    $($(Param::$param => {
+                    $($($(Param::$param => {
                         let $s = scenario;
                         $slot
-                    })?)*
+                    })?)*)*
                 }
             }
         }

@@ -36,11 +36,11 @@ pub use build::{
     check_limits, force_or_weight, Built, ControlConfig, STANDARD_GRAVITY, WEIGHT_KEYS,
 };
 pub use covariance::{parse_fit_table, FitCovariance};
-pub use keydoc::{KeyDoc, KeyKind, Limits};
+pub use keydoc::{Key, KeyDoc, KeyKind, Limits};
 pub use labels::DisplayUnit;
 pub use presets::{get_field as material_field, preset, presets, Preset};
 pub use reference::reference_markdown;
-pub use schema::Param;
+pub use schema::{key, Param};
 pub use schema::{
     key_doc, limits, schema, MATERIAL_KEYS, MAX_DRIVE_EDGES, MAX_DRIVE_POINTS, MAX_DURATION,
     MAX_FORCED_STEPS, MIN_TEMPERATURE, NITI_MELTING_POINT, PRESET_NAMES,
