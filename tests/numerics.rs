@@ -473,7 +473,10 @@ fn a_run_whose_step_failed_neither_goes_on_nor_summarises() {
     off.drive = smasim::model::drive::Drive::Off;
     let mut run = smasim::sim::Simulation::new(&off).expect("starts");
     run.set_current(0, 1e4).unwrap(); // 1430 A a fibre
-    assert!(matches!(run.advance_to(1.0), Err(smasim::Error::Run(_))));
+    assert!(matches!(
+        run.advance_to(1.0),
+        Err(smasim::Error::Stopped { .. })
+    ));
     assert!(matches!(run.advance_to(1.0), Err(smasim::Error::Run(_))));
     let e = run.finish().unwrap_err().to_string();
     assert!(e.contains("failed earlier"), "{e}");

@@ -118,7 +118,7 @@ proptest! {
         // with its reason (exit 1), which is an answer, not a failure of the engine
         let out = match simulate(&sc) {
             Ok(out) => out,
-            Err(smasim::Error::Run(m)) if m.contains("simulation.max_temperature") => return Ok(()),
+            Err(smasim::Error::Stopped { limit, message }) if limit.to_string() == "simulation.max_temperature" && message.contains("simulation.max_temperature") => return Ok(()),
             Err(e) => panic!("a valid scenario simulates: {e}"),
         };
         for s in &out.samples {

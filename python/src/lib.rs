@@ -6,6 +6,7 @@
 use pyo3::exceptions::PyException;
 use pyo3::prelude::*;
 use pyo3::types::PyBytes;
+use smasim_config::key;
 use smasim_config::Config;
 use smasim_core::curves::{curves as curves_of, extension_range, Family};
 use smasim_core::scenario::Scenario;
@@ -338,7 +339,7 @@ fn closed_loop_data(
         return Err(lib_err(
             py,
             Error::Input(
-                "control.kp: the PID gains kp, ki and kd are all 0; give them (or choose them with `smasim simulate --tune`)".into(),
+                format!("{}: the PID gains kp, ki and kd are all 0; give them (or choose them with `smasim simulate --tune`)", key::control::kp).into(),
             ),
         ));
     }
@@ -524,7 +525,7 @@ impl NativeScenario {
                 (_, Some(ts)) => ts
                     .iter()
                     .map(|&t| {
-                        smasim_config::check_limits("environment.ambient", t)
+                        smasim_config::check_limits(&key::environment::ambient, t)
                             .map(|()| Family::Temperature(t))
                             .map_err(|e| input(format!("temperature {t} K: {e}")))
                     })

@@ -5,6 +5,7 @@
 
 use rayon::prelude::*;
 use smasim_config::calibrate::FitCovariance;
+use smasim_config::key;
 use smasim_config::Config;
 use smasim_core::scenario::Scenario;
 use smasim_core::Error;
@@ -81,11 +82,11 @@ pub fn check_memory(n: usize, cells: usize) -> Result<(), Error> {
         return Err(Error::Input(format!(
             "--samples {n}: the bands hold every sample's trace ({cells} values, {} kB each), {} MB \
              in all, above the {} MB allowed; give at most {fits} samples, or fewer trace rows (a \
-             longer simulation.output_interval)",
+             longer {output_interval})",
             per_sample / 1000,
             need / 1_000_000,
             MAX_BAND_BYTES / 1_000_000
-        )));
+        , output_interval = key::simulation::output_interval)));
     }
     Ok(())
 }

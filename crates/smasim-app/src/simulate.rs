@@ -4,6 +4,7 @@
 
 use serde::Serialize;
 use smasim_config::config::Config;
+use smasim_config::key;
 use smasim_core::scenario::Scenario;
 use smasim_core::sim::{Outcome, Summary};
 use smasim_core::Error;
@@ -68,7 +69,7 @@ pub fn load(req: &SimulateRequest) -> Result<Loaded, Error> {
     };
     if let Some(p) = &req.preset {
         config
-            .set(&format!("material.preset=\"{p}\""))
+            .set(&format!("{preset}=\"{p}\"", preset = key::material::preset))
             .map_err(Error::from)?;
     }
     for s in &req.set {
@@ -130,7 +131,8 @@ pub fn run(loaded: &Loaded) -> Result<(Outcome, SimulateReport), Error> {
                 .into(),
         ));
     }
-    let out = smasim_core::sim::simulate(&loaded.scenario)?;
+    let out =
+        smasim_core::sim::simulate(&loaded.scenario).map_err(|e| loaded.config.locate_stop(e))?;
     let report = SimulateReport::new(&loaded.scenario.name, &out, &loaded.warnings);
     Ok((out, report))
 }

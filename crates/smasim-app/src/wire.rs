@@ -9,6 +9,7 @@ use crate::inputs::{
 };
 use serde::{Deserialize, Serialize};
 use smasim_config::config::ConfigWriter;
+use smasim_config::key;
 use smasim_core::design::wire::{
     self, search_wires, Bias, DriveSource, WireDesign, WireObjective, WireOutcome, WireRequirement,
     WireSpace,
@@ -309,85 +310,89 @@ pub fn wire_config(
         d.rise_time_s * 1e3, d.fall_time_s * 1e3, d.simulated_stroke_m * 1e3, d.energy_per_cycle_J,
         d.peak_stress_Pa * 1e-6, d.recoverable_strain * 100.0
     ));
-    w.text("material.preset", preset, None);
-    w.text("actuator.kind", "wire", None);
+    w.text(key::material::preset, preset, None);
+    w.text(key::actuator::kind, "wire", None);
     let um = format!("m ({:.0} µm)", d.diameter_m * 1e6);
-    w.number("actuator.diameter", d.diameter_m, Some(&um));
+    w.number(key::actuator::diameter, d.diameter_m, Some(&um));
     let mm = format!(
         "m ({:.3} mm, cold at the extended end of the stroke)",
         d.length_m * 1e3
     );
-    w.number("actuator.length", d.length_m, Some(&mm));
-    w.set("actuator.count", d.count, None);
+    w.number(key::actuator::length, d.length_m, Some(&mm));
+    w.set(key::actuator::count, d.count, None);
     let pct = format!("({:.3} %)", d.prestrain * 100.0);
-    w.number("actuator.prestrain", d.prestrain, Some(&pct));
+    w.number(key::actuator::prestrain, d.prestrain, Some(&pct));
     let series = format!("{} wire(s) in series in each", d.count / d.paths);
-    w.set("electrical.paths", d.paths, Some(&series));
+    w.set(key::electrical::paths, d.paths, Some(&series));
     let celsius = format!(
         "K ({:.1} °C)",
         req.ambient - smasim_core::constants::ZERO_CELSIUS
     );
-    w.number("environment.ambient", req.ambient, Some(&celsius));
+    w.number(key::environment::ambient, req.ambient, Some(&celsius));
     w.line(&medium_lines(medium, &req.cooling));
     match d.bias {
         Bias::Weight => {
-            w.text("load.kind", "force", None);
-            w.number("load.force", d.force_N, Some("N, the dead weight"));
+            w.text(key::load::kind, "force", None);
+            w.number(key::load::force, d.force_N, Some("N, the dead weight"));
         }
         Bias::Spring => {
-            w.text("load.kind", "spring", None);
+            w.text(key::load::kind, "spring", None);
             let nmm = format!("N/m ({:.4} N/mm)", d.spring_stiffness_N_per_m * 1e-3);
-            w.number("load.stiffness", d.spring_stiffness_N_per_m, Some(&nmm));
+            w.number(key::load::stiffness, d.spring_stiffness_N_per_m, Some(&nmm));
             let total = format!(
                 "N: the bias spring's {:.4} N plus the {:.4} N working load",
                 d.spring_preload_N, d.force_N
             );
-            w.number("load.preload", d.spring_preload_N + d.force_N, Some(&total));
+            w.number(
+                key::load::preload,
+                d.spring_preload_N + d.force_N,
+                Some(&total),
+            );
         }
         Bias::Antagonist => {
             w.text(
-                "load.kind",
+                key::load::kind,
                 "antagonist",
                 Some("an identical wire, cold, on the other side"),
             );
             w.table("antagonist");
         }
     }
-    w.text("drive.kind", "pwm", None);
+    w.text(key::drive::kind, "pwm", None);
     match d.source {
         DriveSource::Current => {
             let per_wire = format!("A terminal ({:.4} A per wire)", d.current_per_wire_A);
-            w.number("drive.current", d.terminal_current_A, Some(&per_wire));
+            w.number(key::drive::current, d.terminal_current_A, Some(&per_wire));
         }
         DriveSource::Voltage => {
             let cold = format!("V ({:.4} A into the cold wire)", d.terminal_current_A);
-            w.number("drive.voltage", d.terminal_voltage_V, Some(&cold));
-            w.number("drive.source_resistance", 0.0, None);
+            w.number(key::drive::voltage, d.terminal_voltage_V, Some(&cold));
+            w.number(key::drive::source_resistance, 0.0, None);
         }
     }
     if req.max_current.is_finite() {
         w.number(
-            "drive.max_current",
+            key::drive::max_current,
             req.max_current,
             Some("A, the supply's limit"),
         );
     }
     if req.max_voltage.is_finite() {
         w.number(
-            "drive.max_voltage",
+            key::drive::max_voltage,
             req.max_voltage,
             Some("V, the supply's limit"),
         );
     }
     let ms = format!("s ({:.2} ms)", d.period_s * 1e3);
-    w.number("drive.period", d.period_s, Some(&ms));
+    w.number(key::drive::period, d.period_s, Some(&ms));
     let on = format!("({:.2} %: {:.2} ms on)", d.duty * 100.0, d.on_time_s * 1e3);
-    w.number("drive.duty", d.duty, Some(&on));
-    w.set("drive.count", wire::CYCLES, None);
+    w.number(key::drive::duty, d.duty, Some(&on));
+    w.set(key::drive::count, wire::CYCLES, None);
     let duration = wire::CYCLES as f64 * d.period_s;
-    w.number("simulation.duration", duration, Some("s"));
+    w.number(key::simulation::duration, duration, Some("s"));
     w.number(
-        "simulation.output_interval",
+        key::simulation::output_interval,
         duration / wire::SAMPLES,
         Some("s"),
     );

@@ -9,6 +9,7 @@ use crate::inputs::{
 };
 use serde::{Deserialize, Serialize};
 use smasim_config::config::ConfigWriter;
+use smasim_config::key;
 use smasim_core::design::transient::{self, SpeedSettings};
 use smasim_core::design::{
     search, Angles, Design, Objective, Requirement, SearchOutcome, SearchSpace, LONG_LIFE_STRESS,
@@ -387,41 +388,43 @@ fn woven_config(
     w.comment("Held at its rest length (blocked) as its speed was simulated; change [load] to use it against a load.");
     w.comment("The rise is timed under a constant current, to 90 % of the full hot pull; this reproduces it:");
     w.comment(&format!(
-        "  smasim simulate {rank:02}.toml --set drive.kind=constant --set simulation.duration={horizon:?}"
+        "  smasim simulate {rank:02}.toml --set {kind}=constant --set {duration}={horizon:?}",
+        kind = key::drive::kind,
+        duration = key::simulation::duration
     ));
     w.comment("As written (one pulse of the rise time, then cooling), `simulate` reports the cooling as the fall");
     w.comment("time, and a shorter rise: to 90 % of the pull that pulse reaches.");
-    w.text("material.preset", preset, None);
-    w.text("actuator.kind", "woven", None);
+    w.text(key::material::preset, preset, None);
+    w.text(key::actuator::kind, "woven", None);
     let um = format!("m ({:.0} µm)", d.fiber_diameter_m * 1e6);
-    w.number("actuator.fiber_diameter", d.fiber_diameter_m, Some(&um));
-    w.set("actuator.disks", d.disks, None);
-    w.set("actuator.notches", d.notches, None);
+    w.number(key::actuator::fiber_diameter, d.fiber_diameter_m, Some(&um));
+    w.set(key::actuator::disks, d.disks, None);
+    w.set(key::actuator::notches, d.notches, None);
     w.text(
-        "actuator.offset_angle",
+        key::actuator::offset_angle,
         &format!("{:?} deg", d.offset_angle_deg),
         None,
     );
     let mm = |v: f64, digits: usize, rest: &str| format!("m ({:.digits$} mm{rest})", v * 1e3);
     w.number(
-        "actuator.notch_diameter",
+        key::actuator::notch_diameter,
         d.notch_diameter_m,
         Some(&mm(d.notch_diameter_m, 3, "")),
     );
     w.number(
-        "actuator.disk_thickness",
+        key::actuator::disk_thickness,
         d.disk_thickness_m,
         Some(&mm(d.disk_thickness_m, 3, "")),
     );
     let at_rest = mm(d.gap_m, 4, ", at rest: the extended end of the stroke");
-    w.number("actuator.gap", d.gap_m, Some(&at_rest));
+    w.number(key::actuator::gap, d.gap_m, Some(&at_rest));
     w.number(
-        "actuator.free_stroke",
+        key::actuator::free_stroke,
         d.stroke_m,
         Some(&mm(d.stroke_m, 4, "")),
     );
     w.set(
-        "electrical.paths",
+        key::electrical::paths,
         2 * d.notches,
         Some("one per helical fibre"),
     );
@@ -429,18 +432,22 @@ fn woven_config(
         "K ({:.1} °C)",
         ambient - smasim_core::constants::ZERO_CELSIUS
     );
-    w.number("environment.ambient", ambient, Some(&celsius));
+    w.number(key::environment::ambient, ambient, Some(&celsius));
     w.line(&medium_lines(medium, &speeds.cooling));
-    w.text("load.kind", "blocked", None);
-    w.text("drive.kind", "pulse", None);
+    w.text(key::load::kind, "blocked", None);
+    w.text(key::drive::kind, "pulse", None);
     let cold = format!(
         "A terminal ({:.4} A per fibre; {:.3} V across {:.4} Ω cold)",
         t.current_per_fiber_A, t.voltage_V, t.resistance_ohm
     );
-    w.number("drive.current", t.current_A, Some(&cold));
-    w.number("drive.width", width, Some("s"));
-    w.number("simulation.duration", duration, Some("s"));
-    w.number("simulation.output_interval", duration / 2000.0, Some("s"));
+    w.number(key::drive::current, t.current_A, Some(&cold));
+    w.number(key::drive::width, width, Some("s"));
+    w.number(key::simulation::duration, duration, Some("s"));
+    w.number(
+        key::simulation::output_interval,
+        duration / 2000.0,
+        Some("s"),
+    );
     let mut text = w.finish();
     text.push_str(&model.config_lines());
     text

@@ -2,6 +2,7 @@
 //! range, each point rebuilt through the same validation as `--set`, scalar metrics per point.
 
 use crate::check::check;
+use crate::config::key;
 use crate::config::{check_limits, key_doc, Config, DisplayUnit, KeyKind};
 use crate::error::{Error, Result};
 use crate::model::constitutive::Constitutive;
@@ -163,7 +164,10 @@ fn spaced(a: f64, b: f64, k: usize, n: usize, spacing: Spacing) -> f64 {
 /// Parses `KEY=A..B[:N][:log]` against the key schema (units allowed on A and B).
 pub fn parse_vary(spec: &str) -> Result<Vary> {
     let bad = |m: &str| {
-        Error::Input(format!("--vary `{spec}`: {m} (expected KEY=A..B[:N][:log], e.g. actuator.gap=\"1 mm..4 mm:31\")"))
+        Error::Input(format!(
+            "--vary `{spec}`: {m} (expected KEY=A..B[:N][:log], e.g. {gap}=\"1 mm..4 mm:31\")",
+            gap = key::actuator::gap
+        ))
     };
     let (key, range) = spec.split_once('=').ok_or_else(|| bad("no `=`"))?;
     let key = key.trim();

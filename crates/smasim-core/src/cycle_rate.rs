@@ -292,11 +292,18 @@ impl Trial {
 
 /// A run error of the search, saying where it happened (input errors pass unchanged).
 fn during(e: Error, what: &str, capped: Option<u64>) -> Error {
+    let context = |m: String| {
+        match capped {
+        Some(n) => format!("{what}: {m} (the run was limited to the {n} steps left of the cycle-rate search's {MAX_SEARCH_STEPS})"),
+        None => format!("{what}: {m}"),
+    }
+    };
     match e {
-        Error::Run(m) => Error::Run(match capped {
-            Some(n) => format!("{what}: {m} (the run was limited to the {n} steps left of the cycle-rate search's {MAX_SEARCH_STEPS})"),
-            None => format!("{what}: {m}"),
-        }),
+        Error::Run(m) => Error::Run(context(m)),
+        Error::Stopped { limit, message } => Error::Stopped {
+            limit,
+            message: context(message),
+        },
         other => other,
     }
 }

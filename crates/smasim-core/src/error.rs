@@ -19,13 +19,18 @@ pub enum Error {
         file: String,
         /// 1-based line in `file`.
         line: Option<usize>,
-        /// The configuration key (`material.austenite_finish`), or the scenario field.
+        /// The configuration key (`[material] austenite_finish`), or the scenario field.
         key: Option<String>,
         message: String,
     },
     /// The run itself failed: no equilibrium, no convergence, no feasible design (exit status 1).
     #[error("{0}")]
     Run(String),
+    /// The run stopped at a limit of its settings: a fibre above the maximum temperature, the work
+    /// budget spent (exit status 1, a failure of the run like [`Error::Run`]). `limit` names the
+    /// setting by part and field, so that a configuration layer can point at where it was set.
+    #[error("{message}")]
+    Stopped { limit: Setting, message: String },
     /// Reading or writing a file failed (exit status 1).
     #[error("{path}: {source}")]
     Io {
@@ -60,6 +65,33 @@ pub fn render_located(file: &str, line: Option<usize>, key: Option<&str>, messag
     }
     s.push_str(message);
     s
+}
+
+/// A setting of the scenario by its part and field, as [`Invalid`] names a value (`simulation` /
+/// `max_steps`); displays as `part.field`, the configuration key of the same name.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Setting {
+    pub part: &'static str,
+    pub field: &'static str,
+}
+
+impl Setting {
+    /// The temperature no fibre may pass.
+    pub const MAX_TEMPERATURE: Setting = Setting::new("simulation", "max_temperature");
+    /// The most integrator steps of a run.
+    pub const MAX_STEPS: Setting = Setting::new("simulation", "max_steps");
+    /// The simulated time.
+    pub const DURATION: Setting = Setting::new("simulation", "duration");
+
+    pub const fn new(part: &'static str, field: &'static str) -> Setting {
+        Setting { part, field }
+    }
+}
+
+impl std::fmt::Display for Setting {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(f, "{}.{}", self.part, self.field)
+    }
 }
 
 /// Result with the library's error.

@@ -22,6 +22,7 @@ use crate::scenario::Scenario;
 use crate::sim::{simulate, Outcome, Sample};
 use data::*;
 use rayon::prelude::*;
+use smasim_config::key;
 use std::collections::HashMap;
 
 pub use data::Relation;
@@ -281,8 +282,8 @@ pub fn reproduce(progress: &(dyn Fn(&str) + Sync)) -> Result<Reproduction> {
 impl Pulses {
     /// The runs of the family: each one's series label and `--set` settings (the varied one first).
     fn members(&self) -> Result<Vec<(String, Vec<String>)>> {
-        let current = |i: f64| format!("drive.current={i}");
-        let width = |w: f64| format!("drive.width={w}");
+        let current = |i: f64| format!("{current}={i}", current = key::drive::current);
+        let width = |w: f64| format!("{width}={w}", width = key::drive::width);
         let fixed = |v: Vec<String>, other: Option<String>| v.into_iter().chain(other).collect();
         match (&self.current, &self.width) {
             (Some(Values::Steps(is)), None | Some(Values::One(_))) => {
@@ -342,7 +343,10 @@ fn figure(label: &str, stem: &str, chart: Chart) -> Figure {
 /// heat (PHYSICS §8.1) for the rows.
 fn thermal(paper: &Paper, case: &'static Thermal, rep: &mut Reproduction) -> Result<()> {
     let runs = case.pulses.run(|cfg, sets| {
-        let dry = with(cfg, &[sets, &["material.latent_heat=0".into()]].concat())?;
+        let dry = with(
+            cfg,
+            &[sets, &[format!("{}=0", key::material::latent_heat)]].concat(),
+        )?;
         Ok(simulate(&dry)?.summary.peak_temperature_C - (dry.environment.ambient - ZERO_CELSIUS))
     })?;
     let mut chart = Chart::new(&case.chart.title, "time (s)", "temperature (°C)");

@@ -26,6 +26,7 @@ use smasim_app::check::CheckRequest;
 use smasim_app::simulate::{self, SimulateRequest, Source};
 use smasim_app::wire::WireRequest;
 use smasim_app::woven::WovenRequest;
+use smasim_config::key;
 use smasim_core::Error;
 use std::cell::RefCell;
 use std::sync::atomic::{AtomicU64, Ordering};
@@ -93,7 +94,10 @@ fn config_text(req: &SimulateRequest) -> String {
     if req.preset.is_some() || !req.set.is_empty() {
         text.push_str("\n# run with these overrides (smasim simulate --set KEY=VALUE):\n");
         if let Some(p) = &req.preset {
-            text.push_str(&format!("#   material.preset=\"{p}\"\n"));
+            text.push_str(&format!(
+                "#   {preset}=\"{p}\"\n",
+                preset = key::material::preset
+            ));
         }
         for s in &req.set {
             text.push_str(&format!("#   {s}\n"));

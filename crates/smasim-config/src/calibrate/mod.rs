@@ -10,6 +10,7 @@
 //!
 //! The model is always the full simulator, so a new material law or key slots in without change here.
 
+use crate::config::key;
 use crate::config::{key_doc, Config, KeyKind};
 pub use crate::config::{parse_fit_table, FitCovariance};
 use crate::data::{DataError, Dataset, Quantity};
@@ -268,8 +269,14 @@ pub fn default_bound(dim: Dimension, start: f64) -> Bound {
 
 /// Ordered pairs (low, high) that the material refuses reversed (A_s < A_f, M_f < M_s).
 const ORDERED: &[(&str, &str)] = &[
-    ("material.austenite_start", "material.austenite_finish"),
-    ("material.martensite_finish", "material.martensite_start"),
+    (
+        key::material::austenite_start.as_str(),
+        key::material::austenite_finish.as_str(),
+    ),
+    (
+        key::material::martensite_finish.as_str(),
+        key::material::martensite_start.as_str(),
+    ),
 ];
 
 /// The search runs in variables u where the high member of an ordered pair, when both are fitted,

@@ -158,6 +158,12 @@ impl std::fmt::Display for Key {
     }
 }
 
+impl From<Key> for String {
+    fn from(k: Key) -> String {
+        k.text.to_string()
+    }
+}
+
 impl PartialEq<str> for Key {
     fn eq(&self, other: &str) -> bool {
         self.text == other

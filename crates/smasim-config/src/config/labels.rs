@@ -2,6 +2,7 @@
 //! engineering unit their values are shown in ([`DisplayUnit`]).
 
 use super::keydoc::{KeyDoc, KeyKind::Quantity};
+use crate::config::key;
 use crate::units::Dimension;
 
 use Dimension as D;
@@ -120,14 +121,12 @@ impl KeyDoc {
 
 /// For an antagonist key, ("the antagonist's", the main key it copies); else (None, the key).
 fn base_key(key: &str) -> (Option<&'static str>, String) {
-    if let Some(rest) = key.strip_prefix("antagonist_drive.") {
-        (Some("the antagonist's"), format!("drive.{rest}"))
-    } else if key == "antagonist.paths" {
-        (Some("the antagonist's"), "electrical.paths".into())
-    } else if let Some(rest) = key.strip_prefix("antagonist.") {
-        (Some("the antagonist's"), format!("actuator.{rest}"))
-    } else {
-        (None, key.to_string())
+    match key::ALL
+        .iter()
+        .find(|k| k.antagonist().is_some_and(|c| c == key))
+    {
+        Some(main) => (Some("the antagonist's"), main.to_string()),
+        None => (None, key.to_string()),
     }
 }
 

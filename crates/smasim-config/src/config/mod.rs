@@ -224,6 +224,29 @@ impl Config {
         self.tables.contains_key(table)
     }
 
+    /// A run that stopped at a limit of its settings ([`crate::Error::Stopped`]), placed at the
+    /// limit's key when this configuration's file sets it (`FILE:LINE: ` before the message); any
+    /// other error as it is.
+    pub fn locate_stop(&self, e: crate::Error) -> crate::Error {
+        let crate::Error::Stopped { limit, message } = e else {
+            return e;
+        };
+        let at = key::ALL
+            .iter()
+            .find(|k| k.table() == limit.part && k.name() == limit.field)
+            .and_then(|k| self.entry(k))
+            .and_then(|e| match &e.origin {
+                Origin::File { line } => Some((self.name.as_str(), *line)),
+                Origin::Fragment { file, line } => Some((file.as_str(), *line)),
+                Origin::Set { .. } => None,
+            });
+        let message = match at {
+            Some((file, line)) => crate::error::render_located(file, Some(line), None, &message),
+            None => message,
+        };
+        crate::Error::Stopped { limit, message }
+    }
+
     /// An error about `key`, located where its value came from (or at its table).
     pub fn error_at(&self, key: &str, message: impl Into<String>) -> ConfigError {
         self.error_at_line(key, None, message)

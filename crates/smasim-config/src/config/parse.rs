@@ -6,6 +6,7 @@ use super::{
     canonical, key_doc, parse_fit_table, read_input, schema, suggest, table_names,
     unknown_key_message, Config, ConfigError, FitCovariance,
 };
+use crate::config::key;
 use std::collections::BTreeMap;
 use std::path::Path;
 use toml::de::{DeTable, DeValue};
@@ -181,7 +182,7 @@ impl Config {
             }
             if tname == "wire" {
                 cfg.entries.insert(
-                    "actuator.kind".into(),
+                    key::actuator::kind.into(),
                     Entry {
                         value: Raw::Str("wire".into()),
                         origin: Origin::File { line: tline },

@@ -6,6 +6,7 @@ use super::keydoc::{kind_text, KeyKind};
 use super::parse::to_raw;
 use super::raw::{Entry, Origin, Raw};
 use super::{canonical, key_doc, unknown_key_message, Config, ConfigError, Param};
+use crate::config::key;
 use crate::units::{self, fmt_num};
 use toml::de::DeValue;
 
@@ -22,7 +23,11 @@ impl Config {
         let Some((k, v)) = assignment.split_once('=') else {
             return Err(fail(
                 None,
-                "expected KEY=VALUE (e.g. --set actuator.disks=12)".into(),
+                format!(
+                    "expected KEY=VALUE (e.g. --set {}=12)",
+                    key::actuator::disks
+                )
+                .into(),
             ));
         };
         let written = k.trim().to_string();

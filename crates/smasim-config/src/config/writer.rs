@@ -2,7 +2,7 @@
 //! each table's header written where its first key is, with a comment beside a value for the
 //! reader. What it writes reads back through [`super::Config::from_str`].
 
-use super::key_doc;
+use super::keydoc::Key;
 use std::fmt::Display;
 
 /// The text of a configuration being written, line by line.
@@ -36,18 +36,14 @@ impl ConfigWriter {
         self.table = Some(table.to_string());
     }
 
-    /// `name = value` for a declared dotted key (`drive.source_resistance`), under its table's
-    /// header (written first if the last key was of another table); `note` is a comment after it.
-    /// The value is written as TOML: use [`ConfigWriter::text`] for a name or a unit string.
-    ///
-    /// # Panics
-    /// On a key the schema does not declare: a design writing it is a bug, not bad input.
-    pub fn set(&mut self, key: &str, value: impl Display, note: Option<&str>) {
-        assert!(key_doc(key).is_some(), "`{key}` is not a configuration key");
-        let (table, name) = key.split_once('.').expect("a dotted key");
-        if self.table.as_deref() != Some(table) {
-            self.table(table);
+    /// `name = value` for a declared key, under its table's header (written first if the last
+    /// key was of another table); `note` is a comment after it. The value is written as TOML: use
+    /// [`ConfigWriter::text`] for a name or a unit string.
+    pub fn set(&mut self, key: Key, value: impl Display, note: Option<&str>) {
+        if self.table.as_deref() != Some(key.table()) {
+            self.table(key.table());
         }
+        let name = key.name();
         match note {
             Some(n) => self.line(&format!("{name} = {value}   # {n}")),
             None => self.line(&format!("{name} = {value}")),
@@ -55,12 +51,12 @@ impl ConfigWriter {
     }
 
     /// A number as TOML writes it back exactly (`0.1`, `2.0`, `1e-5`).
-    pub fn number(&mut self, key: &str, v: f64, note: Option<&str>) {
+    pub fn number(&mut self, key: Key, v: f64, note: Option<&str>) {
         self.set(key, format_args!("{v:?}"), note);
     }
 
     /// A string value, quoted (`kind = "wire"`).
-    pub fn text(&mut self, key: &str, v: &str, note: Option<&str>) {
+    pub fn text(&mut self, key: Key, v: &str, note: Option<&str>) {
         self.set(key, format_args!("\"{v}\""), note);
     }
 
@@ -73,19 +69,19 @@ impl ConfigWriter {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::config::Config;
+    use crate::config::{key, Config};
 
     #[test]
     fn keys_are_written_under_their_tables_and_read_back() {
         let mut w = ConfigWriter::new();
         w.comment("a wire");
-        w.text("actuator.kind", "wire", None);
-        w.number("actuator.diameter", 1e-4, Some("m (100 µm)"));
-        w.number("actuator.length", 0.05, None);
-        w.text("actuator.prestrain", "3 %", None);
-        w.text("drive.kind", "constant", None);
-        w.number("drive.voltage", 2.0, None);
-        w.number("drive.source_resistance", 0.5, None);
+        w.text(key::actuator::kind, "wire", None);
+        w.number(key::actuator::diameter, 1e-4, Some("m (100 µm)"));
+        w.number(key::actuator::length, 0.05, None);
+        w.text(key::actuator::prestrain, "3 %", None);
+        w.text(key::drive::kind, "constant", None);
+        w.number(key::drive::voltage, 2.0, None);
+        w.number(key::drive::source_resistance, 0.5, None);
         let text = w.finish();
         assert_eq!(
             text,
@@ -96,11 +92,5 @@ mod tests {
         let cfg = Config::from_str("w", &text, None).unwrap();
         assert_eq!(cfg.get_number("drive.source_resistance"), Some(0.5));
         assert_eq!(cfg.get_number("actuator.diameter"), Some(1e-4));
-    }
-
-    #[test]
-    #[should_panic(expected = "is not a configuration key")]
-    fn an_undeclared_key_is_a_bug() {
-        ConfigWriter::new().number("drive.sorce_resistance", 0.0, None);
     }
 }

@@ -16,7 +16,7 @@ use super::rates::solve_directed;
 use super::run::{Clock, Outcome};
 use super::summary::{drive_onsets, has_stroke, Summary};
 use super::{Sample, MAX_SAMPLES};
-use crate::error::{Error, Invalid, Result};
+use crate::error::{Error, Invalid, Result, Setting};
 use crate::model::actuator::ActuatorSpec;
 use crate::model::constitutive::{Constitutive, Sublayers};
 use crate::model::drive::{Drive, Supply};
@@ -586,11 +586,15 @@ pub fn simulate(sc: &Scenario) -> Result<Outcome> {
                     let hot = sys.hottest(&yj);
                     peak_t = peak_t.max(hot);
                     if hot > max_temperature {
-                        return Err(Error::Run(format!(
-                        "the clamped wire's hottest point reaches {:.0} °C by t = {tj:.6} s, the limit simulation.max_temperature = {:.0} °C; lower the current or raise the limit",
+                        let limit = Setting::MAX_TEMPERATURE;
+                        return Err(Error::Stopped {
+                            limit,
+                            message: format!(
+                        "the clamped wire's hottest point reaches {:.0} °C by t = {tj:.6} s, the limit {limit} = {:.0} °C; lower the current or raise the limit",
                         hot - ZERO_CELSIUS,
                         max_temperature - ZERO_CELSIUS
-                    )));
+                    ),
+                        });
                     }
                 }
                 let (tm, t1) = (step.t0 + 0.5 * step.h, step.t1());

@@ -6,7 +6,7 @@
 //! output at arbitrary instants independent of the steps, and a right-hand side that may fail with a
 //! typed error (a lost equilibrium).
 
-use crate::error::{Error, Result};
+use crate::error::{Error, Result, Setting};
 
 /// A first-order system y' = f(t, y) of fixed dimension N.
 pub trait OdeSystem<const N: usize> {
@@ -219,11 +219,15 @@ pub fn integrate<const N: usize, S: OdeSystem<N>>(
             }
         }
         if stats.steps + stats.rejected >= tol.max_steps {
-            return Err(Error::Run(format!(
-                "the work budget of {} integrator steps (simulation.max_steps) is spent at t = {t:.6e} s of {t1:.6e} s ({}); raise simulation.max_steps, or shorten simulation.duration",
+            let (limit, duration) = (Setting::MAX_STEPS, Setting::DURATION);
+            return Err(Error::Stopped {
+                limit,
+                message: format!(
+                "the work budget of {} integrator steps ({limit}) is spent at t = {t:.6e} s of {t1:.6e} s ({}); raise {limit}, or shorten {duration}",
                 tol.max_steps,
                 sys.describe(&y)
-            )));
+            ),
+            });
         }
         let last = h >= remaining * (1.0 - 1e-12);
         if last {

@@ -7,7 +7,7 @@ use super::dopri::{integrate, Stats, Tolerances};
 use super::state::{frac, strain, temp, ENERGY_IN, HEAT_LOST, LENGTH, UNITS, VELOCITY};
 use super::summary::{self, Probe};
 use super::{Sample, System, MAX_SAMPLES, N};
-use crate::error::{Error, Invalid, Result};
+use crate::error::{Error, Invalid, Result, Setting};
 use crate::model::drive::{Drive, Source, Supply};
 use crate::model::thermal::ZERO_CELSIUS;
 use crate::scenario::{Ends, Scenario};
@@ -57,15 +57,16 @@ pub fn simulate(sc: &Scenario) -> Result<Outcome> {
     simulate_with(sc, None)
 }
 
-/// The run-stopping error of a fibre of unit k above `simulation.max_temperature`.
+/// The run-stopping error of a fibre of unit k above [`Setting::MAX_TEMPERATURE`].
 fn overheated(sys: &mut System, t: f64, y: &[f64; N], k: usize, limit: f64) -> Error {
     let temp = y[temp(k)];
     let r = sys.terminal_resistance_at(k, y).unwrap_or(f64::NAN);
     let i = sys.terminal_current(k, t, r);
     let u = &sys.units[k];
     let (paths, per_path) = (u.spec.paths, u.spec.fibers_per_path());
-    Error::Run(format!(
-        "the {} fibres reach {:.0} °C at t = {t:.6} s, the limit simulation.max_temperature = {:.0} °C: {:.4} A per fibre ({:.4} A at the terminals, wired as {} parallel path{} of {} fibre{} in series); lower the current or raise the limit",
+    let limit_setting = Setting::MAX_TEMPERATURE;
+    let message = format!(
+        "the {} fibres reach {:.0} °C at t = {t:.6} s, the limit {limit_setting} = {:.0} °C: {:.4} A per fibre ({:.4} A at the terminals, wired as {} parallel path{} of {} fibre{} in series); lower the current or raise the limit",
         if k == 0 { "actuator's" } else { "antagonist's" },
         temp - ZERO_CELSIUS,
         limit - ZERO_CELSIUS,
@@ -75,7 +76,11 @@ fn overheated(sys: &mut System, t: f64, y: &[f64; N], k: usize, limit: f64) -> E
         if paths == 1 { "" } else { "s" },
         per_path,
         if per_path == 1.0 { "" } else { "s" },
-    ))
+    );
+    Error::Stopped {
+        limit: limit_setting,
+        message,
+    }
 }
 
 /// Simulates a scenario; `fixed_step` forces constant steps (no error control) for convergence studies.

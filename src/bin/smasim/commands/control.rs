@@ -4,6 +4,7 @@
 //! [`simulate`] when the table is there.
 
 use super::common::{finite_json, print_json, report_written, warn_all, Loaded};
+use smasim::config::key;
 use smasim::config::ControlConfig;
 use smasim::control::{ClosedLoop, ControlSpec, Law, Measure, Output};
 use smasim::model::thermal::ZERO_CELSIUS;
@@ -59,7 +60,7 @@ pub fn simulate(
             let e: smasim::Error = loaded
                 .config
                 .error_at(
-                    "control.kp",
+                    &key::control::kp,
                     "the PID gains kp, ki and kd are all 0; give them or run `simulate --tune` to choose them",
                 )
                 .into();

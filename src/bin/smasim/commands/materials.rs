@@ -2,6 +2,7 @@
 
 use super::common::print_json;
 use clap::Args;
+use smasim::config::key;
 use smasim::model::material::Material;
 use smasim::model::thermal::ZERO_CELSIUS;
 
@@ -146,12 +147,12 @@ pub fn exec(args: MaterialsArgs) -> anyhow::Result<u8> {
         // the simulation defaults this preset brings (PHYSICS §7.1)
         outln!(
             "  {:<38} {:>10}",
-            "simulation.sublayers (default)",
+            format!("{} (default)", key::simulation::sublayers),
             p.sublayers
         );
         outln!(
             "  {:<38} {:>10.4}",
-            "simulation.kappa (default)",
+            format!("{} (default)", key::simulation::kappa),
             p.kappa.unwrap_or(smasim::model::phase::IKUTA_KAPPA)
         );
         outln!();

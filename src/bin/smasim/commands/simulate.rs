@@ -62,7 +62,7 @@ pub fn exec(args: SimulateArgs) -> anyhow::Result<u8> {
     }
     warn_all(&loaded.warnings);
     let sc = &loaded.scenario;
-    let out = smasim::sim::simulate(sc)?;
+    let out = smasim::sim::simulate(sc).map_err(|e| loaded.config.locate_stop(e))?;
     let bands = match args.samples {
         Some(n) => {
             let cells = out.samples.len() * smasim::trace::header(sc.antagonist.is_some()).len();

@@ -6,6 +6,7 @@ use super::common::{
 };
 use clap::Args;
 use indicatif::{ProgressBar, ProgressStyle};
+use smasim::config::key;
 use smasim::output::write_csv_records;
 use smasim::plot::{write_chart, write_heatmap, Chart, HeatMap, Style};
 use smasim::sweep::{Gap, Metric, Point, Vary};
@@ -207,7 +208,8 @@ fn print_table(report: &SweepReport, keys: &[KeyLabel]) {
         .any(|p| p.gaps.contains(&Some(Gap::NotReached)))
     {
         outln!(
-            "  not reached: the run ended (simulation.duration) before the 90 % or 10 % level; lengthen it"
+            "  not reached: the run ended ({}) before the 90 % or 10 % level; lengthen it",
+            key::simulation::duration
         );
     }
     if points.iter().any(|p| p.gaps.contains(&Some(Gap::NoStroke))) {

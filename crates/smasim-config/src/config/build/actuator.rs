@@ -3,6 +3,7 @@
 
 use super::super::Raw;
 use super::{ActuatorKeys, ConfigError, Side, B};
+use crate::config::key;
 use crate::model::actuator::ActuatorSpec;
 use crate::model::geometry::{Geometry, GeometryError, Memory, Wire, Woven};
 use crate::model::load::CellSprings;
@@ -17,7 +18,7 @@ impl<'a> B<'a> {
         material: &Material,
     ) -> Result<ActuatorSpec, ConfigError> {
         let k = self.actuator_keys(side)?;
-        self.check_applies(k.table, k.kind_src, k.kind)?;
+        self.check_applies(k.table, &k.kind_src, k.kind)?;
         let (geometry, rest_strain, memory) = match k.kind {
             "woven" => self.woven(&k)?,
             _ => self.wire(&k)?,
@@ -25,8 +26,8 @@ impl<'a> B<'a> {
         self.rest_strain(&k, rest_strain, memory, material)?;
         // cell springs (woven only; check_applies has rejected them on wires)
         let springs = if k.kind == "woven" {
-            let stiffness = self.q(&k.src("spring_stiffness"))?;
-            let preload = self.q(&k.src("spring_preload"))?;
+            let stiffness = self.q(&k.src(key::actuator::spring_stiffness))?;
+            let preload = self.q(&k.src(key::actuator::spring_preload))?;
             (stiffness.is_some() || preload.is_some()).then(|| CellSprings {
                 stiffness: stiffness.unwrap_or(0.0),
                 preload: preload.unwrap_or(0.0),
@@ -35,9 +36,10 @@ impl<'a> B<'a> {
             None
         };
         // electrical paths
-        let paths_key = match side {
-            Side::Antagonist if !k.copy || self.is_set("antagonist.paths") => "antagonist.paths",
-            _ => "electrical.paths",
+        let own_paths = Side::Antagonist.key(key::electrical::paths);
+        let paths_key: &str = match side {
+            Side::Antagonist if !k.copy || self.is_set(&own_paths) => &own_paths,
+            _ => &key::electrical::paths,
         };
         let paths = self.int_def(paths_key)? as u32;
         let spec = ActuatorSpec {
@@ -48,8 +50,8 @@ impl<'a> B<'a> {
         spec.validate().map_err(|e| {
             self.located(&e, |f| match f {
                 "paths" => paths_key.to_string(),
-                "prestrain" => k.prestrain.clone(),
-                _ => k.src(f),
+                "prestrain" => k.prestrain.to_string(),
+                _ => k.src_of(f),
             })
         })?;
         Ok(spec)
@@ -57,35 +59,34 @@ impl<'a> B<'a> {
 
     /// Where the keys of the main actuator or the antagonist come from.
     pub(super) fn actuator_keys(&self, side: Side) -> Result<ActuatorKeys<'a>, ConfigError> {
-        let main_kind = self.text("actuator.kind")?;
-        let (table, kind_key) = match side {
-            Side::Main => ("actuator", "actuator.kind"),
-            Side::Antagonist => ("antagonist", "antagonist.kind"),
-        };
-        let kind = if side == Side::Antagonist && self.is_set(kind_key) {
-            self.text(kind_key)?
+        let main_kind = self.text(&key::actuator::kind)?;
+        let kind_key = side.key(key::actuator::kind);
+        let table = kind_key.table();
+        let kind = if side == Side::Antagonist && self.is_set(&kind_key) {
+            self.text(&kind_key)?
         } else {
             main_kind
         };
         // the antagonist copies unset keys from the main actuator when it is of the same kind
         let copy = side == Side::Antagonist && kind == main_kind;
-        let kind_src = if side == Side::Antagonist && !self.is_set(kind_key) {
-            "actuator.kind"
+        let kind_src = if side == Side::Antagonist && !self.is_set(&kind_key) {
+            key::actuator::kind
         } else {
             kind_key
         };
-        let own_memory = !copy
-            || self.is_set(&format!("{table}.prestrain"))
-            || self.is_set(&format!("{table}.free_stroke"));
-        let mem_table = if own_memory { table } else { "actuator" };
+        let (prestrain, free_stroke) = (key::actuator::prestrain, key::actuator::free_stroke);
+        let own_memory =
+            !copy || self.is_set(&side.key(prestrain)) || self.is_set(&side.key(free_stroke));
+        let mem_side = if own_memory { side } else { Side::Main };
         Ok(ActuatorKeys {
             cfg: self.cfg,
+            side,
             table,
             kind,
             kind_src,
             copy,
-            prestrain: format!("{mem_table}.prestrain"),
-            free_stroke: format!("{mem_table}.free_stroke"),
+            prestrain: mem_side.key(prestrain),
+            free_stroke: mem_side.key(free_stroke),
         })
     }
 
@@ -139,13 +140,13 @@ impl<'a> B<'a> {
         k: &ActuatorKeys,
     ) -> Result<(Geometry, f64, Memory), ConfigError> {
         let ctx = format!("for a woven actuator ({} = \"woven\")", k.kind_src);
-        let kd = k.src("fiber_diameter");
+        let kd = k.src(key::actuator::fiber_diameter);
         let d_f = self.q_req(&kd, &ctx)?;
         let d_f = self.positive(&kd, d_f)?;
-        let disks_key = k.src("disks");
+        let disks_key = k.src(key::actuator::disks);
         let disks = self.required_int(&disks_key, &ctx, 8)?;
-        let notches = self.required_int(&k.src("notches"), &ctx, 6)?;
-        let bk = k.src("offset_angle");
+        let notches = self.required_int(&k.src(key::actuator::notches), &ctx, 6)?;
+        let bk = k.src(key::actuator::offset_angle);
         let beta = self.q_req(&bk, &ctx)?;
         if !(beta > 0.0 && beta <= PI * (1.0 + 1e-12)) {
             let hint = match self.cfg.entry(&bk).map(|e| &e.value) {
@@ -163,10 +164,10 @@ impl<'a> B<'a> {
             ));
         }
         let beta = beta.min(PI);
-        let dk = k.src("notch_diameter");
+        let dk = k.src(key::actuator::notch_diameter);
         let dn = self.q_req(&dk, &ctx)?;
         let dn = self.positive(&dk, dn)?;
-        let tk = k.src("disk_thickness");
+        let tk = k.src(key::actuator::disk_thickness);
         let t = self.q_def(&tk)?;
         let t = self.non_negative(&tk, t)?;
         let gap = self.rest_gap(k, disks, t, &ctx)?;
@@ -186,8 +187,8 @@ impl<'a> B<'a> {
         t: f64,
         ctx: &str,
     ) -> Result<f64, ConfigError> {
-        let gk = k.src("gap");
-        let lk = k.src("length");
+        let gk = k.src(key::actuator::gap);
+        let lk = k.src(key::actuator::length);
         if !self.is_set(&lk) {
             let gap = self.q_req(&gk, &format!("{ctx} (or {lk})"))?;
             return self.positive(&gk, gap);
@@ -220,13 +221,13 @@ impl<'a> B<'a> {
         k: &ActuatorKeys,
     ) -> Result<(Geometry, f64, Memory), ConfigError> {
         let ctx = format!("for a wire actuator ({} = \"wire\")", k.kind_src);
-        let kd = k.src("diameter");
+        let kd = k.src(key::actuator::diameter);
         let d = self.q_req(&kd, &ctx)?;
         let d = self.positive(&kd, d)?;
-        let lk = k.src("length");
+        let lk = k.src(key::actuator::length);
         let l = self.q_req(&lk, &ctx)?;
         let l = self.positive(&lk, l)?;
-        let count = self.int_def(&k.src("count"))? as u32;
+        let count = self.int_def(&k.src(key::actuator::count))? as u32;
         let memory = self.memory(&k.prestrain, &k.free_stroke)?;
         let w = Wire::new(d, count, l, memory).map_err(|e| self.geometry_error(k, e, &lk))?;
         let rest = w.rest_length / w.memorized_length - 1.0;

@@ -5,6 +5,7 @@
 use super::super::schema::PROFILE_KEYS;
 use super::super::Raw;
 use super::{csv_rows, path_of, quantity_of, ConfigError, B};
+use crate::config::key;
 use crate::control::{Calibrate, ControlSpec, Law, Measure, Noise, Output, Pid, Profile};
 use crate::scenario::Scenario;
 use crate::units::{self, Dimension};
@@ -63,9 +64,9 @@ pub(super) fn any_measured(raw: &Raw) -> Result<f64, String> {
         }
     }
     Err(format!(
-        "expected a length, force, temperature or resistance (the units of control.measure, e.g. \"1 mm\", \"60 degC\"), found {}",
+        "expected a length, force, temperature or resistance (the units of {measure}, e.g. \"1 mm\", \"60 degC\"), found {}",
         raw.describe()
-    ))
+    , measure = key::control::measure))
 }
 
 /// `[[time, value], ...]`: the shape only (the values are read in the measure's units at build).
@@ -131,7 +132,11 @@ impl B<'_> {
         let v = quantity_of(&e.value, d).map_err(|m| {
             self.err(
                 key,
-                format!("{m} (the units of control.measure: {})", d.name()),
+                format!(
+                    "{m} (the units of {measure}: {})",
+                    d.name(),
+                    measure = key::control::measure
+                ),
             )
         })?;
         Ok(Some(v.value))
@@ -177,56 +182,60 @@ impl B<'_> {
         if !any {
             return Ok(None);
         }
-        let kind = self.text("control.kind")?;
-        self.check_applies("control", "control.kind", kind)?;
-        let measure = match self.text("control.measure")? {
+        let kind = self.text(&key::control::kind)?;
+        self.check_applies("control", &key::control::kind, kind)?;
+        let measure = match self.text(&key::control::measure)? {
             "stroke" => Measure::Stroke,
             "force" => Measure::Force,
             "temperature" => Measure::Temperature,
             _ => Measure::Resistance,
         };
-        let calibration = self.text("control.calibration")?;
+        let calibration = self.text(&key::control::calibration)?;
         let calibrate = match calibration {
             "table" => Some(Calibrate::Table {
-                max_points: self.int_def("control.calibration_points")? as usize,
+                max_points: self.int_def(&key::control::calibration_points)? as usize,
             }),
             "line" => Some(Calibrate::Line),
             _ => None,
         };
         if calibrate.is_some() && measure != Measure::Resistance {
             return Err(self.err(
-                "control.calibration",
+                &key::control::calibration,
                 format!(
-                    "maps a resistance to a stroke: it needs control.measure = \"resistance\", found \"{}\"",
+                    "maps a resistance to a stroke: it needs {measure} = \"resistance\", found \"{}\"",
                     measure.name()
-                ),
+                , measure = key::control::measure),
             ));
         }
-        let calibration_ambient = self.q("control.calibration_ambient")?;
+        let calibration_ambient = self.q(&key::control::calibration_ambient)?;
         if calibration_ambient.is_some() && calibrate.is_none() {
             return Err(self.err(
-                "control.calibration_ambient",
-                "applies only with a control.calibration (\"table\" or \"line\")",
+                &key::control::calibration_ambient,
+                format!(
+                    "applies only with a {} (\"table\" or \"line\")",
+                    key::control::calibration
+                ),
             ));
         }
         if let Some(t) = calibration_ambient {
             if t <= 0.0 || t >= sc.simulation.max_temperature {
                 return Err(self.err(
-                    "control.calibration_ambient",
+                    &key::control::calibration_ambient,
                     format!(
-                        "expected a temperature above 0 K and below simulation.max_temperature ({})",
+                        "expected a temperature above 0 K and below {max_temperature} ({})",
                         crate::units::format_quantity(
                             sc.simulation.max_temperature,
                             Dimension::Temperature
-                        )
+                        ),
+                        max_temperature = key::simulation::max_temperature
                     ),
                 ));
             }
         }
-        if self.is_set("control.calibration_points") && calibration != "table" {
+        if self.is_set(&key::control::calibration_points) && calibration != "table" {
             return Err(self.err(
-                "control.calibration_points",
-                "applies only to control.calibration = \"table\"",
+                &key::control::calibration_points,
+                format!("applies only to {} = \"table\"", key::control::calibration),
             ));
         }
         // the measure's dimensions: absolute and difference
@@ -241,51 +250,54 @@ impl B<'_> {
         let setpoint = self.profile(abs, diff)?;
         let law = match kind {
             "pid" => Law::Pid(Pid {
-                kp: self.q_def("control.kp")?,
-                ki: self.q_def("control.ki")?,
-                kd: self.q_def("control.kd")?,
-                anti_windup: self.flag_def("control.anti_windup")?,
+                kp: self.q_def(&key::control::kp)?,
+                ki: self.q_def(&key::control::ki)?,
+                kd: self.q_def(&key::control::kd)?,
+                anti_windup: self.flag_def(&key::control::anti_windup)?,
             }),
             "onoff" => Law::OnOff {
-                hysteresis: self.measured_def("control.hysteresis", diff)?,
+                hysteresis: self.measured_def(&key::control::hysteresis, diff)?,
             },
             _ => Law::Vsc {
-                lambda: self.q_def("control.lambda")?,
-                boundary_layer: self.measured_def("control.boundary_layer", diff)?,
+                lambda: self.q_def(&key::control::lambda)?,
+                boundary_layer: self.measured_def(&key::control::boundary_layer, diff)?,
             },
         };
         let untuned = matches!(law, Law::Pid(p) if p.kp == 0.0 && p.ki == 0.0 && p.kd == 0.0);
-        let output_name = self.text("control.output")?;
+        let output_name = self.text(&key::control::output)?;
         let output = match output_name {
             "voltage" => Output::Voltage,
             "duty" => Output::Duty {
-                carrier: self.q_def("control.carrier")?,
+                carrier: self.q_def(&key::control::carrier)?,
             },
             _ => Output::Current,
         };
-        if self.is_set("control.carrier") && output_name != "duty" {
+        if self.is_set(&key::control::carrier) && output_name != "duty" {
             return Err(self.err(
-                "control.carrier",
-                format!("applies only to control.output = \"duty\", found \"{output_name}\""),
+                &key::control::carrier,
+                format!(
+                    "applies only to {output} = \"duty\", found \"{output_name}\"",
+                    output = key::control::output
+                ),
             ));
         }
-        let rate = self.q_def("control.rate")?;
+        let rate = self.q_def(&key::control::rate)?;
         let mut spec = ControlSpec::new(law, measure, setpoint, rate, output);
-        spec.max_current = self.q("control.max_current")?.unwrap_or(f64::INFINITY);
-        spec.max_voltage = self.q("control.max_voltage")?.unwrap_or(f64::INFINITY);
-        spec.max_temperature = self.q_def("control.max_temperature")?;
-        spec.pwm_voltage = self.q("control.supply_voltage")?;
-        spec.source_resistance = self.q_def("control.source_resistance")?;
-        spec.antagonistic = self.flag("control.antagonistic", sc.antagonist.is_some());
-        spec.invert = self.flag_def("control.invert")?;
-        let noise = self.measured_def("control.noise", diff)?;
+        spec.max_current = self.q(&key::control::max_current)?.unwrap_or(f64::INFINITY);
+        spec.max_voltage = self.q(&key::control::max_voltage)?.unwrap_or(f64::INFINITY);
+        spec.max_temperature = self.q_def(&key::control::max_temperature)?;
+        spec.pwm_voltage = self.q(&key::control::supply_voltage)?;
+        spec.source_resistance = self.q_def(&key::control::source_resistance)?;
+        spec.antagonistic = self.flag(&key::control::antagonistic, sc.antagonist.is_some());
+        spec.invert = self.flag_def(&key::control::invert)?;
+        let noise = self.measured_def(&key::control::noise, diff)?;
         if noise != 0.0 {
             spec.noise = Some(Noise {
                 std_dev: noise,
-                seed: self.int_def("control.seed")? as u64,
+                seed: self.int_def(&key::control::seed)? as u64,
             });
         }
-        spec.quantisation = self.measured_def("control.quantisation", diff)?;
+        spec.quantisation = self.measured_def(&key::control::quantisation, diff)?;
         // the checks of the spec, at the key of the field each names; zero PID gains are left
         // to --tune
         let mut check = spec.clone();
@@ -305,7 +317,7 @@ impl B<'_> {
 
     /// The set-point profile (`control.profile` and its keys).
     fn profile(&mut self, abs: Dimension, diff: Dimension) -> Result<Profile, ConfigError> {
-        let profile = self.text("control.profile")?;
+        let profile = self.text(&key::control::profile)?;
         for (name, profiles) in PROFILE_KEYS {
             let key = format!("control.{name}");
             if self.is_set(&key) && !profiles.contains(&profile) {
@@ -313,46 +325,50 @@ impl B<'_> {
                 return Err(self.err(
                     &key,
                     format!(
-                        "does not apply to control.profile = \"{profile}\"{}; it is for {}",
-                        if self.is_set("control.profile") {
+                        "does not apply to {control_profile} = \"{profile}\"{}; it is for {}",
+                        if self.is_set(&key::control::profile) {
                             ""
                         } else {
                             ", the default"
                         },
-                        kinds.join(" or ")
+                        kinds.join(" or "),
+                        control_profile = key::control::profile
                     ),
                 ));
             }
         }
-        let ctx = format!("for control.profile = \"{profile}\"");
-        let sp = |b: &Self| b.measured_req("control.setpoint", abs, &ctx);
-        let init = |b: &Self| b.measured_req("control.initial", abs, &ctx);
+        let ctx = format!(
+            "for {control_profile} = \"{profile}\"",
+            control_profile = key::control::profile
+        );
+        let sp = |b: &Self| b.measured_req(&key::control::setpoint, abs, &ctx);
+        let init = |b: &Self| b.measured_req(&key::control::initial, abs, &ctx);
         let p = match profile {
             "step" => Profile::Step {
                 initial: init(self)?,
                 value: sp(self)?,
-                at: self.q_def("control.at")?,
+                at: self.q_def(&key::control::at)?,
             },
             "ramp" => Profile::Ramp {
                 from: init(self)?,
                 to: sp(self)?,
-                start: self.q_def("control.at")?,
-                duration: self.q_req("control.ramp_time", &ctx)?,
+                start: self.q_def(&key::control::at)?,
+                duration: self.q_req(&key::control::ramp_time, &ctx)?,
             },
             "sine" => Profile::Sine {
                 offset: sp(self)?,
-                amplitude: self.measured_req("control.amplitude", diff, &ctx)?,
-                frequency: self.q_req("control.frequency", &ctx)?,
-                phase: self.q_def("control.phase")?,
+                amplitude: self.measured_req(&key::control::amplitude, diff, &ctx)?,
+                frequency: self.q_req(&key::control::frequency, &ctx)?,
+                phase: self.q_def(&key::control::phase)?,
             },
             "square" => Profile::Square {
                 low: init(self)?,
                 high: sp(self)?,
-                period: self.q_req("control.period", &ctx)?,
-                duty: self.q_def("control.duty")?,
+                period: self.q_req(&key::control::period, &ctx)?,
+                duty: self.q_def(&key::control::duty)?,
             },
             "table" => {
-                let key = "control.points";
+                let key = &key::control::points;
                 let Some(e) = self.cfg.entry(key) else {
                     return Err(self.err(
                         key,
@@ -383,7 +399,7 @@ impl B<'_> {
                 Profile::Table { points }
             }
             "csv" => {
-                let key = "control.file";
+                let key = &key::control::file;
                 let Some(e) = self.cfg.entry(key) else {
                     return Err(self.err(
                         key,

@@ -7,6 +7,7 @@ use super::points::{
 };
 use super::value::path_of;
 use super::{ConfigError, B};
+use crate::config::key;
 use crate::model::drive::{Drive, Source, Supply};
 use crate::units::{fmt_num, format_quantity, Dimension};
 use std::path::Path;
@@ -244,12 +245,12 @@ impl B<'_> {
             return Err(self.err(
                 &pk,
                 format!(
-                    "a period of {} gives {} current edges within simulation.duration ({}); at most {} are accepted (each restarts the integrator): lengthen the period, shorten the duration or set {table}.count",
+                    "a period of {} gives {} current edges within {duration} ({}); at most {} are accepted (each restarts the integrator): lengthen the period, shorten the duration or set {table}.count",
                     format_quantity(*period, Dimension::Time),
                     fmt_num(edges),
                     format_quantity(duration, Dimension::Time),
                     fmt_num(MAX_DRIVE_EDGES)
-                ),
+                , duration = key::simulation::duration),
             ));
         }
         Ok(())

@@ -2,6 +2,7 @@
 //! quadratic h, or LGH97's lumped C and a).
 
 use super::{ConfigError, B};
+use crate::config::key;
 use crate::model::actuator::ActuatorSpec;
 use crate::model::drive::Drive;
 use crate::model::thermal::{Cooling, Fluid, ZERO_CELSIUS};
@@ -10,7 +11,7 @@ use crate::units::{fmt_num, format_quantity, Dimension};
 
 impl B<'_> {
     pub(super) fn environment(&mut self) -> Result<Environment, ConfigError> {
-        let ak = "environment.ambient";
+        let ak = &key::environment::ambient;
         let ambient = self.q_def(ak)?;
         if ambient > ZERO_CELSIUS + 200.0 {
             self.warn(
@@ -21,51 +22,72 @@ impl B<'_> {
                 ),
             );
         }
-        let fluid = match self.text("environment.medium")? {
+        let fluid = match self.text(&key::environment::medium)? {
             "water" => Fluid::Water,
             "oil" => Fluid::Oil,
             _ => Fluid::Air,
         };
-        let hk = "environment.heat_transfer";
-        let h2k = "environment.heat_transfer_quadratic";
+        let hk = &key::environment::heat_transfer;
+        let h2k = &key::environment::heat_transfer_quadratic;
         let h = self.q(hk)?;
         let h2 = self.q(h2k)?;
         // a still fluid (0, the default) is the natural correlation alone, exactly
-        let flow = self.q_def("environment.flow_speed")?;
+        let flow = self.q_def(&key::environment::flow_speed)?;
         let cooling = match (h, h2) {
             (Some(h0), Some(h2)) => Cooling::Quadratic { h0, h2 },
             (Some(h), None) => Cooling::Constant(h),
             (None, Some(_)) => {
                 return Err(self.err(
                     h2k,
-                    "needs environment.heat_transfer too (it is h0 of h = h0 + h2 T_C²)",
+                    format!(
+                        "needs {} too (it is h0 of h = h0 + h2 T_C²)",
+                        key::environment::heat_transfer
+                    ),
                 ))
             }
             (None, None) if flow != 0.0 => Cooling::Forced { fluid, speed: flow },
             (None, None) => Cooling::Natural(fluid),
         };
-        if h.is_some() && self.is_set("environment.medium") {
+        if h.is_some() && self.is_set(&key::environment::medium) {
             self.warn(
-                "environment.medium",
-                "is not used: environment.heat_transfer replaces the medium's correlation",
+                &key::environment::medium,
+                format!(
+                    "is not used: {} replaces the medium's correlation",
+                    key::environment::heat_transfer
+                ),
             );
         }
-        if h.is_some() && self.is_set("environment.flow_speed") {
+        if h.is_some() && self.is_set(&key::environment::flow_speed) {
             self.warn(
-                "environment.flow_speed",
-                "is not used: environment.heat_transfer replaces the medium's correlations",
+                &key::environment::flow_speed,
+                format!(
+                    "is not used: {} replaces the medium's correlations",
+                    key::environment::heat_transfer
+                ),
             );
         }
-        let ck = "environment.thermal_C";
-        let ak2 = "environment.thermal_a";
+        let ck = &key::environment::thermal_C;
+        let ak2 = &key::environment::thermal_a;
         let lumped = match (self.q(ck)?, self.q(ak2)?) {
             (Some(c), Some(a)) => Some(LumpedThermal { c, a }),
             (None, None) => None,
             (Some(_), None) => {
-                return Err(self.err(ck, "needs environment.thermal_a too: give both or neither"))
+                return Err(self.err(
+                    ck,
+                    format!(
+                        "needs {} too: give both or neither",
+                        key::environment::thermal_a
+                    ),
+                ))
             }
             (None, Some(_)) => {
-                return Err(self.err(ak2, "needs environment.thermal_C too: give both or neither"))
+                return Err(self.err(
+                    ak2,
+                    format!(
+                        "needs {} too: give both or neither",
+                        key::environment::thermal_C
+                    ),
+                ))
             }
         };
         let env = Environment {
@@ -90,7 +112,7 @@ impl B<'_> {
         let rise = l.c * i * i * duty / l.a;
         if i != 0.0 && !(1.0..=500.0).contains(&rise) {
             self.warn(
-                "environment.thermal_C",
+                &key::environment::thermal_C,
                 format!(
                     "C i²/a = {} K for {} A per fibre{}, outside 1–500 K",
                     fmt_num(rise),

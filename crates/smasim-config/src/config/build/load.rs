@@ -2,20 +2,27 @@
 
 use super::super::schema::MAX_DAMPER_RELAXATIONS;
 use super::{ConfigError, B};
+use crate::config::key;
 use crate::model::load::{Inertia, Load};
 use crate::scenario::Scenario;
 use crate::units::{fmt_num, format_quantity, Dimension};
 
 impl B<'_> {
     pub(super) fn load(&mut self, kind: &str) -> Result<Load, ConfigError> {
-        self.check_applies("load", "load.kind", kind)?;
+        self.check_applies("load", &key::load::kind, kind)?;
         Ok(match kind {
             "force" => Load::Force {
-                force: self.q_req("load.force", "for load.kind = \"force\"")?,
+                force: self.q_req(
+                    &key::load::force,
+                    &format!("for {} = \"force\"", key::load::kind),
+                )?,
             },
             "spring" => Load::Spring {
-                stiffness: self.q_req("load.stiffness", "for load.kind = \"spring\"")?,
-                preload: self.q_def("load.preload")?,
+                stiffness: self.q_req(
+                    &key::load::stiffness,
+                    &format!("for {} = \"spring\"", key::load::kind),
+                )?,
+                preload: self.q_def(&key::load::preload)?,
             },
             "antagonist" => Load::Antagonist,
             "blocked" => Load::Blocked,
@@ -24,17 +31,17 @@ impl B<'_> {
     }
 
     pub(super) fn inertia(&mut self) -> Result<Option<Inertia>, ConfigError> {
-        if !self.cfg.is_set("load.mass") {
-            if self.cfg.is_set("load.damping") {
+        if !self.cfg.is_set(&key::load::mass) {
+            if self.cfg.is_set(&key::load::damping) {
                 return Err(self.err(
-                    "load.damping",
-                    "a damper needs a moving mass: set load.mass too",
+                    &key::load::damping,
+                    format!("a damper needs a moving mass: set {} too", key::load::mass),
                 ));
             }
             return Ok(None);
         }
-        let mass = self.q_req("load.mass", "")?;
-        let damping = self.q_def("load.damping")?;
+        let mass = self.q_req(&key::load::mass, "")?;
+        let damping = self.q_def(&key::load::damping)?;
         let inertia = Inertia { mass, damping };
         inertia
             .validate()
@@ -56,17 +63,20 @@ impl B<'_> {
         let relaxations = scenario.simulation.duration / tau;
         if relaxations > MAX_DAMPER_RELAXATIONS {
             return Err(self.err(
-                "load.damping",
+                &key::load::damping,
                 format!(
-                    "with load.mass {} it relaxes the output's velocity in M/c = {}, {} times within \
-                     simulation.duration ({}); at most {} are accepted (the integrator resolves each): \
-                     an output this overdamped moves quasi-statically, so leave out load.mass and \
-                     load.damping, or shorten the duration",
+                    "with {mass} {} it relaxes the output's velocity in M/c = {}, {} times within \
+                     {duration} ({}); at most {} are accepted (the integrator resolves each): \
+                     an output this overdamped moves quasi-statically, so leave out {mass} and \
+                     {damping}, or shorten the duration",
                     format_quantity(inertia.mass, Dimension::Mass),
                     format_quantity(tau, Dimension::Time),
                     fmt_num(relaxations),
                     format_quantity(scenario.simulation.duration, Dimension::Time),
-                    fmt_num(MAX_DAMPER_RELAXATIONS)
+                    fmt_num(MAX_DAMPER_RELAXATIONS),
+                    mass = key::load::mass,
+                    duration = key::simulation::duration,
+                    damping = key::load::damping
                 ),
             ));
         }

@@ -3,15 +3,16 @@
 
 use super::super::presets::preset;
 use super::{ConfigError, B};
+use crate::config::key;
 use crate::model::material::{self, Material};
 use crate::model::thermal::ZERO_CELSIUS;
 use crate::units::{format_quantity, Dimension};
 
 impl B<'_> {
     pub(super) fn material(&mut self) -> Result<Material, ConfigError> {
-        let name = self.text("material.preset")?;
+        let name = self.text(&key::material::preset)?;
         let mut m = preset(name)
-            .ok_or_else(|| self.err("material.preset", format!("no preset \"{name}\"")))?
+            .ok_or_else(|| self.err(&key::material::preset, format!("no preset \"{name}\"")))?
             .material;
         for (field, _) in material::FIELDS {
             let key = format!("material.{field}");
@@ -74,10 +75,10 @@ impl B<'_> {
     /// (PHYSICS §3.6): a plateau slope 0 < E_T < E_M and E_D ≤ E_M.
     pub(super) fn transformation_law(&self, m: &Material) -> Result<(), ConfigError> {
         let p = |v: f64| format_quantity(v, Dimension::Pressure);
-        let why = "for simulation.sublayers = \"transformation\" (the detwinning strain D(σ) = ε_M(σ) − σ/E_M must rise with σ)";
+        let why = format!("for {} = \"transformation\" (the detwinning strain D(σ) = ε_M(σ) − σ/E_M must rise with σ)", key::simulation::sublayers);
         if !(m.plateau_modulus > 0.0 && m.plateau_modulus < m.martensite_modulus) {
             return Err(self.err(
-                "material.plateau_modulus",
+                &key::material::plateau_modulus,
                 format!(
                     "must be above 0 and below martensite_modulus ({}) {why}, found {}",
                     p(m.martensite_modulus),
@@ -87,7 +88,7 @@ impl B<'_> {
         }
         if m.detwinned_modulus > m.martensite_modulus {
             return Err(self.err(
-                "material.detwinned_modulus",
+                &key::material::detwinned_modulus,
                 format!(
                     "must not be above martensite_modulus ({}) {why}, found {}",
                     p(m.martensite_modulus),

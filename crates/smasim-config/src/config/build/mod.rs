@@ -2,9 +2,10 @@
 //! part is built and checked where it is read, at the key it came from; [`build`] adds the checks
 //! across parts.
 
-use super::keydoc::{KeyDoc, KeyKind};
+use super::keydoc::{Key, KeyDoc, KeyKind};
 use super::schema::MAX_DRIVE_POINTS;
 use super::{key_doc, Config, ConfigError, Raw};
+use crate::config::key;
 use crate::error::Invalid;
 use crate::model::constitutive::Sublayers;
 use crate::scenario::{Antagonist, Ends, Scenario};
@@ -70,27 +71,51 @@ enum Side {
     Antagonist,
 }
 
+impl Side {
+    /// The key of this side for the main side's `k`: `k` itself, or the antagonist's copy of it
+    /// (a key the antagonist has no copy of is the same for both).
+    fn key(self, k: Key) -> Key {
+        match self {
+            Side::Main => k,
+            Side::Antagonist => k.antagonist().unwrap_or(k),
+        }
+    }
+}
+
 /// Where the keys of one actuator come from: its own table, or for an antagonist of the main
 /// actuator's kind, the main actuator's key when its own is unset.
 struct ActuatorKeys<'a> {
     cfg: &'a Config,
+    side: Side,
     table: &'static str,
     kind: &'static str,
-    /// The key the kind came from (`actuator.kind` for an antagonist without its own).
-    kind_src: &'static str,
+    /// The key the kind came from (the main actuator's for an antagonist without its own).
+    kind_src: Key,
     copy: bool,
     /// The keys the memorized length is given by.
-    prestrain: String,
-    free_stroke: String,
+    prestrain: Key,
+    free_stroke: Key,
 }
 
 impl ActuatorKeys<'_> {
-    fn src(&self, name: &str) -> String {
-        let own = format!("{}.{name}", self.table);
+    /// The key the value of `k` (a key of `[actuator]`) is read from for this actuator.
+    fn src(&self, k: Key) -> Key {
+        let own = self.side.key(k);
         if self.copy && self.cfg.entry(&own).is_none() {
-            format!("actuator.{name}")
+            k
         } else {
             own
+        }
+    }
+
+    /// As [`Self::src`], for a field of the actuator the core names.
+    fn src_of(&self, field: &str) -> String {
+        match key::ALL
+            .iter()
+            .find(|k| k.table() == key::actuator::kind.table() && k.name() == field)
+        {
+            Some(k) => self.src(*k).to_string(),
+            None => format!("{}.{field}", self.table),
         }
     }
 }
@@ -109,7 +134,7 @@ pub(crate) fn build(cfg: &Config, read: &super::FileReader<'_>) -> Result<Built,
         warnings: Vec::new(),
     };
     let material = b.material()?;
-    let load_kind = b.text("load.kind")?;
+    let load_kind = b.text(&key::load::kind)?;
     if load_kind != "antagonist" {
         b.no_antagonist(load_kind)?;
     }
@@ -155,7 +180,7 @@ pub(crate) fn build(cfg: &Config, read: &super::FileReader<'_>) -> Result<Built,
     // every part was checked where it was built; this adds the checks across parts
     scenario.validate().map_err(|e| {
         b.located(&e, |f| match (e.part, f) {
-            ("actuator", "paths") => "electrical.paths".to_string(),
+            ("actuator", "paths") => key::electrical::paths.to_string(),
             (part, f) => format!("{part}.{f}"),
         })
     })?;
@@ -169,7 +194,7 @@ pub(crate) fn build(cfg: &Config, read: &super::FileReader<'_>) -> Result<Built,
     let control = b.control(&scenario)?;
     if control.is_some() && matches!(scenario.simulation.ends, Ends::Clamped { .. }) {
         return Err(b.err(
-            "actuator.ends",
+            &key::actuator::ends,
             "\"clamped\" runs as a whole simulation, not stepped by a [control] loop; use ends = \"insulated\" (the lumped wire) with [control]",
         ));
     }
@@ -411,7 +436,8 @@ impl<'a> B<'a> {
             });
         let msg = |t: &str| {
             format!(
-                "[{t}] is only allowed with load.kind = \"antagonist\" (load.kind is \"{load_kind}\")"
+                "[{t}] is only allowed with {kind} = \"antagonist\" ({kind} is \"{load_kind}\")",
+                kind = key::load::kind
             )
         };
         if let Some((k, _)) = first {

@@ -4,6 +4,7 @@
 use super::super::schema::{MAX_DRIVE_POINTS, MIN_TEMPERATURE, NITI_MELTING_POINT};
 use super::super::Raw;
 use super::value::{quantity_of, within_limits};
+use crate::config::key;
 use crate::units::{self, fmt_num, format_quantity, Dimension};
 
 /// (time s, current A) pairs of a table drive.
@@ -137,9 +138,9 @@ pub(super) fn point_limits(v: f64, d: Dimension) -> Result<f64, String> {
         };
     }
     let key = if d == Dimension::Time {
-        "drive.start"
+        &key::drive::start
     } else {
-        "drive.current"
+        &key::drive::current
     };
     within_limits(key, v, d)
         .map(|()| v)

@@ -3,7 +3,8 @@
 
 use super::super::presets::preset;
 use super::super::schema::MAX_FORCED_STEPS;
-use super::{ConfigError, B};
+use super::{ConfigError, Side, B};
+use crate::config::key;
 use crate::model::constitutive::Sublayers;
 use crate::model::phase::{KineticsKind, IKUTA_KAPPA};
 use crate::scenario::{Ends, SimulationSettings};
@@ -11,37 +12,38 @@ use crate::units::{fmt_num, format_quantity, Dimension};
 
 impl B<'_> {
     pub(super) fn simulation(&mut self) -> Result<SimulationSettings, ConfigError> {
-        let duration = self.q_def("simulation.duration")?;
-        let ok = "simulation.output_interval";
+        let duration = self.q_def(&key::simulation::duration)?;
+        let ok = &key::simulation::output_interval;
         let output_interval = match self.q(ok)? {
             Some(v) => v,
             // the declared default, or the duration if that is shorter
             None => self.default_of(ok)?.min(duration),
         };
-        let rtol = self.q_def("simulation.rtol")?;
-        let atol_temperature = self.q_def("simulation.atol_temperature")?;
-        let mk = "simulation.max_step";
+        let rtol = self.q_def(&key::simulation::rtol)?;
+        let atol_temperature = self.q_def(&key::simulation::atol_temperature)?;
+        let mk = &key::simulation::max_step;
         let max_step = self.q(mk)?.unwrap_or(f64::INFINITY);
-        let max_temperature = self.q_def("simulation.max_temperature")?;
-        let max_steps = self.int_def("simulation.max_steps")? as u64;
+        let max_temperature = self.q_def(&key::simulation::max_temperature)?;
+        let max_steps = self.int_def(&key::simulation::max_steps)? as u64;
         // the registry's law of that name (`text` admits only its names), with its defaults
-        let chosen = KineticsKind::from_name(self.text("simulation.kinetics")?);
+        let chosen = KineticsKind::from_name(self.text(&key::simulation::kinetics)?);
         let kinetics = match chosen {
             Some(KineticsKind::Ikuta { .. }) | None => {
                 // unset: the preset's (`[preset] kappa`), else Ikuta's 6.2
-                let name = self.text("material.preset")?;
+                let name = self.text(&key::material::preset)?;
                 let default = preset(name).and_then(|p| p.kappa).unwrap_or(IKUTA_KAPPA);
                 KineticsKind::Ikuta {
-                    kappa: self.q("simulation.kappa")?.unwrap_or(default),
+                    kappa: self.q(&key::simulation::kappa)?.unwrap_or(default),
                 }
             }
             Some(other) => {
-                if self.is_set("simulation.kappa") {
+                if self.is_set(&key::simulation::kappa) {
                     return Err(self.err(
-                        "simulation.kappa",
+                        &key::simulation::kappa,
                         format!(
-                            "does not apply to simulation.kinetics = \"{}\"; it is for \"ikuta\"",
-                            other.name()
+                            "does not apply to {kinetics} = \"{}\"; it is for \"ikuta\"",
+                            other.name(),
+                            kinetics = key::simulation::kinetics
                         ),
                     ));
                 }
@@ -49,10 +51,10 @@ impl B<'_> {
             }
         };
         // unset: the preset's law (`[preset] sublayers` in its data file)
-        let sublayers_name = if self.is_set("simulation.sublayers") {
-            self.text("simulation.sublayers")?
+        let sublayers_name = if self.is_set(&key::simulation::sublayers) {
+            self.text(&key::simulation::sublayers)?
         } else {
-            let name = self.text("material.preset")?;
+            let name = self.text(&key::material::preset)?;
             preset(name).map_or("parallel", |p| p.sublayers)
         };
         let sublayers = match sublayers_name {
@@ -83,24 +85,24 @@ impl B<'_> {
             return Err(self.err(
                 ok,
                 format!(
-                    "the trace would have {} rows (simulation.duration / simulation.output_interval); at most {} are accepted (the trace is held in memory for the summary and plots): raise the interval to at least {}",
+                    "the trace would have {} rows ({duration} / {output_interval}); at most {} are accepted (the trace is held in memory for the summary and plots): raise the interval to at least {}",
                     fmt_num(rows.round()),
                     fmt_num(max_rows),
                     format_quantity(duration / max_rows, Dimension::Time)
-                ),
+                , duration = key::simulation::duration, output_interval = key::simulation::output_interval),
             ));
         }
         if duration / max_step > MAX_FORCED_STEPS {
             return Err(self.err(
                 mk,
                 format!(
-                    "{} forces {} steps over simulation.duration ({}); at most {} are accepted: raise it to at least {}",
+                    "{} forces {} steps over {duration} ({}); at most {} are accepted: raise it to at least {}",
                     format_quantity(max_step, Dimension::Time),
                     fmt_num((duration / max_step).round()),
                     format_quantity(duration, Dimension::Time),
                     fmt_num(MAX_FORCED_STEPS),
                     format_quantity(duration / MAX_FORCED_STEPS, Dimension::Time)
-                ),
+                , duration = key::simulation::duration),
             ));
         }
         Ok(settings)
@@ -109,28 +111,29 @@ impl B<'_> {
     /// `actuator.ends`, `actuator.end_temperature` and `simulation.axial_nodes` (PHYSICS §1.9): the
     /// last two only with clamped ends, and only the driven wire's ends may be clamped.
     fn ends(&mut self) -> Result<Ends, ConfigError> {
-        for key in ["antagonist.ends", "antagonist.end_temperature"] {
-            if self.is_set(key) {
+        for k in [key::actuator::ends, key::actuator::end_temperature] {
+            let k = Side::Antagonist.key(k);
+            if self.is_set(&k) {
                 return Err(self.err(
-                    key,
+                    &k,
                     "clamped ends are modelled on the driven wire alone (under a dead weight or no load); an antagonist keeps the lumped model",
                 ));
             }
         }
-        let clamped = self.text("actuator.ends")? == "clamped";
+        let clamped = self.text(&key::actuator::ends)? == "clamped";
         if !clamped {
-            for key in ["actuator.end_temperature", "simulation.axial_nodes"] {
-                if self.is_set(key) {
+            for k in [key::actuator::end_temperature, key::simulation::axial_nodes] {
+                if self.is_set(&k) {
                     return Err(self.err(
-                        key,
-                        "applies with actuator.ends = \"clamped\" only (the ends are insulated, the default)",
+                        &k,
+                        format!("applies with {} = \"clamped\" only (the ends are insulated, the default)", key::actuator::ends),
                     ));
                 }
             }
             return Ok(Ends::Insulated);
         }
-        let temperature = self.q("actuator.end_temperature")?;
-        let nodes = self.int_def("simulation.axial_nodes")? as usize;
+        let temperature = self.q(&key::actuator::end_temperature)?;
+        let nodes = self.int_def(&key::simulation::axial_nodes)? as usize;
         Ok(Ends::Clamped { temperature, nodes })
     }
 }

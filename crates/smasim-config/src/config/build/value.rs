@@ -4,6 +4,7 @@
 use super::super::schema::{self, integer_bounds};
 use super::super::{canonical, limits};
 use super::super::{key_doc, suggest, KeyKind, Raw};
+use crate::config::key;
 use crate::units::{self, fmt_num, Dimension, Parsed};
 
 pub(super) fn integer_value(raw: &Raw) -> Option<i64> {
@@ -61,7 +62,7 @@ pub(super) fn quantity_of(raw: &Raw, d: Dimension) -> Result<Parsed, String> {
 pub const STANDARD_GRAVITY: f64 = 9.80665;
 
 /// Force keys that also take a mass, read as its weight m g_n (`load.force = "500 g"` is 4.903 N).
-pub const WEIGHT_KEYS: &[&str] = &["load.force"];
+pub const WEIGHT_KEYS: &[&str] = &[key::load::force.as_str()];
 
 /// What a weight key's error says it expects.
 pub(super) const FORCE_OR_MASS: &str =
