@@ -17,7 +17,7 @@ pub fn quantity_in(flag: &str, text: &str, dim: Dimension, lo: f64, hi: f64) -> 
     within(flag, text, quantity(flag, text, dim)?, dim, lo, hi)
 }
 
-/// A force or a hanging mass (its weight m g_n, as a configuration's `load.force` takes it), N,
+/// A force or a hanging mass (its weight m g_n, as a configuration's `[load] force` takes it), N,
 /// within [lo, hi]; the error names the option.
 pub fn force_in(flag: &str, text: &str, lo: f64, hi: f64) -> Result<f64, Error> {
     let v = smasim_config::config::force_or_weight(text)

@@ -22,7 +22,7 @@ pub enum Source {
 #[derive(Debug, Clone, PartialEq)]
 pub struct SimulateRequest {
     pub source: Source,
-    /// A material preset in place of the configuration's (`material.preset`).
+    /// A material preset in place of the configuration's (`[material] preset`).
     pub preset: Option<String>,
     /// Overrides by dotted key, `key=value` in the configuration's units (`--set`).
     pub set: Vec<String>,

@@ -278,7 +278,7 @@ pub struct Point {
 pub enum Gap {
     /// The point failed (its configuration, check or run; `Point::error` says why).
     Failed,
-    /// The run ended (simulation.duration) before the stroke reached 90 % of its largest value,
+    /// The run ended ([simulation] duration) before the stroke reached 90 % of its largest value,
     /// or fell back under 10 % of it; or no drive edge starts or ends it.
     NotReached,
     /// The actuator hardly moves (its largest stroke is under [`MIN_RISE_STROKE`] of its free

@@ -20,9 +20,9 @@ pub const HOT_WARNING_TEMPERATURE: f64 = 200.0 + ZERO_CELSIUS;
 /// The steady temperature rise the comparisons' nominal current produces, K.
 pub const NOMINAL_STEADY_RISE: f64 = 200.0;
 
-/// Default `simulation.max_temperature`: 500 °C, NiTi's shape-setting (annealing) temperature; above
+/// Default `[simulation] max_temperature`: 500 °C, NiTi's shape-setting (annealing) temperature; above
 /// it the trained shape and the transformation temperatures change within minutes (and oxide and
 /// insulation fail), so a run that gets there describes a destroyed actuator. K.
 pub const DEFAULT_MAX_TEMPERATURE: f64 = 500.0 + ZERO_CELSIUS;
-/// Default `simulation.max_steps`: ten million steps, about a minute of work.
+/// Default `[simulation] max_steps`: ten million steps, about a minute of work.
 pub const DEFAULT_MAX_STEPS: u64 = 10_000_000;

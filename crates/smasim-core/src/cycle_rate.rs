@@ -4,7 +4,7 @@
 //!
 //! # What is kept and what is varied
 //! The pulse is kept: its amplitude (current, voltage or power, through the configured supply) and
-//! its on-time (`drive.width` of a pulse, `drive.duty × drive.period` of a PWM). Only the off-time
+//! its on-time (`[drive] width` of a pulse, `[drive] duty × [drive] period` of a PWM). Only the off-time
 //! shrinks as the frequency rises, f = 1/(t_on + t_off). Heating is set by the pulse; what limits the
 //! rate is cooling, and keeping the duty instead would shorten the heating too and mix both limits.
 //!

@@ -9,7 +9,7 @@
 //!   ε_t ← ε_t ξ₁/ξ₀ while it reverts;
 //! - the strain is the law's at (σ, ξ, ε_t) ([`Constitutive::strain_with`]).
 //!
-//! This is what `simulate` computes for the same rig with `drive.source = "temperature"` and a dead
+//! This is what `simulate` computes for the same rig with `[drive] source = "temperature"` and a dead
 //! weight, to its integration tolerance (the tests compare the two), at a small fraction of the cost:
 //! an isobaric fit evaluates it hundreds of times.
 

@@ -30,7 +30,7 @@ pub struct Environment {
     pub lumped: Option<LumpedThermal>,
 }
 
-/// The antagonist of a `load.kind = "antagonist"` scenario.
+/// The antagonist of a `[load] kind = "antagonist"` scenario.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Antagonist {
     pub actuator: ActuatorSpec,
@@ -42,7 +42,7 @@ pub struct Antagonist {
 
 pub use crate::constants::{DEFAULT_MAX_STEPS, DEFAULT_MAX_TEMPERATURE};
 
-/// Most axial nodes of a clamped wire's half-length (`simulation.axial_nodes`).
+/// Most axial nodes of a clamped wire's half-length (`[simulation] axial_nodes`).
 pub const MAX_AXIAL_NODES: usize = 64;
 /// Fewest axial nodes of a clamped wire's half-length.
 pub const MIN_AXIAL_NODES: usize = 4;

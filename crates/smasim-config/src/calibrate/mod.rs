@@ -25,10 +25,10 @@ use smasim_core::fit::{least_squares_observed, Bound, FitError, Options, Solutio
 use std::time::Instant;
 
 /// The material parameters an isobaric fit varies by default under the transformation-strain law
-/// (`simulation.sublayers = "transformation"`, the Flexinol presets' default, PHYSICS §3.6), where
+/// (`[simulation] sublayers = "transformation"`, the Flexinol presets' default, PHYSICS §3.6), where
 /// an isobaric cycle is ε = c(ξ) σ + ξ H(σ) + offset: the transformation temperatures (so the band
-/// widths), the stress slopes (the finish/start boundaries' own slopes, `material.stress_slope_austenite_finish` and
-/// `material.stress_slope_martensite_start`, join by name: a band that widens with stress, PHYSICS §2.1), and H(σ) = H_sat (1 − exp(−σ/σ_H)) through H_sat and σ_H (σ_H needs
+/// widths), the stress slopes (the finish/start boundaries' own slopes, `[material] stress_slope_austenite_finish` and
+/// `[material] stress_slope_martensite_start`, join by name: a band that widens with stress, PHYSICS §2.1), and H(σ) = H_sat (1 − exp(−σ/σ_H)) through H_sat and σ_H (σ_H needs
 /// stresses below about 3 σ_H, where H has not saturated, else it is reported unidentified).
 ///
 /// The reference stress σ_ref is not fitted: the temperatures enter only as T − (σ − σ_ref)/C, so
@@ -111,7 +111,7 @@ impl From<CalibrationError> for crate::Error {
 /// One fitted quantity: a configuration key (or a per-file offset, which is not one).
 #[derive(Debug, Clone, PartialEq)]
 pub struct Fitted {
-    /// Configuration key (`material.austenite_start`) or `offset[FILE]`.
+    /// Configuration key (`[material] austenite_start`) or `offset[FILE]`.
     pub key: String,
     pub dimension: Dimension,
     /// SI unit ("" for a pure number).
@@ -189,7 +189,7 @@ pub struct Request {
 }
 
 impl Request {
-    /// `KEY` or `KEY=LOW..HIGH` with the bounds in the key's units (`material.austenite_start=60C..80C`
+    /// `KEY` or `KEY=LOW..HIGH` with the bounds in the key's units (`austenite_start` of `[material]` as `KEY=60C..80C`
     /// or plain SI numbers).
     pub fn parse(text: &str) -> Result<Request, CalibrationError> {
         let (key, range) = match text.split_once('=') {

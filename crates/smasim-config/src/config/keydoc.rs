@@ -19,17 +19,17 @@ pub enum KeyKind {
     Points,
     /// `true` or `false`.
     Bool,
-    /// A quantity in the units of `control.measure` (m, N, K, Ω, or m for a calibrated
+    /// A quantity in the units of `[control] measure` (m, N, K, Ω, or m for a calibrated
     /// resistance); `true`: a difference (a temperature difference for measure = "temperature").
     Measured(bool),
-    /// An array of `[time, value]` pairs, the value in the units of `control.measure`.
+    /// An array of `[time, value]` pairs, the value in the units of `[control] measure`.
     Series,
 }
 
 /// The declaration of one key.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct KeyDoc {
-    /// Dotted path, e.g. `actuator.fiber_diameter`.
+    /// Dotted path, `table.name` (the text of its [`Key`]).
     pub key: &'static str,
     pub kind: KeyKind,
     /// SI unit a plain number is taken in ("" when none).
@@ -39,13 +39,13 @@ pub struct KeyDoc {
     pub default: &'static str,
     /// One-line meaning.
     pub doc: &'static str,
-    /// The kinds of its table's `kind` key it applies to (`["woven"]` for `actuator.disks`); empty:
+    /// The kinds of its table's `kind` key it applies to (`["woven"]` for `[actuator] disks`); empty:
     /// every kind (or a table without kinds). A key set for another kind is an error.
     pub applies: &'static [&'static str],
     /// The accepted magnitude (for an integer key, the accepted range); None: unbounded.
     pub limits: Option<Limits>,
     /// Its words on an axis or in a column when its last name alone would be unclear
-    /// (`actuator.length` is not the fibre's); None: the last name in words.
+    /// (`[actuator] length` is not the fibre's); None: the last name in words.
     pub label: Option<&'static str>,
     /// A dimensionless value shown in % (a strain, a duty cycle).
     pub percent: bool,

@@ -1,6 +1,6 @@
 //! The configuration layer: the only place that knows the file format.
 //!
-//! A TOML file (or text) is read into a flat map of dotted keys (`actuator.disks`), each with its
+//! A TOML file (or text) is read into a flat map of dotted keys (`[actuator] disks`), each with its
 //! value and where it came from (file and line, or a `--set KEY=VALUE`). Unknown tables and keys
 //! are rejected at once. [`Config::build`] then validates every value against the [`schema`] and
 //! produces the typed, SI [`crate::scenario::Scenario`], plus warnings about doubtful values.
@@ -13,8 +13,9 @@
 //!     None,
 //! )
 //! .unwrap();
-//! cfg.set("drive.kind=constant").unwrap();
-//! cfg.set("drive.current=200 mA").unwrap();
+//! use smasim_config::key;
+//! cfg.set(&format!("{}=constant", key::drive::kind)).unwrap();
+//! cfg.set(&format!("{}=200 mA", key::drive::current)).unwrap();
 //! let built = cfg.build().unwrap();
 //! assert_eq!(built.scenario.drive, smasim_core::model::drive::Drive::Constant { current: 0.2 });
 //! ```
@@ -57,7 +58,7 @@ use std::path::{Path, PathBuf};
 
 /// Bad input: where it is (file and line, or the `--set` that gave it), which key, and what is wrong.
 ///
-/// Displays as `FILE:LINE: key `actuator.notches`: expected an integer >= 2, found 1`, leaving out
+/// Displays as `FILE:LINE: key `TABLE.NAME`: expected an integer >= 2, found 1`, leaving out
 /// the parts it lacks; for a `--set` origin `FILE` is `--set KEY=VALUE`.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 #[error("{}", self.render())]
@@ -125,7 +126,7 @@ fn canonical(key: &str) -> String {
     }
 }
 
-/// The typed parameter of a configuration key (`wire.diameter` is `actuator.diameter`), if the
+/// The typed parameter of a configuration key (`wire.NAME` is `actuator.NAME`), if the
 /// key is one of [`Param::ALL`]: the one map from keys to parameters is [`Param::key`].
 pub fn param(key: &str) -> Option<Param> {
     Param::from_key(&canonical(key))
@@ -183,8 +184,8 @@ impl Config {
         self.base_dir.as_deref()
     }
 
-    /// Validates every value and builds the scenario, reading the files it names (`drive.file`,
-    /// `control.file`) from the filesystem with [`read_input`]: the edge's form of
+    /// Validates every value and builds the scenario, reading the files it names (`[drive] file`,
+    /// `[control] file`) from the filesystem with [`read_input`]: the edge's form of
     /// [`Config::build_with`].
     pub fn build(&self) -> Result<Built, ConfigError> {
         self.build_with(&read_input)

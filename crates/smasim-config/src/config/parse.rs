@@ -60,7 +60,7 @@ pub(super) fn to_raw(v: &Spanned<DeValue<'_>>, text: Option<&Lines>) -> Raw {
 }
 
 impl Config {
-    /// Reads a configuration file; its directory is the base of relative paths (`drive.file`).
+    /// Reads a configuration file; its directory is the base of relative paths (`[drive] file`).
     pub fn from_file(path: &Path) -> Result<Config, ConfigError> {
         let name = path.display().to_string();
         let text = read_input(path).map_err(|e| ConfigError {

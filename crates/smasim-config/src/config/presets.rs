@@ -14,10 +14,10 @@ pub struct Preset {
     pub material: Material,
     /// Provenance: the source, then the notes (assumptions, alternatives).
     pub source: String,
-    /// The stress–strain law `simulation.sublayers` defaults to with this preset (`[preset] sublayers`,
+    /// The stress–strain law `[simulation] sublayers` defaults to with this preset (`[preset] sublayers`,
     /// default "parallel").
     pub sublayers: &'static str,
-    /// The Ikuta steepness κ `simulation.kappa` defaults to with this preset (`[preset] kappa`), if any.
+    /// The Ikuta steepness κ `[simulation] kappa` defaults to with this preset (`[preset] kappa`), if any.
     pub kappa: Option<f64>,
 }
 
@@ -58,7 +58,7 @@ const FILES: &[(&str, &str)] = &[
     ),
 ];
 
-/// Every preset, in the order of `material.preset`'s allowed values.
+/// Every preset, in the order of `[material] preset`'s allowed values.
 pub fn presets() -> Vec<Preset> {
     static ALL: OnceLock<Vec<Preset>> = OnceLock::new();
     ALL.get_or_init(|| {

@@ -79,6 +79,6 @@ pub(crate) enum Origin {
 pub(crate) struct Entry {
     pub(crate) value: Raw,
     pub(crate) origin: Origin,
-    /// The key as the user wrote it (`wire.diameter` for `actuator.diameter` given in `[wire]`).
+    /// The key as the user wrote it (`wire.diameter` for the actuator's diameter given in `[wire]`).
     pub(crate) written: String,
 }

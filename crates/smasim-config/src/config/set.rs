@@ -12,7 +12,7 @@ use toml::de::DeValue;
 
 impl Config {
     /// Overrides one value: `"KEY=VALUE"`, VALUE read as a TOML value if it is one, else as a bare
-    /// string (`actuator.disks=12`, `environment.medium=water`, `environment.heat_transfer=150 W/m^2/K`).
+    /// string (`TABLE.NAME=VALUE`: a disk count `=12`, a medium `=water`, a heat transfer `=150 W/m^2/K`).
     pub fn set(&mut self, assignment: &str) -> Result<(), ConfigError> {
         let fail = |key: Option<String>, message: String| ConfigError {
             file: format!("--set {assignment}"),

@@ -588,7 +588,7 @@ fn apply(sim: &mut Simulation, spec: &ControlSpec, k: usize, u: f64, t: f64) -> 
     sim.set_drive(k, drive)
 }
 
-/// Runs the closed loop on a scenario from t = 0 to `simulation.duration` (the scenario's own
+/// Runs the closed loop on a scenario from t = 0 to `[simulation] duration` (the scenario's own
 /// drives of the controlled sides are replaced from the first tick).
 pub fn run(sc: &Scenario, spec: &ControlSpec) -> Result<ClosedLoop> {
     spec.validate_for(sc)?;

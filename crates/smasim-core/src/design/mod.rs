@@ -297,7 +297,7 @@ pub enum NotchDiameters {
 }
 
 /// The stress–strain law and kinetics that design runs simulate: what a configuration's
-/// `simulation.sublayers` and `simulation.kappa` build to (a preset's `[preset] sublayers` and `kappa`
+/// `[simulation] sublayers` and `[simulation] kappa` build to (a preset's `[preset] sublayers` and `kappa`
 /// when unset, [`Model::default`] the parallel law and Ikuta's κ = 6.2).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Model {
@@ -316,7 +316,7 @@ impl Default for Model {
 }
 
 impl Model {
-    /// `simulation.sublayers`'s name of the law.
+    /// `[simulation] sublayers`'s name of the law.
     pub fn sublayers_name(&self) -> &'static str {
         use crate::model::constitutive::Sublayers;
         match self.sublayers {

@@ -175,7 +175,7 @@ pub fn divisors(n: u32) -> Vec<u32> {
 
 impl ActuatorSpec {
     /// Checks the actuator (fields named as in the `[actuator]` table; `paths` is
-    /// `electrical.paths`): positive diameters and lengths, at least 2 disks and notches, an
+    /// `[electrical] paths`): positive diameters and lengths, at least 2 disks and notches, an
     /// offset angle in (0, 180°], a non-negative disk thickness, a positive memorized length,
     /// non-negative cell springs, and a number of parallel paths that divides the fibres.
     pub fn validate(&self) -> Result<(), Invalid> {

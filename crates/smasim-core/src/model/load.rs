@@ -70,7 +70,7 @@ impl Load {
 }
 
 impl Inertia {
-    /// Checks the output's dynamics (`load.mass` > 0, `load.damping` ≥ 0, both finite).
+    /// Checks the output's dynamics (`[load] mass` > 0, `[load] damping` ≥ 0, both finite).
     pub fn validate(&self) -> Result<(), Invalid> {
         check::positive("load", "mass", self.mass, Dimension::Mass)?;
         check::finite("load", "mass", self.mass, Dimension::Mass)?;

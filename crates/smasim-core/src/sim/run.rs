@@ -124,7 +124,7 @@ pub struct Simulation {
 }
 
 /// The largest magnitudes [`Simulation::set_current`] takes: a configuration's bounds of
-/// `drive.current`, `drive.voltage` and `drive.power`.
+/// `[drive] current`, `[drive] voltage` and `[drive] power`.
 const MAX_SET_CURRENT: f64 = 1e4;
 const MAX_SET_VOLTAGE: f64 = 1e5;
 const MAX_SET_POWER: f64 = 1e6;
@@ -211,7 +211,7 @@ impl Simulation {
         self.t
     }
 
-    /// The end of the run (`simulation.duration`), s.
+    /// The end of the run (`[simulation] duration`), s.
     pub fn duration(&self) -> f64 {
         self.duration
     }

@@ -3,6 +3,7 @@
 
 use super::common::{eng, print_json, warn_all, ScenarioArgs};
 use clap::Args;
+use smasim::config::key;
 
 #[derive(Debug, Args)]
 pub struct CheckArgs {
@@ -11,11 +12,13 @@ pub struct CheckArgs {
     /// Print one JSON document on stdout
     #[arg(long)]
     pub json: bool,
-    /// Also find the highest frequency at which a train of the configured pulse (drive.kind =
-    /// "pulse" or "pwm": its amplitude and on-time kept, the off-time shortened) makes every cycle
-    /// reach 90 % of the full stroke and return to within 10 % of it (by simulation; JSON:
-    /// "max_frequency")
-    #[arg(long)]
+    #[arg(long, help = format!(
+        "Also find the highest frequency at which a train of the configured pulse ({} = \"pulse\" \
+         or \"pwm\": its amplitude and on-time kept, the off-time shortened) makes every cycle reach \
+         90 % of the full stroke and return to within 10 % of it (by simulation; JSON: \
+         \"max_frequency\")",
+        key::drive::kind
+    ))]
     pub max_frequency: bool,
 }
 

@@ -1,6 +1,7 @@
 //! Arguments and helpers shared by the subcommands.
 
 use clap::Args;
+use smasim::config::key;
 use smasim::config::Config;
 use smasim::scenario::Scenario;
 use std::path::{Path, PathBuf};
@@ -14,8 +15,10 @@ pub struct ScenarioArgs {
     /// Use an embedded example instead of a file (list them with `smasim examples`)
     #[arg(long, value_name = "NAME", conflicts_with = "config")]
     pub example: Option<String>,
-    /// Override a configuration value by its dotted key (repeatable), e.g. --set actuator.disks=12
-    #[arg(long = "set", value_name = "KEY=VALUE")]
+    #[arg(long = "set", value_name = "KEY=VALUE", help = format!(
+        "Override a configuration value by its dotted key (repeatable), e.g. --set {}=12",
+        key::actuator::disks
+    ))]
     pub set: Vec<String>,
     /// Merge a configuration fragment over CONFIG, e.g. the fitted.toml of `smasim fit --write`
     /// (repeatable: later files override earlier ones; --set overrides them all)

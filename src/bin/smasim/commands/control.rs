@@ -24,7 +24,7 @@ fn law_json(spec: &ControlSpec) -> serde_json::Value {
         .unwrap_or(serde_json::Value::Null)
 }
 
-/// A field the core refused at run time (`control.rate`), located at its key's file and line.
+/// A field the core refused at run time (the control rate), located at its key's file and line.
 pub(super) fn at_key(loaded: &Loaded, e: smasim::Error) -> smasim::Error {
     match e {
         smasim::Error::Invalid {

@@ -3,6 +3,7 @@
 use super::common::{merge_fragments, out_dir, print_json, report_written, warn_all, ScenarioArgs};
 use clap::{Args, Subcommand};
 use smasim::calibrate::{self, Calibration, IsobaricSpec, Request, Settings, TraceData};
+use smasim::config::key;
 use smasim::config::Config;
 use smasim::data::{file_argument, Dataset, Quantity};
 use smasim::fit::Options;
@@ -72,8 +73,10 @@ pub struct IsobaricArgs {
     /// Merge a configuration fragment over the start (repeatable, later wins)
     #[arg(long = "with", value_name = "FRAGMENT")]
     pub with: Vec<PathBuf>,
-    /// Override a start value (repeatable), e.g. --set material.austenite_start=60C
-    #[arg(long = "set", value_name = "KEY=VALUE")]
+    #[arg(long = "set", value_name = "KEY=VALUE", help = format!(
+        "Override a start value (repeatable), e.g. --set {}=60C",
+        key::material::austenite_start
+    ))]
     pub set: Vec<String>,
     /// Fit the austenite and martensite moduli too
     #[arg(long)]

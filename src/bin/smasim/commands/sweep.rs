@@ -17,8 +17,10 @@ use std::path::{Path, PathBuf};
 pub struct SweepArgs {
     #[command(flatten)]
     pub scenario: ScenarioArgs,
-    /// A key and its range: KEY=A..B[:N][:log], units allowed ("actuator.gap=1 mm..4 mm:31"); one or two
-    #[arg(long, value_name = "KEY=A..B[:N]", required = true)]
+    #[arg(long, value_name = "KEY=A..B[:N]", required = true, help = format!(
+        "A key and its range: KEY=A..B[:N][:log], units allowed (\"{}=1 mm..4 mm:31\"); one or two",
+        key::actuator::gap
+    ))]
     pub vary: Vec<String>,
     /// Metrics, comma-separated: force_at_stroke, max_force, fiber_strain, fiber_stress, gain, length,
     /// fiber_mass, resistance, rise_time, fall_time, peak_temperature, max_stroke

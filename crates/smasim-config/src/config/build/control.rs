@@ -1,6 +1,6 @@
 //! The `[control]` table: from its keys to a validated [`ControlSpec`]. Set-points and
-//! the *measured* keys take the units of `control.measure`; the law's keys are checked against
-//! `control.kind` by the schema, the profile's against `control.profile` here.
+//! the *measured* keys take the units of `[control] measure`; the law's keys are checked against
+//! `[control] kind` by the schema, the profile's against `[control] profile` here.
 
 use super::super::schema::PROFILE_KEYS;
 use super::super::Raw;
@@ -315,7 +315,7 @@ impl B<'_> {
         }))
     }
 
-    /// The set-point profile (`control.profile` and its keys).
+    /// The set-point profile (`[control] profile` and its keys).
     fn profile(&mut self, abs: Dimension, diff: Dimension) -> Result<Profile, ConfigError> {
         let profile = self.text(&key::control::profile)?;
         for (name, profiles) in PROFILE_KEYS {

@@ -51,7 +51,7 @@ impl B<'_> {
 
     /// A damper relaxes the output's velocity in τ = M/c (M dV/dt = −c V); the integrator resolves
     /// that time, so its work grows as duration/τ. More than [`MAX_DAMPER_RELAXATIONS`] is refused
-    /// (`load.damping = 1e9` would run for minutes until the step budget stopped it).
+    /// (`[load] damping = 1e9` would run for minutes until the step budget stopped it).
     pub(super) fn damper_work(&self, scenario: &Scenario) -> Result<(), ConfigError> {
         let Some(inertia) = scenario.inertia else {
             return Ok(());

@@ -1,4 +1,4 @@
-//! The points of a drive table (`drive.points`) and the rows of a drive CSV: `[time, value]`
+//! The points of a drive table (`[drive] points`) and the rows of a drive CSV: `[time, value]`
 //! pairs with strictly increasing times, the value a current, voltage, power or temperature.
 
 use super::super::schema::{MAX_DRIVE_POINTS, MIN_TEMPERATURE, NITI_MELTING_POINT};
@@ -11,7 +11,7 @@ use crate::units::{self, fmt_num, format_quantity, Dimension};
 pub(super) type Points = Vec<(f64, f64)>;
 
 /// What a drive table's second column holds: a current (the default) or a temperature
-/// (`drive.kind = "temperature"`), with its name and an example for the messages.
+/// (`[drive] kind = "temperature"`), with its name and an example for the messages.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub(crate) struct Column {
     pub dim: Dimension,
@@ -122,7 +122,7 @@ pub(super) fn too_many_points(n: usize) -> String {
     )
 }
 
-/// A drive point's time or current within the bounds of `drive.start` and `drive.current`.
+/// A drive point's time or current within the bounds of `[drive] start` and `[drive] current`.
 pub(super) fn point_limits(v: f64, d: Dimension) -> Result<f64, String> {
     if d == Dimension::Temperature {
         // a prescribed fibre temperature: from the lowest the model takes to NiTi's melting point

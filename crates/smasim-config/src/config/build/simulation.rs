@@ -108,7 +108,7 @@ impl B<'_> {
         Ok(settings)
     }
 
-    /// `actuator.ends`, `actuator.end_temperature` and `simulation.axial_nodes` (PHYSICS §1.9): the
+    /// `[actuator] ends`, `[actuator] end_temperature` and `[simulation] axial_nodes` (PHYSICS §1.9): the
     /// last two only with clamped ends, and only the driven wire's ends may be clamped.
     fn ends(&mut self) -> Result<Ends, ConfigError> {
         for k in [key::actuator::ends, key::actuator::end_temperature] {

@@ -61,7 +61,7 @@ pub(super) fn quantity_of(raw: &Raw, d: Dimension) -> Result<Parsed, String> {
 /// Standard gravity g_n, m/s² (CGPM 1901; ISO 80000-3): a dead weight given as a mass pulls m g_n.
 pub const STANDARD_GRAVITY: f64 = 9.80665;
 
-/// Force keys that also take a mass, read as its weight m g_n (`load.force = "500 g"` is 4.903 N).
+/// Force keys that also take a mass, read as its weight m g_n (`[load] force = "500 g"` is 4.903 N).
 pub const WEIGHT_KEYS: &[&str] = &[key::load::force.as_str()];
 
 /// What a weight key's error says it expects.
@@ -69,7 +69,7 @@ pub(super) const FORCE_OR_MASS: &str =
     "expected a force (e.g. \"4 N\") or a hanging mass (e.g. \"500 g\", its weight m g)";
 
 /// A force, or a hanging mass read as its weight m g_n (g_n = [`STANDARD_GRAVITY`]), N: "4.9 N",
-/// or "500 g" for 4.903 N; a plain number is a force in N (SI). What a weight key (`load.force`)
+/// or "500 g" for 4.903 N; a plain number is a force in N (SI). What a weight key (`[load] force`)
 /// and `design --force` take.
 pub fn force_or_weight(text: &str) -> Result<Parsed, units::UnitError> {
     let force = units::parse(text, Dimension::Force);
