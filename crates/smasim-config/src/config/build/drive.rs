@@ -6,27 +6,28 @@ use super::points::{
     parse_csv_in, points_in, Column, Points, CURRENT, POWER, TEMPERATURE, VOLTAGE,
 };
 use super::value::path_of;
-use super::{ConfigError, B};
+use super::{ConfigError, Side, B};
 use crate::config::key;
 use crate::model::drive::{Drive, Source, Supply};
 use crate::units::{fmt_num, format_quantity, Dimension};
 use std::path::Path;
 
 impl B<'_> {
-    pub(super) fn drive(&mut self, table: &str) -> Result<Drive, ConfigError> {
-        let kind_key = format!("{table}.kind");
+    pub(super) fn drive(&mut self, side: Side) -> Result<Drive, ConfigError> {
+        let kind_key = side.key(key::drive::kind);
+        let table = kind_key.table();
         let kind = self.text(&kind_key)?;
         self.check_applies(table, &kind_key, kind)?;
-        let key = |n: &str| format!("{table}.{n}");
+        let own = |k| side.key(k);
         let ctx = format!("for {kind_key} = \"{kind}\"");
         let drive = match kind {
             "constant" => Drive::Constant {
-                current: self.amplitude(table, &ctx)?,
+                current: self.amplitude(side, &ctx)?,
             },
             "pulse" => {
-                let current = self.amplitude(table, &ctx)?;
-                let width = self.q_req(&key("width"), &ctx)?;
-                let start = self.q_def(&key("start"))?;
+                let current = self.amplitude(side, &ctx)?;
+                let width = self.q_req(&own(key::drive::width), &ctx)?;
+                let start = self.q_def(&own(key::drive::start))?;
                 Drive::Pulse {
                     current,
                     width,
@@ -34,11 +35,11 @@ impl B<'_> {
                 }
             }
             "pwm" => {
-                let current = self.amplitude(table, &ctx)?;
-                let period = self.q_req(&key("period"), &ctx)?;
-                let duty = self.q_req(&key("duty"), &ctx)?;
-                let count = self.int(&key("count"))?.map(|c| c as u32);
-                let start = self.q_def(&key("start"))?;
+                let current = self.amplitude(side, &ctx)?;
+                let period = self.q_req(&own(key::drive::period), &ctx)?;
+                let duty = self.q_req(&own(key::drive::duty), &ctx)?;
+                let count = self.int(&own(key::drive::count))?.map(|c| c as u32);
+                let start = self.q_def(&own(key::drive::start))?;
                 Drive::Pwm {
                     current,
                     period,
@@ -48,14 +49,14 @@ impl B<'_> {
                 }
             }
             "table" => Drive::Table {
-                points: self.table_points(table, &ctx, self.source_column(table)?)?,
+                points: self.table_points(side, &ctx, self.source_column(side)?)?,
             },
             "csv" => Drive::Table {
-                points: self.csv_points(table, &ctx, self.source_column(table)?)?,
+                points: self.csv_points(side, &ctx, self.source_column(side)?)?,
             },
             "temperature" => {
                 // a prescribed fibre temperature (an oven or bath): points or a CSV file, not both
-                let (pk, fk) = (key("points"), key("file"));
+                let (pk, fk) = (own(key::drive::points), own(key::drive::file));
                 let points = match (self.is_set(&pk), self.is_set(&fk)) {
                     (true, true) => {
                         return Err(self.err(
@@ -65,8 +66,8 @@ impl B<'_> {
                         ),
                         ))
                     }
-                    (false, true) => self.csv_points(table, &ctx, TEMPERATURE)?,
-                    _ => self.table_points(table, &ctx, TEMPERATURE)?,
+                    (false, true) => self.csv_points(side, &ctx, TEMPERATURE)?,
+                    _ => self.table_points(side, &ctx, TEMPERATURE)?,
                 };
                 Drive::Table { points }
             }
@@ -78,23 +79,23 @@ impl B<'_> {
         Ok(drive)
     }
 
-    /// What a table or csv drive's second column holds: `{table}.source` (current, voltage or power).
-    pub(super) fn source_column(&self, table: &str) -> Result<Column, ConfigError> {
-        Ok(match self.text(&format!("{table}.source"))? {
+    /// What a table or csv drive's second column holds: its `source` (current, voltage or power).
+    pub(super) fn source_column(&self, side: Side) -> Result<Column, ConfigError> {
+        Ok(match self.text(&side.key(key::drive::source))? {
             "voltage" => VOLTAGE,
             "power" => POWER,
             _ => CURRENT,
         })
     }
 
-    /// A table drive's `{table}.points`, the second column of `col`'s dimension.
+    /// A table drive's `points`, the second column of `col`'s dimension.
     pub(super) fn table_points(
         &self,
-        table: &str,
+        side: Side,
         ctx: &str,
         col: Column,
     ) -> Result<Points, ConfigError> {
-        let pk = format!("{table}.points");
+        let pk = side.key(key::drive::points);
         let Some(e) = self.cfg.entry(&pk) else {
             let example = col
                 .example
@@ -105,15 +106,15 @@ impl B<'_> {
         points_in(&e.value, col).map_err(|(m, line)| self.cfg.error_at_line(&pk, line, m))
     }
 
-    /// A CSV drive's rows from `{table}.file` (relative to the configuration's directory), the second
+    /// A CSV drive's rows from its `file` (relative to the configuration's directory), the second
     /// column of `col`'s dimension.
     pub(super) fn csv_points(
         &self,
-        table: &str,
+        side: Side,
         ctx: &str,
         col: Column,
     ) -> Result<Points, ConfigError> {
-        let fk = format!("{table}.file");
+        let fk = side.key(key::drive::file);
         let Some(e) = self.cfg.entry(&fk) else {
             return Err(self.err(
                 &fk,
@@ -143,14 +144,15 @@ impl B<'_> {
 
     /// The waveform's amplitude for constant, pulse and pwm: exactly one of `current`, `voltage` or
     /// `power` (A, V or W; the supply says which).
-    pub(super) fn amplitude(&mut self, table: &str, ctx: &str) -> Result<f64, ConfigError> {
-        let set: Vec<String> = ["current", "voltage", "power"]
-            .iter()
-            .map(|n| format!("{table}.{n}"))
+    pub(super) fn amplitude(&mut self, side: Side, ctx: &str) -> Result<f64, ConfigError> {
+        let [current, voltage, power] =
+            [key::drive::current, key::drive::voltage, key::drive::power].map(|k| side.key(k));
+        let set: Vec<_> = [current, voltage, power]
+            .into_iter()
             .filter(|k| self.is_set(k))
             .collect();
         match set.as_slice() {
-            [k] if k.ends_with(".power") => {
+            [k] if *k == power => {
                 let p = self.q_req(k, ctx)?;
                 if p < 0.0 {
                     // I = √(P/R): no current delivers a negative Joule power
@@ -163,23 +165,22 @@ impl B<'_> {
             }
             [k] => self.q_req(k, ctx),
             [] => Err(self.err(
-                &format!("{table}.current"),
-                format!("is required {ctx} (or {table}.voltage, or {table}.power)"),
+                &current,
+                format!("is required {ctx} (or {voltage}, or {power})"),
             )),
             [a, b, ..] => Err(self.err(
                 b,
-                format!(
-                    "{a} is set too: give one of {table}.current, {table}.voltage or {table}.power"
-                ),
+                format!("{a} is set too: give one of {current}, {voltage} or {power}"),
             )),
         }
     }
 
-    /// What the drive's waveform prescribes and the driver's limits, from `{table}.voltage`,
-    /// `.power`, `.source` (tables), `.source_resistance`, `.max_current` and `.max_voltage`.
-    pub(super) fn supply(&mut self, table: &str, drive: &Drive) -> Result<Supply, ConfigError> {
-        let key = |n: &str| format!("{table}.{n}");
-        if self.text(&format!("{table}.kind"))? == "temperature" {
+    /// What the drive's waveform prescribes and the driver's limits, from its `voltage`, `power`,
+    /// `source` (tables), `source_resistance`, `max_current` and `max_voltage`.
+    pub(super) fn supply(&mut self, side: Side, drive: &Drive) -> Result<Supply, ConfigError> {
+        let own = |k| side.key(k);
+        let table = own(key::drive::kind).table();
+        if self.text(&own(key::drive::kind))? == "temperature" {
             // the waveform is the fibre temperature: no current, no driver limits
             return Ok(Supply {
                 source: Source::Temperature,
@@ -187,19 +188,23 @@ impl B<'_> {
             });
         }
         let source_name = if matches!(drive, Drive::Table { .. }) {
-            self.text(&key("source"))?
-        } else if self.is_set(&key("voltage")) {
+            self.text(&own(key::drive::source))?
+        } else if self.is_set(&own(key::drive::voltage)) {
             "voltage"
-        } else if self.is_set(&key("power")) {
+        } else if self.is_set(&own(key::drive::power)) {
             "power"
         } else {
             "current"
         };
-        let rk = key("source_resistance");
+        let rk = own(key::drive::source_resistance);
         if self.is_set(&rk) && source_name != "voltage" {
             return Err(self.err(
                 &rk,
-                format!("applies only to a voltage drive ({table}.voltage, or {table}.source = \"voltage\")"),
+                format!(
+                    "applies only to a voltage drive ({}, or {} = \"voltage\")",
+                    own(key::drive::voltage),
+                    own(key::drive::source)
+                ),
             ));
         }
         let source = match source_name {
@@ -211,8 +216,12 @@ impl B<'_> {
         };
         let supply = Supply {
             source,
-            max_current: self.q(&key("max_current"))?.unwrap_or(f64::INFINITY),
-            max_voltage: self.q(&key("max_voltage"))?.unwrap_or(f64::INFINITY),
+            max_current: self
+                .q(&own(key::drive::max_current))?
+                .unwrap_or(f64::INFINITY),
+            max_voltage: self
+                .q(&own(key::drive::max_voltage))?
+                .unwrap_or(f64::INFINITY),
         };
         supply
             .validate()
@@ -224,7 +233,7 @@ impl B<'_> {
     /// edge restarts the integrator, so `period = "1 ns"` would be 2·10⁹ restarts.
     pub(super) fn drive_edges(
         &self,
-        table: &str,
+        side: Side,
         drive: &Drive,
         duration: f64,
     ) -> Result<(), ConfigError> {
@@ -241,16 +250,18 @@ impl B<'_> {
         let periods = count.map_or(periods, |n| periods.min(n as f64));
         let edges = 2.0 * periods;
         if edges > MAX_DRIVE_EDGES {
-            let pk = format!("{table}.period");
+            let pk = side.key(key::drive::period);
             return Err(self.err(
                 &pk,
                 format!(
-                    "a period of {} gives {} current edges within {duration} ({}); at most {} are accepted (each restarts the integrator): lengthen the period, shorten the duration or set {table}.count",
+                    "a period of {} gives {} current edges within {duration_key} ({}); at most {} are accepted (each restarts the integrator): lengthen the period, shorten the duration or set {count}",
                     format_quantity(*period, Dimension::Time),
                     fmt_num(edges),
                     format_quantity(duration, Dimension::Time),
-                    fmt_num(MAX_DRIVE_EDGES)
-                , duration = key::simulation::duration),
+                    fmt_num(MAX_DRIVE_EDGES),
+                    duration_key = key::simulation::duration,
+                    count = side.key(key::drive::count),
+                ),
             ));
         }
         Ok(())

@@ -142,12 +142,12 @@ pub(crate) fn build(cfg: &Config, read: &super::FileReader<'_>) -> Result<Built,
     let environment = b.environment()?;
     let load = b.load(load_kind)?;
     let inertia = b.inertia()?;
-    let drive = b.drive("drive")?;
-    let supply = b.supply("drive", &drive)?;
+    let drive = b.drive(Side::Main)?;
+    let supply = b.supply(Side::Main, &drive)?;
     let antagonist = if load_kind == "antagonist" {
         let actuator = b.actuator(Side::Antagonist, &material)?;
-        let drive = b.drive("antagonist_drive")?;
-        let supply = b.supply("antagonist_drive", &drive)?;
+        let drive = b.drive(Side::Antagonist)?;
+        let supply = b.supply(Side::Antagonist, &drive)?;
         Some(Antagonist {
             actuator,
             drive,
@@ -185,9 +185,9 @@ pub(crate) fn build(cfg: &Config, read: &super::FileReader<'_>) -> Result<Built,
         })
     })?;
     let duration = scenario.simulation.duration;
-    b.drive_edges("drive", &scenario.drive, duration)?;
+    b.drive_edges(Side::Main, &scenario.drive, duration)?;
     if let Some(a) = &scenario.antagonist {
-        b.drive_edges("antagonist_drive", &a.drive, duration)?;
+        b.drive_edges(Side::Antagonist, &a.drive, duration)?;
     }
     b.damper_work(&scenario)?;
     b.lumped_check(&scenario.environment, &scenario.actuator, &scenario.drive);
