@@ -190,6 +190,61 @@ impl B<'_> {
             "temperature" => Measure::Temperature,
             _ => Measure::Resistance,
         };
+        let (calibrate, calibration_ambient) = self.calibration(sc, measure)?;
+        // the measure's dimensions: absolute and difference
+        let (abs, diff) = match (measure, calibrate.is_some()) {
+            (Measure::Stroke, _) | (Measure::Resistance, true) => {
+                (Dimension::Length, Dimension::Length)
+            }
+            (Measure::Force, _) => (Dimension::Force, Dimension::Force),
+            (Measure::Temperature, _) => (Dimension::Temperature, Dimension::TemperatureDifference),
+            (Measure::Resistance, false) => (Dimension::Resistance, Dimension::Resistance),
+        };
+        let setpoint = self.profile(abs, diff)?;
+        let law = self.law(kind, diff)?;
+        let untuned = matches!(law, Law::Pid(p) if p.kp == 0.0 && p.ki == 0.0 && p.kd == 0.0);
+        let output = self.output()?;
+        let rate = self.q_def(&key::control::rate)?;
+        let mut spec = ControlSpec::new(law, measure, setpoint, rate, output);
+        spec.max_current = self.q(&key::control::max_current)?.unwrap_or(f64::INFINITY);
+        spec.max_voltage = self.q(&key::control::max_voltage)?.unwrap_or(f64::INFINITY);
+        spec.max_temperature = self.q_def(&key::control::max_temperature)?;
+        spec.pwm_voltage = self.q(&key::control::supply_voltage)?;
+        spec.source_resistance = self.q_def(&key::control::source_resistance)?;
+        spec.antagonistic = self.flag(&key::control::antagonistic, sc.antagonist.is_some());
+        spec.invert = self.flag_def(&key::control::invert)?;
+        let noise = self.measured_def(&key::control::noise, diff)?;
+        if noise != 0.0 {
+            spec.noise = Some(Noise {
+                std_dev: noise,
+                seed: self.int_def(&key::control::seed)? as u64,
+            });
+        }
+        spec.quantisation = self.measured_def(&key::control::quantisation, diff)?;
+        // the checks of the spec, at the key of the field each names; zero PID gains are left
+        // to --tune
+        let mut check = spec.clone();
+        if let (true, Law::Pid(p)) = (untuned, law) {
+            check.kind = Law::Pid(Pid { kp: 1.0, ..p });
+        }
+        check
+            .validate_for(sc)
+            .map_err(|e| self.located(&e, |f| format!("control.{f}")))?;
+        Ok(Some(ControlConfig {
+            spec,
+            calibrate,
+            calibration_ambient,
+            untuned,
+        }))
+    }
+
+    /// A self-sensing calibration (`calibration`, with measure = "resistance") and the ambient of
+    /// its open-loop run, checked against the measure and the scenario's temperature limit.
+    fn calibration(
+        &mut self,
+        sc: &Scenario,
+        measure: Measure,
+    ) -> Result<(Option<Calibrate>, Option<f64>), ConfigError> {
         let calibration = self.text(&key::control::calibration)?;
         let calibrate = match calibration {
             "table" => Some(Calibrate::Table {
@@ -238,17 +293,12 @@ impl B<'_> {
                 format!("applies only to {} = \"table\"", key::control::calibration),
             ));
         }
-        // the measure's dimensions: absolute and difference
-        let (abs, diff) = match (measure, calibrate.is_some()) {
-            (Measure::Stroke, _) | (Measure::Resistance, true) => {
-                (Dimension::Length, Dimension::Length)
-            }
-            (Measure::Force, _) => (Dimension::Force, Dimension::Force),
-            (Measure::Temperature, _) => (Dimension::Temperature, Dimension::TemperatureDifference),
-            (Measure::Resistance, false) => (Dimension::Resistance, Dimension::Resistance),
-        };
-        let setpoint = self.profile(abs, diff)?;
-        let law = match kind {
+        Ok((calibrate, calibration_ambient))
+    }
+
+    /// The control law of `kind` and its gains (a measured key in the difference dimension `diff`).
+    fn law(&mut self, kind: &str, diff: Dimension) -> Result<Law, ConfigError> {
+        Ok(match kind {
             "pid" => Law::Pid(Pid {
                 kp: self.q_def(&key::control::kp)?,
                 ki: self.q_def(&key::control::ki)?,
@@ -262,8 +312,11 @@ impl B<'_> {
                 lambda: self.q_def(&key::control::lambda)?,
                 boundary_layer: self.measured_def(&key::control::boundary_layer, diff)?,
             },
-        };
-        let untuned = matches!(law, Law::Pid(p) if p.kp == 0.0 && p.ki == 0.0 && p.kd == 0.0);
+        })
+    }
+
+    /// What the command is at the plant (`output`; `carrier` only for a duty).
+    fn output(&mut self) -> Result<Output, ConfigError> {
         let output_name = self.text(&key::control::output)?;
         let output = match output_name {
             "voltage" => Output::Voltage,
@@ -281,38 +334,7 @@ impl B<'_> {
                 ),
             ));
         }
-        let rate = self.q_def(&key::control::rate)?;
-        let mut spec = ControlSpec::new(law, measure, setpoint, rate, output);
-        spec.max_current = self.q(&key::control::max_current)?.unwrap_or(f64::INFINITY);
-        spec.max_voltage = self.q(&key::control::max_voltage)?.unwrap_or(f64::INFINITY);
-        spec.max_temperature = self.q_def(&key::control::max_temperature)?;
-        spec.pwm_voltage = self.q(&key::control::supply_voltage)?;
-        spec.source_resistance = self.q_def(&key::control::source_resistance)?;
-        spec.antagonistic = self.flag(&key::control::antagonistic, sc.antagonist.is_some());
-        spec.invert = self.flag_def(&key::control::invert)?;
-        let noise = self.measured_def(&key::control::noise, diff)?;
-        if noise != 0.0 {
-            spec.noise = Some(Noise {
-                std_dev: noise,
-                seed: self.int_def(&key::control::seed)? as u64,
-            });
-        }
-        spec.quantisation = self.measured_def(&key::control::quantisation, diff)?;
-        // the checks of the spec, at the key of the field each names; zero PID gains are left
-        // to --tune
-        let mut check = spec.clone();
-        if let (true, Law::Pid(p)) = (untuned, law) {
-            check.kind = Law::Pid(Pid { kp: 1.0, ..p });
-        }
-        check
-            .validate_for(sc)
-            .map_err(|e| self.located(&e, |f| format!("control.{f}")))?;
-        Ok(Some(ControlConfig {
-            spec,
-            calibrate,
-            calibration_ambient,
-            untuned,
-        }))
+        Ok(output)
     }
 
     /// The set-point profile (`[control] profile` and its keys).
@@ -367,66 +389,8 @@ impl B<'_> {
                 period: self.q_req(&key::control::period, &ctx)?,
                 duty: self.q_def(&key::control::duty)?,
             },
-            "table" => {
-                let key = &key::control::points;
-                let Some(e) = self.cfg.entry(key) else {
-                    return Err(self.err(
-                        key,
-                        format!(
-                            "is required {ctx} (e.g. {key} = [[0, \"0 mm\"], [\"1 s\", \"1 mm\"]])"
-                        ),
-                    ));
-                };
-                series_shape(&e.value).map_err(|(m, l)| self.cfg.error_at_line(key, l, m))?;
-                let Raw::Array(items) = &e.value else {
-                    return Err(self.err(key, "expected an array"));
-                };
-                let mut points: Vec<(f64, f64)> = Vec::with_capacity(items.len());
-                for (n, (item, line)) in items.iter().enumerate() {
-                    let fail = |m: String| self.cfg.error_at_line(key, *line, m);
-                    let Raw::Array(pair) = item else {
-                        return Err(fail(format!("point {}: expected a pair", n + 1)));
-                    };
-                    let t = quantity_of(&pair[0].0, Dimension::Time)
-                        .map_err(|m| fail(format!("point {}: time: {m}", n + 1)))?
-                        .value;
-                    let v = quantity_of(&pair[1].0, abs)
-                        .map_err(|m| fail(format!("point {}: value: {m}", n + 1)))?
-                        .value;
-                    increasing(&points, t, &format!("point {}", n + 1)).map_err(fail)?;
-                    points.push((t, v));
-                }
-                Profile::Table { points }
-            }
-            "csv" => {
-                let key = &key::control::file;
-                let Some(e) = self.cfg.entry(key) else {
-                    return Err(self.err(
-                        key,
-                        format!("is required {ctx} (e.g. {key} = \"setpoint.csv\")"),
-                    ));
-                };
-                let rel = path_of(&e.value).map_err(|m| self.err(key, m))?;
-                let p = Path::new(rel);
-                let full = match self.cfg.base_dir() {
-                    Some(base) if p.is_relative() && !base.as_os_str().is_empty() => base.join(p),
-                    _ => p.to_path_buf(),
-                };
-                let text = (self.read)(&full).map_err(|err| {
-                    self.err(
-                        key,
-                        format!("cannot read the set-point file {}: {err}", full.display()),
-                    )
-                })?;
-                let points = parse_series(&text, abs).map_err(|(row, m)| {
-                    let at = match row {
-                        Some(r) => format!("{} row {r}", full.display()),
-                        None => full.display().to_string(),
-                    };
-                    self.err(key, format!("{at}: {m}"))
-                })?;
-                Profile::Table { points }
-            }
+            "table" => self.table_profile(abs, &ctx)?,
+            "csv" => self.csv_profile(abs, &ctx)?,
             _ => Profile::Step {
                 initial: sp(self)?,
                 value: sp(self)?,
@@ -434,6 +398,68 @@ impl B<'_> {
             },
         };
         Ok(p)
+    }
+
+    /// A set-point table, `points`: `[time, value]` pairs, times increasing, values of `abs`.
+    fn table_profile(&self, abs: Dimension, ctx: &str) -> Result<Profile, ConfigError> {
+        let key = &key::control::points;
+        let Some(e) = self.cfg.entry(key) else {
+            return Err(self.err(
+                key,
+                format!("is required {ctx} (e.g. {key} = [[0, \"0 mm\"], [\"1 s\", \"1 mm\"]])"),
+            ));
+        };
+        series_shape(&e.value).map_err(|(m, l)| self.cfg.error_at_line(key, l, m))?;
+        let Raw::Array(items) = &e.value else {
+            return Err(self.err(key, "expected an array"));
+        };
+        let mut points: Vec<(f64, f64)> = Vec::with_capacity(items.len());
+        for (n, (item, line)) in items.iter().enumerate() {
+            let fail = |m: String| self.cfg.error_at_line(key, *line, m);
+            let Raw::Array(pair) = item else {
+                return Err(fail(format!("point {}: expected a pair", n + 1)));
+            };
+            let t = quantity_of(&pair[0].0, Dimension::Time)
+                .map_err(|m| fail(format!("point {}: time: {m}", n + 1)))?
+                .value;
+            let v = quantity_of(&pair[1].0, abs)
+                .map_err(|m| fail(format!("point {}: value: {m}", n + 1)))?
+                .value;
+            increasing(&points, t, &format!("point {}", n + 1)).map_err(fail)?;
+            points.push((t, v));
+        }
+        Ok(Profile::Table { points })
+    }
+
+    /// A set-point CSV, `file`: `time, value` rows, values of `abs`.
+    fn csv_profile(&self, abs: Dimension, ctx: &str) -> Result<Profile, ConfigError> {
+        let key = &key::control::file;
+        let Some(e) = self.cfg.entry(key) else {
+            return Err(self.err(
+                key,
+                format!("is required {ctx} (e.g. {key} = \"setpoint.csv\")"),
+            ));
+        };
+        let rel = path_of(&e.value).map_err(|m| self.err(key, m))?;
+        let p = Path::new(rel);
+        let full = match self.cfg.base_dir() {
+            Some(base) if p.is_relative() && !base.as_os_str().is_empty() => base.join(p),
+            _ => p.to_path_buf(),
+        };
+        let text = (self.read)(&full).map_err(|err| {
+            self.err(
+                key,
+                format!("cannot read the set-point file {}: {err}", full.display()),
+            )
+        })?;
+        let points = parse_series(&text, abs).map_err(|(row, m)| {
+            let at = match row {
+                Some(r) => format!("{} row {r}", full.display()),
+                None => full.display().to_string(),
+            };
+            self.err(key, format!("{at}: {m}"))
+        })?;
+        Ok(Profile::Table { points })
     }
 }
 

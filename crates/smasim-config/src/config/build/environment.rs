@@ -22,6 +22,21 @@ impl B<'_> {
                 ),
             );
         }
+        let cooling = self.cooling()?;
+        let lumped = self.lumped()?;
+        let env = Environment {
+            ambient,
+            cooling,
+            lumped,
+        };
+        env.validate()
+            .map_err(|e| self.located(&e, |f| format!("environment.{f}")))?;
+        Ok(env)
+    }
+
+    /// The convection law: the medium's correlation (natural, or blended with a cross-flow), or a
+    /// constant or quadratic h that replaces it.
+    fn cooling(&mut self) -> Result<Cooling, ConfigError> {
         let fluid = match self.text(&key::environment::medium)? {
             "water" => Fluid::Water,
             "oil" => Fluid::Oil,
@@ -66,9 +81,14 @@ impl B<'_> {
                 ),
             );
         }
+        Ok(cooling)
+    }
+
+    /// LGH97's lumped C and a, both or neither.
+    fn lumped(&mut self) -> Result<Option<LumpedThermal>, ConfigError> {
         let ck = &key::environment::thermal_C;
         let ak2 = &key::environment::thermal_a;
-        let lumped = match (self.q(ck)?, self.q(ak2)?) {
+        Ok(match (self.q(ck)?, self.q(ak2)?) {
             (Some(c), Some(a)) => Some(LumpedThermal { c, a }),
             (None, None) => None,
             (Some(_), None) => {
@@ -89,15 +109,7 @@ impl B<'_> {
                     ),
                 ))
             }
-        };
-        let env = Environment {
-            ambient,
-            cooling,
-            lumped,
-        };
-        env.validate()
-            .map_err(|e| self.located(&e, |f| format!("environment.{f}")))?;
-        Ok(env)
+        })
     }
 
     /// Warns when user-entered C and a give a steady temperature rise C i²/a outside 1–500 K.

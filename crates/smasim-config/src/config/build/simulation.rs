@@ -25,43 +25,8 @@ impl B<'_> {
         let max_step = self.q(mk)?.unwrap_or(f64::INFINITY);
         let max_temperature = self.q_def(&key::simulation::max_temperature)?;
         let max_steps = self.int_def(&key::simulation::max_steps)? as u64;
-        // the registry's law of that name (`text` admits only its names), with its defaults
-        let chosen = KineticsKind::from_name(self.text(&key::simulation::kinetics)?);
-        let kinetics = match chosen {
-            Some(KineticsKind::Ikuta { .. }) | None => {
-                // unset: the preset's (`[preset] kappa`), else Ikuta's 6.2
-                let name = self.text(&key::material::preset)?;
-                let default = preset(name).and_then(|p| p.kappa).unwrap_or(IKUTA_KAPPA);
-                KineticsKind::Ikuta {
-                    kappa: self.q(&key::simulation::kappa)?.unwrap_or(default),
-                }
-            }
-            Some(other) => {
-                if self.is_set(&key::simulation::kappa) {
-                    return Err(self.err(
-                        &key::simulation::kappa,
-                        format!(
-                            "does not apply to {kinetics} = \"{}\"; it is for \"ikuta\"",
-                            other.name(),
-                            kinetics = key::simulation::kinetics
-                        ),
-                    ));
-                }
-                other
-            }
-        };
-        // unset: the preset's law (`[preset] sublayers` in its data file)
-        let sublayers_name = if self.is_set(&key::simulation::sublayers) {
-            self.text(&key::simulation::sublayers)?
-        } else {
-            let name = self.text(&key::material::preset)?;
-            preset(name).map_or("parallel", |p| p.sublayers)
-        };
-        let sublayers = match sublayers_name {
-            "series" => Sublayers::Series,
-            "transformation" => Sublayers::Transformation,
-            _ => Sublayers::Parallel,
-        };
+        let kinetics = self.kinetics()?;
+        let sublayers = self.sublayers()?;
         let ends = self.ends()?;
         let settings = SimulationSettings {
             ends,
@@ -85,27 +50,75 @@ impl B<'_> {
             return Err(self.err(
                 ok,
                 format!(
-                    "the trace would have {} rows ({duration} / {output_interval}); at most {} are accepted (the trace is held in memory for the summary and plots): raise the interval to at least {}",
+                    "the trace would have {} rows ({duration_key} / {interval_key}); at most {} are accepted (the trace is held in memory for the summary and plots): raise the interval to at least {}",
                     fmt_num(rows.round()),
                     fmt_num(max_rows),
-                    format_quantity(duration / max_rows, Dimension::Time)
-                , duration = key::simulation::duration, output_interval = key::simulation::output_interval),
+                    format_quantity(duration / max_rows, Dimension::Time),
+                    duration_key = key::simulation::duration,
+                    interval_key = key::simulation::output_interval,
+                ),
             ));
         }
         if duration / max_step > MAX_FORCED_STEPS {
             return Err(self.err(
                 mk,
                 format!(
-                    "{} forces {} steps over {duration} ({}); at most {} are accepted: raise it to at least {}",
+                    "{} forces {} steps over {duration_key} ({}); at most {} are accepted: raise it to at least {}",
                     format_quantity(max_step, Dimension::Time),
                     fmt_num((duration / max_step).round()),
                     format_quantity(duration, Dimension::Time),
                     fmt_num(MAX_FORCED_STEPS),
-                    format_quantity(duration / MAX_FORCED_STEPS, Dimension::Time)
-                , duration = key::simulation::duration),
+                    format_quantity(duration / MAX_FORCED_STEPS, Dimension::Time),
+                    duration_key = key::simulation::duration,
+                ),
             ));
         }
         Ok(settings)
+    }
+
+    /// The phase kinetics (`kinetics`, and Ikuta's κ: set, else the preset's, else 6.2).
+    fn kinetics(&mut self) -> Result<KineticsKind, ConfigError> {
+        // the registry's law of that name (`text` admits only its names), with its defaults
+        let chosen = KineticsKind::from_name(self.text(&key::simulation::kinetics)?);
+        Ok(match chosen {
+            Some(KineticsKind::Ikuta { .. }) | None => {
+                // unset: the preset's (`[preset] kappa`), else Ikuta's 6.2
+                let name = self.text(&key::material::preset)?;
+                let default = preset(name).and_then(|p| p.kappa).unwrap_or(IKUTA_KAPPA);
+                KineticsKind::Ikuta {
+                    kappa: self.q(&key::simulation::kappa)?.unwrap_or(default),
+                }
+            }
+            Some(other) => {
+                if self.is_set(&key::simulation::kappa) {
+                    return Err(self.err(
+                        &key::simulation::kappa,
+                        format!(
+                            "does not apply to {kinetics} = \"{}\"; it is for \"ikuta\"",
+                            other.name(),
+                            kinetics = key::simulation::kinetics
+                        ),
+                    ));
+                }
+                other
+            }
+        })
+    }
+
+    /// The stress–strain law (`sublayers`, by default the preset's).
+    fn sublayers(&self) -> Result<Sublayers, ConfigError> {
+        // unset: the preset's law (`[preset] sublayers` in its data file)
+        let sublayers_name = if self.is_set(&key::simulation::sublayers) {
+            self.text(&key::simulation::sublayers)?
+        } else {
+            let name = self.text(&key::material::preset)?;
+            preset(name).map_or("parallel", |p| p.sublayers)
+        };
+        Ok(match sublayers_name {
+            "series" => Sublayers::Series,
+            "transformation" => Sublayers::Transformation,
+            _ => Sublayers::Parallel,
+        })
     }
 
     /// `[actuator] ends`, `[actuator] end_temperature` and `[simulation] axial_nodes` (PHYSICS §1.9): the
