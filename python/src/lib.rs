@@ -338,9 +338,11 @@ fn closed_loop_data(
     if ctl.untuned {
         return Err(lib_err(
             py,
-            Error::Input(
-                format!("{}: the PID gains kp, ki and kd are all 0; give them (or choose them with `smasim simulate --tune`)", key::control::kp).into(),
-            ),
+            Error::Input(format!(
+                "{}: the PID gains kp, ki and kd are all 0; give them (or choose them with \
+                     `smasim simulate --tune`)",
+                key::control::kp
+            )),
         ));
     }
     let run = py.detach(|| -> Result<_, Error> {

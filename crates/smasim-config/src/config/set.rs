@@ -26,8 +26,7 @@ impl Config {
                 format!(
                     "expected KEY=VALUE (e.g. --set {}=12)",
                     key::actuator::disks
-                )
-                .into(),
+                ),
             ));
         };
         let written = k.trim().to_string();
