@@ -21,6 +21,9 @@ pub mod profile;
 pub mod sensing;
 pub mod tune;
 
+#[cfg(test)]
+mod tests;
+
 pub use law::{Controller, Law, Pid};
 pub use profile::Profile;
 pub use sensing::{calibrate, Calibrate, Calibration};
@@ -195,6 +198,22 @@ impl ControlSpec {
     /// Whether the plant sees a voltage source (voltage output, or a voltage PWM).
     pub fn voltage_source(&self) -> bool {
         matches!(self.output, Output::Voltage) || self.pwm_voltage.is_some()
+    }
+
+    /// The supply of a controlled side: a current source, or a voltage behind `source_resistance`,
+    /// with the spec's limits.
+    fn supply(&self) -> Supply {
+        Supply {
+            source: if self.voltage_source() {
+                Source::Voltage {
+                    source_resistance: self.source_resistance,
+                }
+            } else {
+                Source::Current
+            },
+            max_current: self.max_current,
+            max_voltage: self.max_voltage,
+        }
     }
 
     /// The source voltage at full command, V (max_voltage for voltage output, the PWM's supply).
@@ -562,8 +581,46 @@ impl ClosedLoop {
     }
 }
 
-/// Applies command u to side k (k = 0 actuator, 1 antagonist) with magnitude |u| ≥ 0.
-fn apply(sim: &mut Simulation, spec: &ControlSpec, k: usize, u: f64, t: f64) -> Result<()> {
+/// The plant a closed loop drives with duty output: the PWM train itself, or its power average
+/// (the same for current and voltage output).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum Plant {
+    /// Each tick's pulse train, every edge an integrator breakpoint.
+    #[default]
+    Pwm,
+    /// Each tick's train replaced by the constant drive of the same mean Joule power
+    /// ([`averaged_amplitude`]): no edges, no ripple. `--tune` searches on it.
+    PowerAveraged,
+}
+
+impl Plant {
+    /// How the output and the summary name it.
+    pub fn name(&self) -> &'static str {
+        match self {
+            Plant::Pwm => "PWM",
+            Plant::PowerAveraged => "power-averaged PWM",
+        }
+    }
+}
+
+/// Power-averaged PWM amplitude: √d·A (A or V), so i²R = d I² R, or d V² R/(R_s + R)², the train's mean power at fixed R [PHYSICS §1.8].
+/// Valid while the carrier period 1/f_c ≪ the thermal time constant; it drops the ripple
+/// C i² d (1 − d)/f_c ≤ C i²/(4 f_c), K.
+pub fn averaged_amplitude(duty: f64, amplitude: f64) -> f64 {
+    duty.clamp(0.0, 1.0).sqrt() * amplitude
+}
+
+/// Applies command u to side k (k = 0 actuator, 1 antagonist) with magnitude |u| ≥ 0, on `plant`
+/// (`supply` the run's supply of the side).
+fn apply(
+    sim: &mut Simulation,
+    spec: &ControlSpec,
+    plant: Plant,
+    supply: &Supply,
+    k: usize,
+    u: f64,
+    t: f64,
+) -> Result<()> {
     let amplitude = spec.pwm_voltage.unwrap_or(spec.max_current);
     let drive = match spec.output {
         Output::Current | Output::Voltage => Drive::Constant { current: u },
@@ -571,7 +628,24 @@ fn apply(sim: &mut Simulation, spec: &ControlSpec, k: usize, u: f64, t: f64) -> 
             if u <= 0.0 {
                 Drive::Off
             } else if u >= 1.0 {
+                if plant == Plant::PowerAveraged {
+                    sim.set_supply(k, *supply)?;
+                }
                 Drive::Constant { current: amplitude }
+            } else if plant == Plant::PowerAveraged {
+                // the on-phase current min(A/(R_s + R), I_max, V_max/R) scaled by √d as a whole
+                let s = averaged_amplitude(u, 1.0);
+                sim.set_supply(
+                    k,
+                    Supply {
+                        max_current: s * supply.max_current,
+                        max_voltage: s * supply.max_voltage,
+                        ..*supply
+                    },
+                )?;
+                Drive::Constant {
+                    current: averaged_amplitude(u, amplitude),
+                }
             } else {
                 // enough periods to reach the next tick; the next tick replaces the train
                 let count = (carrier / spec.rate).ceil() as u32 + 1;
@@ -591,20 +665,16 @@ fn apply(sim: &mut Simulation, spec: &ControlSpec, k: usize, u: f64, t: f64) -> 
 /// Runs the closed loop on a scenario from t = 0 to `simulation.duration` (the scenario's own
 /// drives of the controlled sides are replaced from the first tick).
 pub fn run(sc: &Scenario, spec: &ControlSpec) -> Result<ClosedLoop> {
+    run_on(sc, spec, Plant::Pwm)
+}
+
+/// [`run`] on a chosen plant: with duty output, `Plant::PowerAveraged` drives each tick's
+/// power-averaged constant instead of its pulse train (other outputs are the same on either).
+pub fn run_on(sc: &Scenario, spec: &ControlSpec, plant: Plant) -> Result<ClosedLoop> {
     spec.validate_for(sc)?;
     let mut sim = Simulation::new(sc)?;
     let sides = if spec.antagonistic { 2 } else { 1 };
-    let supply = Supply {
-        source: if spec.voltage_source() {
-            Source::Voltage {
-                source_resistance: spec.source_resistance,
-            }
-        } else {
-            Source::Current
-        },
-        max_current: spec.max_current,
-        max_voltage: spec.max_voltage,
-    };
+    let supply = spec.supply();
     for k in 0..sides {
         sim.set_supply(k, supply)?;
     }
@@ -642,9 +712,9 @@ pub fn run(sc: &Scenario, spec: &ControlSpec) -> Result<ClosedLoop> {
         if (u > 0.0 && t0 >= spec.max_temperature) || (u < 0.0 && t1 >= spec.max_temperature) {
             u = 0.0;
         }
-        apply(&mut sim, spec, 0, u.max(0.0), s.time)?;
+        apply(&mut sim, spec, plant, &supply, 0, u.max(0.0), s.time)?;
         if spec.antagonistic {
-            apply(&mut sim, spec, 1, (-u).max(0.0), s.time)?;
+            apply(&mut sim, spec, plant, &supply, 1, (-u).max(0.0), s.time)?;
         }
         records.push(Record {
             time: s.time,

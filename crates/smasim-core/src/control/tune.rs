@@ -3,8 +3,11 @@
 //! Σ_k |e_k| Δt over the ticks, by the same bounded Levenberg–Marquardt as `fit`
 //! ([`crate::fit::least_squares`]) on the residuals r_k = √(|e_k| Δt), so that Σ r_k² is the IAE.
 //! Every evaluation is a closed-loop run, so the temperature cut-off holds for every candidate.
+//! With duty output the search runs on the power-averaged PWM plant ([`Plant::PowerAveraged`]: no
+//! edge is a breakpoint, about 7× fewer steps on the wire example), and the chosen gains' figures
+//! come from one run of the PWM plant itself.
 
-use super::{run, ControlSpec, Law, Pid};
+use super::{run_on, ControlSpec, Law, Output, Pid, Plant};
 use crate::error::{Error, Invalid, Result};
 use crate::fit::{least_squares, Bound, Options};
 use crate::scenario::Scenario;
@@ -14,12 +17,18 @@ use crate::sim::Simulation;
 #[derive(Debug, Clone, PartialEq)]
 pub struct Tuned {
     pub pid: Pid,
-    /// Σ_k |r_k − y_k| Δt at the chosen gains (measured unit · s).
+    /// Σ_k |r_k − y_k| Δt at the chosen gains on the plant itself (measured unit · s).
     pub iae: f64,
+    /// The plant the search ran on (the power-averaged one for duty output).
+    pub searched_on: Plant,
+    /// The IAE at the chosen gains on the searched plant (measured unit · s).
+    pub search_iae: f64,
     /// The box searched: K_p, K_i, K_d.
     pub bounds: [Bound; 3],
-    /// Closed-loop runs made.
+    /// Closed-loop runs of the search, on `searched_on` (the one run on the PWM plant at the chosen
+    /// gains that gives `iae` is not counted).
     pub evaluations: usize,
+    /// Whether the search met its convergence test (not only its evaluation cap).
     pub converged: bool,
 }
 
@@ -92,6 +101,16 @@ pub fn tune(sc: &Scenario, spec: &ControlSpec, starts: usize) -> Result<Tuned> {
         s.kind = Law::Pid(gains(x));
         s
     };
+    let plant = match spec.output {
+        Output::Duty { .. } => Plant::PowerAveraged,
+        Output::Current | Output::Voltage => Plant::Pwm,
+    };
+    let iae = |out: &super::ClosedLoop| {
+        out.records
+            .iter()
+            .map(|rec| (rec.setpoint - rec.truth).abs() * dt)
+            .sum::<f64>()
+    };
     let residuals = |x: &[f64], r: &mut [f64]| -> std::result::Result<(), String> {
         let s = with(x);
         if s.kind.validate().is_err() {
@@ -99,7 +118,7 @@ pub fn tune(sc: &Scenario, spec: &ControlSpec, starts: usize) -> Result<Tuned> {
             r.iter_mut().for_each(|v| *v = 1e3);
             return Ok(());
         }
-        let out = run(sc, &s).map_err(|e| e.to_string())?;
+        let out = run_on(sc, &s, plant).map_err(|e| e.to_string())?;
         for (v, rec) in r.iter_mut().zip(&out.records) {
             *v = ((rec.setpoint - rec.truth).abs() * dt).sqrt();
         }
@@ -121,9 +140,16 @@ pub fn tune(sc: &Scenario, spec: &ControlSpec, starts: usize) -> Result<Tuned> {
     };
     let sol = least_squares(&residuals, ticks, &x0, &b, &opts)
         .map_err(|e| Error::Run(format!("--tune: the optimiser failed: {e}")))?;
+    let pid = gains(&sol.x);
+    let full = match plant {
+        Plant::Pwm => sol.sum_squares,
+        Plant::PowerAveraged => iae(&run_on(sc, &with(&sol.x), Plant::Pwm)?),
+    };
     Ok(Tuned {
-        pid: gains(&sol.x),
-        iae: sol.sum_squares,
+        pid,
+        iae: full,
+        searched_on: plant,
+        search_iae: sol.sum_squares,
         bounds: b,
         evaluations: sol.evaluations,
         converged: sol.converged,
