@@ -4,11 +4,13 @@
 //! Every tick is an integrator breakpoint, so the difference is the price of 10 000 restarts.
 //! The third case goes through the configuration: examples/prototype-vsc.toml (the 0.5 Hz sine)
 //! stretched to 10 s, parsed, built and resolved to its spec each iteration, then run.
-//! The last is `simulate --tune` on examples/wire-pwm-pid.toml: the PID gains chosen by the `fit`
-//! optimiser from three starts, each evaluation a closed-loop run of the example (the CLI's call).
+//! The last group is `simulate --tune` on examples/wire-pwm-pid.toml: the PID gains chosen by the
+//! `fit` optimiser from three starts, each evaluation a closed-loop run of the example on the
+//! power-averaged PWM plant, then one run on the PWM plant at the chosen gains (the CLI's call),
+//! beside one run of the example on either plant.
 
 use criterion::{criterion_group, criterion_main, Criterion};
-use smasim::control::{run, ControlSpec, Law, Measure, Output, Profile};
+use smasim::control::{run, run_on, ControlSpec, Law, Measure, Output, Plant, Profile};
 use smasim::reproduce::example_config;
 use std::hint::black_box;
 use std::time::Instant;
@@ -96,12 +98,34 @@ fn tune(c: &mut Criterion) {
     let t = Instant::now();
     let tuned = smasim::control::tune(&built.scenario, &spec, 3).expect("tunes");
     eprintln!(
-        "--tune on wire-pwm-pid: {} closed-loop runs, {:.3} s wall",
+        "--tune on wire-pwm-pid: {} closed-loop runs on the {} plant ({}), {:.3} s wall; IAE {:.4e} m·s on the PWM plant, {:.4e} m·s on the searched one",
         tuned.evaluations,
-        t.elapsed().as_secs_f64()
+        tuned.searched_on.name(),
+        if tuned.converged { "converged" } else { "not converged" },
+        t.elapsed().as_secs_f64(),
+        tuned.iae,
+        tuned.search_iae,
     );
+    for plant in [Plant::Pwm, Plant::PowerAveraged] {
+        let out = run_on(&built.scenario, &spec, plant).expect("runs");
+        eprintln!(
+            "wire-pwm-pid, one run on the {} plant: {} steps",
+            plant.name(),
+            out.outcome.stats.steps
+        );
+    }
     let mut g = c.benchmark_group("tune");
     g.sample_size(10);
+    for plant in [Plant::Pwm, Plant::PowerAveraged] {
+        g.bench_function(
+            format!("wire-pwm-pid.toml, one run on the {} plant", plant.name()),
+            |b| {
+                b.iter(|| {
+                    run_on(black_box(&built.scenario), black_box(&spec), plant).expect("runs")
+                })
+            },
+        );
+    }
     g.bench_function("wire-pwm-pid.toml, simulate --tune (3 starts)", |b| {
         b.iter(|| {
             smasim::control::tune(black_box(&built.scenario), black_box(&spec), 3).expect("tunes")

@@ -104,6 +104,7 @@ pub fn simulate(
                 serde_json::json!({
                     "kp": t.pid.kp, "ki": t.pid.ki, "kd": t.pid.kd,
                     "iae": t.iae, "evaluations": t.evaluations, "converged": t.converged,
+                    "searched_on": t.searched_on.name(), "search_iae": t.search_iae,
                     "kp_max": t.bounds[0].hi, "ki_max": t.bounds[1].hi, "kd_max": t.bounds[2].hi,
                 }),
             );
@@ -173,12 +174,16 @@ fn print_human(
     );
     if let Some(t) = tuned {
         outln!(
-            "  tuned gains        kp = {:.6e}, ki = {:.6e}, kd = {:.6e} (IAE {:.4e} {u}·s, {} runs{})",
+            "  tuned gains        kp = {:.6e}, ki = {:.6e}, kd = {:.6e} (IAE {:.4e} {u}·s, {} runs{}{})",
             t.pid.kp,
             t.pid.ki,
             t.pid.kd,
             t.iae,
             t.evaluations,
+            match t.searched_on {
+                smasim::control::Plant::Pwm => String::new(),
+                p => format!(" searched on the {} plant", p.name()),
+            },
             if t.converged { "" } else { ", not converged" }
         );
     }
