@@ -106,7 +106,7 @@ fn tune(c: &mut Criterion) {
         tuned.iae,
         tuned.search_iae,
     );
-    for plant in [Plant::Pwm, Plant::PowerAveraged] {
+    for plant in [Plant::Full, Plant::PowerAveraged] {
         let out = run_on(&built.scenario, &spec, plant).expect("runs");
         eprintln!(
             "wire-pwm-pid, one run on the {} plant: {} steps",
@@ -116,7 +116,7 @@ fn tune(c: &mut Criterion) {
     }
     let mut g = c.benchmark_group("tune");
     g.sample_size(10);
-    for plant in [Plant::Pwm, Plant::PowerAveraged] {
+    for plant in [Plant::Full, Plant::PowerAveraged] {
         g.bench_function(
             format!("wire-pwm-pid.toml, one run on the {} plant", plant.name()),
             |b| {

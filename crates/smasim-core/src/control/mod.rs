@@ -581,13 +581,14 @@ impl ClosedLoop {
     }
 }
 
-/// The plant a closed loop drives with duty output: the PWM train itself, or its power average
-/// (the same for current and voltage output).
+/// The plant a closed loop drives: the commanded drive itself, or, with duty output, the PWM
+/// train's power average (for current and voltage output the two are the same).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
 pub enum Plant {
-    /// Each tick's pulse train, every edge an integrator breakpoint.
+    /// The drive as commanded: with duty output each tick's pulse train, every edge an integrator
+    /// breakpoint.
     #[default]
-    Pwm,
+    Full,
     /// Each tick's train replaced by the constant drive of the same mean Joule power
     /// ([`averaged_amplitude`]): no edges, no ripple. `--tune` searches on it.
     PowerAveraged,
@@ -597,7 +598,7 @@ impl Plant {
     /// How the output and the summary name it.
     pub fn name(&self) -> &'static str {
         match self {
-            Plant::Pwm => "PWM",
+            Plant::Full => "full",
             Plant::PowerAveraged => "power-averaged PWM",
         }
     }
@@ -665,7 +666,7 @@ fn apply(
 /// Runs the closed loop on a scenario from t = 0 to `simulation.duration` (the scenario's own
 /// drives of the controlled sides are replaced from the first tick).
 pub fn run(sc: &Scenario, spec: &ControlSpec) -> Result<ClosedLoop> {
-    run_on(sc, spec, Plant::Pwm)
+    run_on(sc, spec, Plant::Full)
 }
 
 /// [`run`] on a chosen plant: with duty output, `Plant::PowerAveraged` drives each tick's

@@ -143,7 +143,7 @@ fn the_averaged_drive_carries_the_pulse_trains_mean_power() {
         for d in [0.2, 0.5, 0.83] {
             let mut mean = Vec::new();
             let mut r_seen = Vec::new();
-            for plant in [Plant::Pwm, Plant::PowerAveraged] {
+            for plant in [Plant::Full, Plant::PowerAveraged] {
                 let mut sim = Simulation::new(&sc).unwrap();
                 sim.set_supply(0, supply).unwrap();
                 let s0 = sim.sample().unwrap();
@@ -240,7 +240,7 @@ fn closed_loops_on_the_train_and_on_its_average_agree_within_the_ripple() {
     let (c, a, i, carrier) = (3000.0, 1.14, 0.15, 1000.0);
     let sc = lumped(c, a, 3.0);
     let spec = temperature_loop(100.0, carrier, i);
-    let full = run_on(&sc, &spec, Plant::Pwm).unwrap();
+    let full = run_on(&sc, &spec, Plant::Full).unwrap();
     let avg = run_on(&sc, &spec, Plant::PowerAveraged).unwrap();
     assert_eq!(full.records.len(), avg.records.len());
     let bound = c * i * i / (8.0 * carrier);

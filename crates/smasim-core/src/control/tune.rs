@@ -103,7 +103,7 @@ pub fn tune(sc: &Scenario, spec: &ControlSpec, starts: usize) -> Result<Tuned> {
     };
     let plant = match spec.output {
         Output::Duty { .. } => Plant::PowerAveraged,
-        Output::Current | Output::Voltage => Plant::Pwm,
+        Output::Current | Output::Voltage => Plant::Full,
     };
     let iae = |out: &super::ClosedLoop| {
         out.records
@@ -142,8 +142,8 @@ pub fn tune(sc: &Scenario, spec: &ControlSpec, starts: usize) -> Result<Tuned> {
         .map_err(|e| Error::Run(format!("--tune: the optimiser failed: {e}")))?;
     let pid = gains(&sol.x);
     let full = match plant {
-        Plant::Pwm => sol.sum_squares,
-        Plant::PowerAveraged => iae(&run_on(sc, &with(&sol.x), Plant::Pwm)?),
+        Plant::Full => sol.sum_squares,
+        Plant::PowerAveraged => iae(&run_on(sc, &with(&sol.x), Plant::Full)?),
     };
     Ok(Tuned {
         pid,

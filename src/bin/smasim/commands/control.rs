@@ -181,7 +181,7 @@ fn print_human(
             t.iae,
             t.evaluations,
             match t.searched_on {
-                smasim::control::Plant::Pwm => String::new(),
+                smasim::control::Plant::Full => String::new(),
                 p => format!(" searched on the {} plant", p.name()),
             },
             if t.converged { "" } else { ", not converged" }
