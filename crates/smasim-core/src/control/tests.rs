@@ -262,8 +262,9 @@ fn closed_loops_on_the_train_and_on_its_average_agree_within_the_ripple() {
     assert!(avg.outcome.stats.steps * 2 < full.outcome.stats.steps);
 }
 
-/// examples/wire-pwm-pid.toml over its first 2 s (the 4 mm step): a 250 µm × 250 mm Flexinol LT
-/// wire under 5 N, 5 V pulses at 1 kHz, PID on the stroke at 200 Hz with the example's gains.
+/// After examples/wire-pwm-pid.toml (the library's defaults elsewhere), over its first 2 s (the
+/// 4 mm step): a 250 µm × 250 mm Flexinol LT wire under 5 N, 5 V pulses at 1 kHz, PID on the
+/// stroke at 200 Hz with the example's gains.
 fn wire_pwm_pid() -> (Scenario, ControlSpec) {
     let sc = Scenario {
         name: "wire-pwm-pid".into(),
