@@ -14,37 +14,11 @@ use std::sync::atomic::{AtomicU64, Ordering};
 /// LGH97-calibrated NiTi [PHYSICS §7]: E_A = 17 GPa (hot σ = E_A ε), E_M = 17 GPa, σ_y 50 MPa,
 /// E_T 0.83 GPa, ε_L 4 %, E_D 16.8 GPa, ρ = 6450 kg/m³.
 fn lgh97() -> Material {
-    let c = 273.15;
     Material {
         name: "lgh97".into(),
-        density: 6450.0,
-        specific_heat: 837.0,
-        latent_heat: 24.2e3,
-        resistivity_martensite: 80e-8,
-        resistivity_austenite: 100e-8,
-        resistivity_temperature_coefficient: 0.0,
-        resistivity_temperature_coefficient_martensite: 0.0,
-        resistivity_reference_temperature: 293.15,
-        austenite_start: 68.0 + c,
-        austenite_finish: 78.0 + c,
-        martensite_start: 52.0 + c,
-        martensite_finish: 42.0 + c,
-        stress_slope_austenite: 10.3e6,
-        stress_slope_martensite: 10.3e6,
-        stress_slope_austenite_finish: 10.3e6,
-        stress_slope_martensite_start: 10.3e6,
-        austenite_modulus: 17e9,
-        martensite_modulus: 17e9,
-        detwinning_stress: 50e6,
-        plateau_modulus: 0.83e9,
-        transformation_strain: 0.04,
-        detwinned_modulus: 16.8e9,
-        emissivity: 0.4,
-        thermal_conductivity: 18.0,
         transformation_strain_max: 0.04,
         orientation_stress: 20e6,
-        reference_stress: 0.0,
-        resistivity_detwinned: 80e-8,
+        ..smasim_core::test_models::material()
     }
 }
 

@@ -7,6 +7,7 @@ use smasim::config::Config;
 use smasim::model::constitutive::Sublayers;
 use smasim::model::phase::KineticsKind;
 use smasim::scenario::Scenario;
+use smasim_core::test_models::orientation_strain;
 
 fn rig(preset: &str) -> Scenario {
     let cfg = Config::from_str("rig", &calibrate::rig_config_text(preset), None).unwrap();
@@ -103,8 +104,7 @@ fn the_path_moves_the_strain_the_way_a_loaded_wire_moves() {
     )
     .unwrap();
     let hot = e[100];
-    let m = &sc.material;
-    let h = m.transformation_strain_max * (1.0 - (-150e6 / m.orientation_stress).exp());
+    let h = orientation_strain(&sc.material, 150e6);
     let stroke = e[0] - hot;
     assert!(
         (stroke - h).abs() < 0.1 * h,

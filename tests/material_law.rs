@@ -8,6 +8,7 @@ use smasim::model::constitutive::{Constitutive, Sublayers};
 use smasim::model::drive::Drive;
 use smasim::model::material::Material;
 use smasim::sim::{simulate, Sample};
+use smasim_core::test_models::orientation_strain as h_cur;
 
 const C0: f64 = 273.15;
 
@@ -28,11 +29,6 @@ rtol = 1e-9
 atol_temperature = "1e-7 K"
 "#
 );
-
-/// H(σ) = H_sat (1 − exp(−σ/σ_H)) by hand [Lagoudas 2012].
-fn h_cur(m: &Material, sigma: f64) -> f64 {
-    m.transformation_strain_max * (1.0 - (-sigma / m.orientation_stress).exp())
-}
 
 /// The trilinear martensite strain ε_M(σ) of LGH97 by hand (σ_y, E_T over ε_L, then E_D).
 fn trilinear(m: &Material, sigma: f64) -> f64 {

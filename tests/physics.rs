@@ -11,41 +11,14 @@ use smasim::model::phase::{Kinetics, KineticsKind, IKUTA_KAPPA};
 use smasim::model::thermal::{Cooling, Fluid};
 use smasim::scenario::{LumpedThermal, Scenario};
 use smasim::sim::{simulate, simulate_with};
+use smasim_core::test_models::{constant_coefficient_wire, FirstOrder};
 use std::f64::consts::PI;
 
 const AMB: f64 = 293.15;
 
-/// A 100 µm wire held at zero strain with constant h, no radiation, no latent heat and one
-/// resistivity: LGH97 eq. 2 with constant coefficients.
-fn constant_coefficient_wire(drive: Drive, duration: f64) -> (Scenario, f64, f64) {
-    let mut sc = scenario(wire(100e-6, 0.1, 0.0), Load::Blocked, drive, duration);
-    sc.material.latent_heat = 0.0;
-    sc.material.emissivity = 0.0;
-    sc.material.resistivity_austenite = 1.0e-6;
-    sc.material.resistivity_martensite = 1.0e-6;
-    sc.environment.cooling = Cooling::Constant(150.0);
-    sc.simulation.rtol = 1e-12;
-    sc.simulation.atol_temperature = 1e-10;
-    // C = ρ_e/(ρ c_p s²), a = 4h/(ρ c_p d) (PHYSICS §1), by hand:
-    let s = PI * 1e-4 * 1e-4 / 4.0;
-    let c = 1.0e-6 / (6450.0 * 837.0 * s * s);
-    let a = 4.0 * 150.0 / (6450.0 * 837.0 * 1e-4);
-    (sc, c, a)
-}
-
-/// T(t) of eq. 3 for a pulse of current i from 0 to w.
-fn pulse_closed_form(c: f64, a: f64, i: f64, w: f64, t: f64) -> f64 {
-    let rise = c * i * i / a;
-    if t <= w {
-        AMB + rise * (1.0 - (-a * t).exp())
-    } else {
-        AMB + rise * (1.0 - (-a * w).exp()) * (-a * (t - w)).exp()
-    }
-}
-
 #[test]
 fn thermal_closed_form_lgh97_eq3_pulse() {
-    let (sc, c, a) = constant_coefficient_wire(
+    let (sc, wire) = constant_coefficient_wire(
         Drive::Pulse {
             current: 0.8,
             width: 0.05,
@@ -53,11 +26,12 @@ fn thermal_closed_form_lgh97_eq3_pulse() {
         },
         0.5,
     );
-    assert!((c - 3003.4).abs() < 1.0, "C = {c}");
+    // C = ρ_e/(ρ c_p s²) = 1e-6/(6450 · 837 · (π 1e-8/4)²) by hand
+    assert!((wire.c - 3003.4).abs() < 1.0, "C = {}", wire.c);
     let out = simulate(&sc).unwrap();
     let mut worst: f64 = 0.0;
     for s in &out.samples {
-        let exact = pulse_closed_form(c, a, 0.8, 0.05, s.time);
+        let exact = wire.pulse(0.8, 0.05, s.time);
         let rel = (s.temperature - exact).abs() / (exact - AMB).abs().max(1e-300);
         if s.time > 0.0 {
             worst = worst.max(rel);
@@ -69,7 +43,7 @@ fn thermal_closed_form_lgh97_eq3_pulse() {
 
 #[test]
 fn thermal_closed_form_with_entered_constants() {
-    let (mut sc, _, _) = constant_coefficient_wire(Drive::Constant { current: 1.0 }, 2.0);
+    let (mut sc, _) = constant_coefficient_wire(Drive::Constant { current: 1.0 }, 2.0);
     sc.environment.lumped = Some(LumpedThermal {
         c: 0.66 * 4500.0,
         a: 1.1,
@@ -77,8 +51,13 @@ fn thermal_closed_form_with_entered_constants() {
     // a test of the integrator against eq. 3, far beyond any physical temperature
     sc.simulation.max_temperature = 1e6;
     let out = simulate(&sc).unwrap();
+    let entered = FirstOrder {
+        ambient: AMB,
+        c: 2970.0,
+        a: 1.1,
+    };
     for s in out.samples.iter().skip(1) {
-        let exact = AMB + 2970.0 / 1.1 * (1.0 - (-1.1 * s.time).exp());
+        let exact = entered.heating(1.0, s.time);
         assert!(
             ((s.temperature - exact) / (exact - AMB)).abs() < 1e-9,
             "t = {}",

@@ -21,6 +21,8 @@ pub mod model;
 pub mod random;
 pub mod scenario;
 pub mod sim;
+#[cfg(any(test, feature = "test-models"))]
+pub mod test_models;
 pub mod trace;
 pub mod units;
 

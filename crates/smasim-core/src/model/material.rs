@@ -378,49 +378,11 @@ impl Material {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::model::thermal::ZERO_CELSIUS;
-
-    /// Flexinol LT (data/materials/flexinol-lt.toml), built in code.
-    fn flexinol() -> Material {
-        let mut m = Material::blank("flexinol-lt");
-        for (f, v) in [
-            ("density", 6450.0),
-            ("specific_heat", 837.0),
-            ("latent_heat", 24.2e3),
-            ("resistivity_martensite", 80e-8),
-            ("resistivity_austenite", 100e-8),
-            ("resistivity_temperature_coefficient", 0.0),
-            ("resistivity_temperature_coefficient_martensite", 0.0),
-            ("resistivity_reference_temperature", ZERO_CELSIUS + 20.0),
-            ("austenite_start", ZERO_CELSIUS + 68.0),
-            ("austenite_finish", ZERO_CELSIUS + 78.0),
-            ("martensite_start", ZERO_CELSIUS + 52.0),
-            ("martensite_finish", ZERO_CELSIUS + 42.0),
-            ("stress_slope_austenite", 10.3e6),
-            ("stress_slope_martensite", 10.3e6),
-            ("stress_slope_austenite_finish", 10.3e6),
-            ("stress_slope_martensite_start", 10.3e6),
-            ("austenite_modulus", 35.9e9),
-            ("martensite_modulus", 20.5e9),
-            ("detwinning_stress", 50e6),
-            ("plateau_modulus", 0.83e9),
-            ("transformation_strain", 0.04),
-            ("detwinned_modulus", 16.8e9),
-            ("emissivity", 0.4),
-            ("thermal_conductivity", 18.0),
-            ("transformation_strain_max", 0.041),
-            ("orientation_stress", 16e6),
-            ("reference_stress", 0.0),
-            ("resistivity_detwinned", 100e-8),
-        ] {
-            *m.field_mut(f).unwrap() = v;
-        }
-        m
-    }
+    use crate::test_models::flexinol_lt;
 
     #[test]
     fn a_material_built_in_code_is_validated() {
-        let m = flexinol();
+        let m = flexinol_lt();
         assert_eq!(m.validate(), Ok(()));
         assert_eq!(
             Material::blank("x").validate().unwrap_err().field,
@@ -465,7 +427,7 @@ mod tests {
 
     #[test]
     fn one_slope_per_phase_is_the_plain_shift_and_boundaries_map_onto_the_quoted_band() {
-        let m = flexinol();
+        let m = flexinol_lt();
         for (t, sigma) in [(330.0, 0.0), (350.0, 172e6), (290.0, 50e6)] {
             let (ua, um) = m.effective_temperatures(t, sigma);
             assert_eq!(ua, t - sigma / 10.3e6);

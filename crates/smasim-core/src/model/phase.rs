@@ -698,6 +698,7 @@ pub fn logistic(x: f64) -> f64 {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::test_models::flexinol_lt;
 
     #[test]
     fn registry_names_round_trip_with_their_defaults() {
@@ -718,41 +719,6 @@ mod tests {
     }
 
     const C0: f64 = crate::model::thermal::ZERO_CELSIUS;
-
-    /// Flexinol LT (data/materials/flexinol-lt.toml); the kinetics read only the four temperatures.
-    fn lt() -> Material {
-        Material {
-            name: "flexinol-lt".into(),
-            density: 6450.0,
-            specific_heat: 837.0,
-            latent_heat: 24.2e3,
-            resistivity_martensite: 80e-8,
-            resistivity_austenite: 100e-8,
-            resistivity_temperature_coefficient: 0.0,
-            resistivity_temperature_coefficient_martensite: 0.0,
-            resistivity_reference_temperature: 20.0 + C0,
-            austenite_start: 68.0 + C0,
-            austenite_finish: 78.0 + C0,
-            martensite_start: 52.0 + C0,
-            martensite_finish: 42.0 + C0,
-            stress_slope_austenite: 10.3e6,
-            stress_slope_martensite: 10.3e6,
-            stress_slope_austenite_finish: 10.3e6,
-            stress_slope_martensite_start: 10.3e6,
-            austenite_modulus: 35.9e9,
-            martensite_modulus: 20.5e9,
-            detwinning_stress: 50e6,
-            plateau_modulus: 0.83e9,
-            transformation_strain: 0.04,
-            detwinned_modulus: 16.8e9,
-            emissivity: 0.4,
-            thermal_conductivity: 18.0,
-            transformation_strain_max: 0.041,
-            orientation_stress: 16e6,
-            reference_stress: 0.0,
-            resistivity_detwinned: 100e-8,
-        }
-    }
 
     fn laws() -> [KineticsKind; 2] {
         [
@@ -841,7 +807,7 @@ mod tests {
     #[test]
     fn with_nothing_remembered_the_rates_are_the_memoryless_ones() {
         for kind in laws() {
-            let kin = Kinetics::new(kind, &lt());
+            let kin = Kinetics::new(kind, &flexinol_lt());
             let mem = ReturnMemory::new(&kin, 300.0, 300.0, 1.0);
             for (u, xi) in [(300.0, 1.0), (343.0, 0.7), (330.0, 0.2), (360.0, 0.01)] {
                 assert_eq!(kin.rates_with(u, u, xi, &mem), kin.rates(u, u, xi));
@@ -853,7 +819,7 @@ mod tests {
     fn the_law_returns_to_the_reversal_point_and_continues_on_the_interrupted_branch() {
         // the operator alone, ξ = its own fraction: hand values from the major branches F_A, F_M
         for kind in laws() {
-            let kin = Kinetics::new(kind, &lt());
+            let kin = Kinetics::new(kind, &flexinol_lt());
             let (fa, fm) = (|u| kin.heating_branch(u), |u| kin.cooling_branch(u));
             let (u0, ur, uc, u_end) = loop_temperatures(kind);
             let mut mem = ReturnMemory::new(&kin, u0, u0, fm(u0));
@@ -893,7 +859,7 @@ mod tests {
     #[test]
     fn the_integrated_rate_form_returns_to_the_reversal_point() {
         for kind in laws() {
-            let kin = Kinetics::new(kind, &lt());
+            let kin = Kinetics::new(kind, &flexinol_lt());
             let (u0, ur, uc, _) = loop_temperatures(kind);
             let (with, _) = drive(&kin, &[u0, ur, uc, ur], 0.01, false);
             let (without, _) = drive(&kin, &[u0, ur, uc, ur], 0.01, true);
@@ -918,7 +884,7 @@ mod tests {
         // 400 cycles of ±0.05 K ripple around a mean that rises 2 K: ξ ends where the scaled major
         // branch puts the largest u, whatever the number of cycles; the old form transforms on every re-heat
         for kind in laws() {
-            let kin = Kinetics::new(kind, &lt());
+            let kin = Kinetics::new(kind, &flexinol_lt());
             let u0 = 20.0 + C0;
             let base = match kind {
                 KineticsKind::Ikuta { .. } => 70.0 + C0,
@@ -964,7 +930,7 @@ mod tests {
     fn a_random_walk_keeps_the_fraction_in_bounds() {
         // deterministic pseudo-random excursions over both bands, nested and crossing loops
         for kind in laws() {
-            let kin = Kinetics::new(kind, &lt());
+            let kin = Kinetics::new(kind, &flexinol_lt());
             let mut state: u64 = 0x9e37_79b9_7f4a_7c15;
             let mut path = vec![20.0 + C0];
             for _ in 0..300 {
