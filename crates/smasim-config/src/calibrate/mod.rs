@@ -13,7 +13,7 @@
 use crate::config::{key_doc, Config, KeyKind};
 pub use crate::config::{parse_fit_table, FitCovariance};
 use crate::data::{DataError, Dataset, Quantity};
-use crate::model::constitutive::Sublayers;
+use crate::model::constitutive::{StressStrainLaw, Sublayers};
 use crate::model::drive::{Drive, Source, Supply};
 use crate::model::load::Load;
 use crate::param::Param;
@@ -60,9 +60,10 @@ pub const ISOBARIC_PARAMS_SUBLAYERS: &[Param] = &[
 /// The default isobaric parameters of a law: [`ISOBARIC_PARAMS`] for the transformation-strain
 /// law, [`ISOBARIC_PARAMS_SUBLAYERS`] for the others.
 pub fn isobaric_params(law: Sublayers) -> &'static [Param] {
-    match law {
-        Sublayers::Transformation => ISOBARIC_PARAMS,
-        Sublayers::Series | Sublayers::Parallel => ISOBARIC_PARAMS_SUBLAYERS,
+    if law.carries_transformation_strain() {
+        ISOBARIC_PARAMS
+    } else {
+        ISOBARIC_PARAMS_SUBLAYERS
     }
 }
 

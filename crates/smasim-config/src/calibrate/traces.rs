@@ -24,7 +24,7 @@ pub fn thermal_keys(sc: &Scenario, data: &Dataset) -> Vec<String> {
     }
     if data.column(Quantity::Resistance).is_some() {
         let loaded = !matches!(sc.load, Load::None);
-        let martensite = if sc.simulation.sublayers == Sublayers::Transformation && loaded {
+        let martensite = if sc.simulation.sublayers.carries_transformation_strain() && loaded {
             Param::ResistivityDetwinned
         } else {
             Param::ResistivityMartensite

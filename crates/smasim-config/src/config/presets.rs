@@ -27,11 +27,8 @@ impl Preset {
     pub fn model(&self) -> smasim_core::design::Model {
         use crate::model::constitutive::Sublayers;
         smasim_core::design::Model {
-            sublayers: match self.sublayers {
-                "series" => Sublayers::Series,
-                "transformation" => Sublayers::Transformation,
-                _ => Sublayers::Parallel,
-            },
+            // `load` admits only the registry's names
+            sublayers: Sublayers::from_name(self.sublayers).unwrap_or_default(),
             kinetics: crate::model::phase::KineticsKind::Ikuta {
                 kappa: self.kappa.unwrap_or(crate::model::phase::IKUTA_KAPPA),
             },

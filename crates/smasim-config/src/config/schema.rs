@@ -33,7 +33,7 @@ pub(crate) const DRIVE_KINDS: &[&str] = &[
 ];
 pub(crate) const KINETICS: &[&str] = KineticsKind::NAMES;
 pub(crate) const SOURCES: &[&str] = &["current", "voltage", "power"];
-pub(crate) const SUBLAYERS: &[&str] = &["parallel", "series", "transformation"];
+pub(crate) const SUBLAYERS: &[&str] = crate::model::constitutive::Sublayers::NAMES;
 pub(crate) const CONTROL_KINDS: &[&str] = &["pid", "onoff", "vsc"];
 pub(crate) const MEASURES: &[&str] = &["stroke", "force", "temperature", "resistance"];
 pub(crate) const PROFILES: &[&str] =

@@ -318,12 +318,7 @@ impl Default for Model {
 impl Model {
     /// `simulation.sublayers`'s name of the law.
     pub fn sublayers_name(&self) -> &'static str {
-        use crate::model::constitutive::Sublayers;
-        match self.sublayers {
-            Sublayers::Parallel => "parallel",
-            Sublayers::Series => "series",
-            Sublayers::Transformation => "transformation",
-        }
+        self.sublayers.name()
     }
 
     /// The `[simulation]` lines that state the model in a written configuration.

@@ -31,7 +31,6 @@ pub use mechanics::Equilibrium;
 pub use run::{simulate, simulate_with, Outcome, Simulation};
 pub use summary::{drive_onsets, has_stroke, run_warnings, Summary, MIN_RISE_STROKE};
 
-use crate::model::constitutive::Sublayers;
 pub use state::N;
 use state::{frac, strain, temp, ENERGY_IN, HEAT_LOST, LENGTH, VELOCITY};
 
@@ -253,7 +252,7 @@ impl System {
 
     /// Whether the transformation-strain law (with its integrated ε_t) is in use.
     pub(crate) fn transformation_law(&self) -> bool {
-        self.law.sublayers() == Sublayers::Transformation
+        self.law.carries_transformation_strain()
     }
 
     /// Joule heating and losses of one fibre segment of unit k [PHYSICS §1]:

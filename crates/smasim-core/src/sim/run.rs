@@ -8,6 +8,7 @@ use super::state::{frac, strain, temp, ENERGY_IN, HEAT_LOST, LENGTH, UNITS, VELO
 use super::summary::{self, Probe};
 use super::{Sample, System, MAX_SAMPLES, N};
 use crate::error::{Error, Invalid, Result};
+use crate::model::constitutive::StressStrainLaw;
 use crate::model::drive::{Drive, Source, Supply};
 use crate::model::thermal::ZERO_CELSIUS;
 use crate::scenario::{Ends, Scenario};
@@ -28,8 +29,7 @@ fn tolerances(sc: &Scenario, energy_scale: f64) -> Tolerances<N> {
     // length to 1e-12 m and velocity to 1e-9 m/s at least (the relative part dominates)
     let mut atol = [0.0; N];
     let mut integral = [false; N];
-    let integrated =
-        sc.simulation.sublayers == crate::model::constitutive::Sublayers::Transformation;
+    let integrated = sc.simulation.sublayers.carries_transformation_strain();
     for k in 0..UNITS {
         atol[temp(k)] = at;
         atol[frac(k)] = ax;

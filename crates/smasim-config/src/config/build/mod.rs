@@ -6,7 +6,7 @@ use super::keydoc::{KeyDoc, KeyKind};
 use super::schema::MAX_DRIVE_POINTS;
 use super::{key_doc, Config, ConfigError, Raw};
 use crate::error::Invalid;
-use crate::model::constitutive::Sublayers;
+use crate::model::constitutive::StressStrainLaw;
 use crate::scenario::{Antagonist, Ends, Scenario};
 use crate::units::{format_quantity, Dimension};
 use std::path::Path;
@@ -132,7 +132,7 @@ pub(crate) fn build(cfg: &Config, read: &super::FileReader<'_>) -> Result<Built,
         None
     };
     let simulation = b.simulation()?;
-    if simulation.sublayers == Sublayers::Transformation {
+    if simulation.sublayers.carries_transformation_strain() {
         b.transformation_law(&material)?;
     }
     let name = Path::new(cfg.name())

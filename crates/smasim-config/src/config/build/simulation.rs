@@ -55,11 +55,8 @@ impl B<'_> {
             let name = self.text("material.preset")?;
             preset(name).map_or("parallel", |p| p.sublayers)
         };
-        let sublayers = match sublayers_name {
-            "series" => Sublayers::Series,
-            "transformation" => Sublayers::Transformation,
-            _ => Sublayers::Parallel,
-        };
+        // the schema admits only the registry's names
+        let sublayers = Sublayers::from_name(sublayers_name).unwrap_or_default();
         let ends = self.ends()?;
         let settings = SimulationSettings {
             ends,

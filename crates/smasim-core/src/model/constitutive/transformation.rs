@@ -1,0 +1,242 @@
+//! The transformation-strain law: ε = c(ξ) σ + τ, c = (1 − ξ)/E_A + ξ/E_M, τ = max(ε_t, ξ D(σ)),
+//! with the state ε_t formed at H(σ) = H_sat (1 − exp(−σ/σ_H)) [Lagoudas 2012] and the detwinning
+//! strain D(σ) of the trilinear curve [PHYSICS §3.6], Pa.
+
+use super::{Moduli, StrainRates, StressState, StressStrainLaw};
+
+/// Rounding width w of the transformation-strain law's max(ε_t, ξ D(σ)) per unit martensite (the
+/// rounding is ξ w), –: the switch to detwinning spreads over about 10 w of strain (0.2 MPa of
+/// stress), and a detwinned wire keeps ξ (D(σ) − O(5 w)) on unloading.
+pub const DETWINNING_WIDTH: f64 = 1e-5;
+
+/// An argument beyond which e^−x underflows to 0 in f64 (e^−745.2 is below the least subnormal).
+const UNDERFLOW: f64 = 746.0;
+
+/// smax(a, b) = a + w sp((b − a)/w) − w sp(−a/w) for a ≥ 0, sp(x) = ln(1 + eˣ), and its weight
+/// θ = ∂/∂b ∈ (0, 1): the maximum rounded over w, exactly a where b = 0 (no detwinning strain adds
+/// nothing), within w ln 2 of max(a, b) elsewhere.
+#[inline]
+fn soft_max(a: f64, b: f64, w: f64) -> (f64, f64) {
+    if w <= 0.0 {
+        return if b > a { (b, 1.0) } else { (a, 0.0) };
+    }
+    // beyond |x| = UNDERFLOW, e^−|x| is 0 in f64: the same values without the transcendentals
+    let sp = |x: f64| {
+        if x > UNDERFLOW {
+            x
+        } else if x < -UNDERFLOW {
+            0.0
+        } else if x > 0.0 {
+            x + (-x).exp().ln_1p()
+        } else {
+            x.exp().ln_1p()
+        }
+    };
+    let x = (b - a) / w;
+    let theta = if x > UNDERFLOW {
+        1.0
+    } else if x < -UNDERFLOW {
+        0.0
+    } else if x > 0.0 {
+        1.0 / (1.0 + (-x).exp())
+    } else {
+        let e = x.exp();
+        e / (1.0 + e)
+    };
+    (a + w * (sp(x) - sp(-a / w)), theta)
+}
+
+/// The transformation-strain law, whose martensite carries an integrated transformation strain ε_t
+/// (Lagoudas' H_cur(σ) for martensite formed under stress, detwinning of twinned martensite, kept
+/// on unloading) [PHYSICS §3.6].
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub struct Transformation;
+
+impl StressStrainLaw for Transformation {
+    /// The static law: martensite formed (or detwinned) under the present stress,
+    /// τ = ξ max(H(σ), D(σ)) — the state of a wire cooled under its load. Used where no history is
+    /// integrated (the design curves, `check`); ∂σ/∂ξ is that of the integrated law at ε_t = ξ H(σ).
+    #[inline]
+    fn stress(&self, m: &Moduli, eps: f64, xi: f64) -> StressState {
+        formed_under_load(m, eps, xi)
+    }
+
+    /// The law at a state (ε, ξ, ε_t) ([`stress_at`]); a NaN ε_t is martensite formed under the
+    /// present stress ([`Transformation::stress`]).
+    #[inline]
+    fn stress_with(&self, m: &Moduli, eps: f64, xi: f64, eps_t: f64) -> StressState {
+        if eps_t.is_nan() {
+            formed_under_load(m, eps, xi)
+        } else {
+            stress_at(m, eps, xi, eps_t)
+        }
+    }
+
+    /// Formed under the load: ε = c(ξ) σ + ξ max(H(σ), D(σ)) [PHYSICS §3.6] (σ ≤ 0 gives 0).
+    fn strain_at(&self, m: &Moduli, sigma: f64, xi: f64) -> f64 {
+        if sigma <= 0.0 {
+            return 0.0;
+        }
+        compliance(m, xi) * sigma + m.formed_strain(sigma, xi)
+    }
+
+    /// ε = c(ξ) σ + smax(ε_t, ξ D(σ)) [PHYSICS §3.6], the inverse of [`stress_at`] (σ ≤ 0 gives 0).
+    fn strain_with(&self, m: &Moduli, sigma: f64, xi: f64, eps_t: f64) -> f64 {
+        if sigma <= 0.0 {
+            return 0.0;
+        }
+        let eps_t = eps_t.clamp(0.0, xi.max(0.0) * orientation_bound(m));
+        let (d, _) = m.detwinning(sigma);
+        let (tau, _) = soft_max(eps_t, xi * d, xi * DETWINNING_WIDTH);
+        compliance(m, xi) * sigma + tau
+    }
+
+    #[inline]
+    fn carries_transformation_strain(&self) -> bool {
+        true
+    }
+}
+
+/// τ = ξ max(H(σ), D(σ)): the static law of [`Transformation::stress`].
+fn formed_under_load(m: &Moduli, eps: f64, xi: f64) -> StressState {
+    let g = |s: f64| {
+        let (h, dh) = m.orientation(s);
+        let (d, dd) = m.detwinning(s);
+        if d > h {
+            (xi * d, xi * dd, d)
+        } else {
+            (xi * h, xi * dh, h)
+        }
+    };
+    let c = compliance(m, xi);
+    let Some((sigma, (_, dtau, per))) = solve(eps, c, 0.0, g) else {
+        return StressState::symmetric(0.0, 0.0, 0.0);
+    };
+    let dc = 1.0 / m.e_m - 1.0 / m.e_a;
+    let k = c + dtau;
+    let dxi = -(sigma * dc + per) / k;
+    StressState {
+        stress: sigma,
+        dstress_dstrain: 1.0 / k,
+        dstress_dxi: dxi,
+        dstress_dxi_reverse: dxi,
+    }
+}
+
+/// Reuss compliance of the phases c(ξ) = (1 − ξ)/E_A + ξ/E_M, 1/Pa.
+#[inline]
+fn compliance(m: &Moduli, xi: f64) -> f64 {
+    (1.0 - xi) / m.e_a + xi / m.e_m
+}
+
+/// Solves ε = c σ + τ(σ) for σ ≥ 0 by safeguarded Newton, τ non-decreasing with τ(0) = `tau0`;
+/// None when slack (ε ≤ τ(0)). Returns σ and τ's (value, slope, per-martensite strain) at it.
+#[inline]
+fn solve(
+    eps: f64,
+    c: f64,
+    tau0: f64,
+    tau: impl Fn(f64) -> (f64, f64, f64),
+) -> Option<(f64, (f64, f64, f64))> {
+    if eps <= tau0 {
+        return None;
+    }
+    let (mut lo, mut hi) = (0.0, (eps - tau0) / c);
+    let mut s = hi;
+    let mut t = tau(s);
+    for _ in 0..100 {
+        let f = c * s + t.0 - eps;
+        if f > 0.0 {
+            hi = s;
+        } else {
+            lo = s;
+        }
+        if f.abs() <= 1e-15 * eps.abs().max(1e-12) || hi - lo <= 1e-14 * hi {
+            break;
+        }
+        let newton = s - f / (c + t.1);
+        s = if newton > lo && newton < hi {
+            newton
+        } else {
+            0.5 * (lo + hi)
+        };
+        t = tau(s);
+    }
+    Some((s, t))
+}
+
+/// The law at a state (ε, ξ, ε_t) [PHYSICS §3.6]: ε = c(ξ) σ + τ with τ = smax(ε_t, ξ D(σ)), the
+/// maximum rounded over ξ w (w = [`DETWINNING_WIDTH`]) so that the switch to detwinning is smooth
+/// (no chattering of the integrator on it). With θ = ∂τ/∂(ξD) ∈ (0, 1): ∂σ/∂ε = 1/(c + θ ξ D′),
+/// ∂σ/∂ξ at fixed ε_t = −(σ c′ + θ D)/(c + θ ξ D′), ∂σ/∂ε_t = −(1 − θ)/(c + θ ξ D′); forming
+/// martensite (ε̇_t = H ξ̇) adds ∂σ/∂ε_t H, reverting martensite (ε̇_t = (ε_t/ξ) ξ̇) adds
+/// ∂σ/∂ε_t ε_t/ξ.
+pub(super) fn stress_at(m: &Moduli, eps: f64, xi: f64, eps_t: f64) -> StressState {
+    // only martensite carries transformation strain: 0 ≤ ε_t ≤ ξ h_max
+    let eps_t = eps_t.clamp(0.0, xi.max(0.0) * orientation_bound(m));
+    let tau = |s: f64| {
+        let (d, dd) = m.detwinning(s);
+        let (mx, theta) = soft_max(eps_t, xi * d, xi * DETWINNING_WIDTH);
+        (mx, theta * xi * dd, theta)
+    };
+    let c = compliance(m, xi);
+    let Some((sigma, (_, dtau, theta))) = solve(eps, c, eps_t, tau) else {
+        return StressState::symmetric(0.0, 0.0, 0.0);
+    };
+    let dc = 1.0 / m.e_m - 1.0 / m.e_a;
+    let k = c + dtau;
+    let (d, _) = m.detwinning(sigma);
+    let (h, _) = m.orientation(sigma);
+    let r = recovered_per_fraction(m, xi, eps_t);
+    let at_fixed = -(sigma * dc + theta * d) / k;
+    let per_strain = -(1.0 - theta) / k;
+    StressState {
+        stress: sigma,
+        dstress_dstrain: 1.0 / k,
+        dstress_dxi: at_fixed + per_strain * h,
+        dstress_dxi_reverse: at_fixed + per_strain * r,
+    }
+}
+
+/// ε_t/ξ, the strain per unit martensite, bounded by the largest either curve gives (0 at ξ = 0).
+#[inline]
+fn recovered_per_fraction(m: &Moduli, xi: f64, eps_t: f64) -> f64 {
+    if xi <= 0.0 {
+        0.0
+    } else {
+        (eps_t / xi).clamp(0.0, orientation_bound(m))
+    }
+}
+
+/// Largest strain per unit martensite either curve reaches in practice, max(H_sat, 2 ε_L), –.
+#[inline]
+fn orientation_bound(m: &Moduli) -> f64 {
+    m.h_sat.max(2.0 * m.eps_l)
+}
+
+/// The rates of ε_t at a state (ε, ξ, ε_t) carrying stress σ [PHYSICS §3.6]: ε̇_t = H(σ) ξ̇₊ +
+/// (ε_t/ξ) ξ̇₋ + θ ξ D′(σ) σ̇₊, θ the detwinning weight of the rounded maximum, so that ε_t follows
+/// ξ D(σ) while twinned martensite detwins.
+pub(super) fn strain_rates(m: &Moduli, sigma: f64, xi: f64, eps_t: f64) -> StrainRates {
+    let eps_t = eps_t.clamp(0.0, xi.max(0.0) * orientation_bound(m));
+    let (h, _) = m.orientation(sigma);
+    let (d, dd) = m.detwinning(sigma);
+    let (_, theta) = soft_max(eps_t, xi * d, xi * DETWINNING_WIDTH);
+    StrainRates {
+        forming: h,
+        reverting: recovered_per_fraction(m, xi, eps_t),
+        detwinning: theta * xi * dd,
+    }
+}
+
+/// The orientation of the martensite at a state, (τ/ξ)/H_sat ∈ [0, 1] with τ = smax(ε_t, ξ D(σ)):
+/// its detwinned share, for the resistivity [PHYSICS §1] (0 at ξ = 0).
+pub(super) fn orientation_share(m: &Moduli, sigma: f64, xi: f64, eps_t: f64) -> f64 {
+    if xi <= 0.0 {
+        return 0.0;
+    }
+    let eps_t = eps_t.clamp(0.0, xi * orientation_bound(m));
+    let (d, _) = m.detwinning(sigma);
+    let (tau, _) = soft_max(eps_t, xi * d, xi * DETWINNING_WIDTH);
+    (tau / xi / m.h_sat).clamp(0.0, 1.0)
+}
