@@ -148,15 +148,10 @@ pub fn medium(
     flow: Option<&str>,
 ) -> Result<smasim_core::model::thermal::Cooling, Error> {
     use smasim_core::model::thermal::{Cooling, Fluid};
-    let fluid = match name {
-        "air" => Fluid::Air,
-        "water" => Fluid::Water,
-        "oil" => Fluid::Oil,
-        other => {
-            return Err(Error::Input(format!(
-                "--medium `{other}`: expected air, water or oil"
-            )))
-        }
+    let Some(fluid) = Fluid::from_name(name) else {
+        return Err(Error::Input(format!(
+            "--medium `{name}`: expected air, water or oil"
+        )));
     };
     let speed = match flow {
         Some(text) => {
@@ -169,11 +164,7 @@ pub fn medium(
         }
         None => 0.0,
     };
-    Ok(if speed > 0.0 {
-        Cooling::Forced { fluid, speed }
-    } else {
-        Cooling::Natural(fluid)
-    })
+    Ok(Cooling::medium(fluid, speed))
 }
 
 /// The `[environment]` lines of a written configuration that name its fluid: `medium`, and

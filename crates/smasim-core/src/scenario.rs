@@ -134,23 +134,7 @@ impl Environment {
         use Dimension as D;
         check::positive(P, "ambient", self.ambient, D::Temperature)?;
         check::finite(P, "ambient", self.ambient, D::Temperature)?;
-        match self.cooling {
-            Cooling::Natural(_) => {}
-            Cooling::Forced { speed, .. } => {
-                check::non_negative(P, "flow_speed", speed, D::Speed)?;
-                check::finite(P, "flow_speed", speed, D::Speed)?;
-            }
-            Cooling::Constant(h) => {
-                check::positive(P, "heat_transfer", h, D::HeatTransfer)?;
-                check::finite(P, "heat_transfer", h, D::HeatTransfer)?;
-            }
-            Cooling::Quadratic { h0, h2 } => {
-                check::positive(P, "heat_transfer", h0, D::HeatTransfer)?;
-                check::finite(P, "heat_transfer", h0, D::HeatTransfer)?;
-                check::non_negative(P, "heat_transfer_quadratic", h2, D::HeatTransferQuadratic)?;
-                check::finite(P, "heat_transfer_quadratic", h2, D::HeatTransferQuadratic)?;
-            }
-        }
+        self.cooling.validate()?;
         if let Some(l) = self.lumped {
             check::positive(P, "thermal_C", l.c, D::ThermalC)?;
             check::finite(P, "thermal_C", l.c, D::ThermalC)?;

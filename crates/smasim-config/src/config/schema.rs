@@ -19,7 +19,7 @@ use KeyKind::*;
 /// Names of the material presets (files `data/materials/NAME.toml`).
 pub const PRESET_NAMES: &[&str] = &["flexinol-lt", "flexinol-ht", "lgh97", "flexinol-datasheet"];
 pub(crate) const ACTUATOR_KINDS: &[&str] = &["woven", "wire"];
-pub(crate) const MEDIA: &[&str] = &["air", "water", "oil"];
+pub(crate) const MEDIA: &[&str] = crate::model::thermal::Fluid::NAMES;
 pub(crate) const ENDS: &[&str] = &["insulated", "clamped"];
 pub(crate) const LOAD_KINDS: &[&str] = &["none", "force", "spring", "antagonist", "blocked"];
 pub(crate) const DRIVE_KINDS: &[&str] = &[

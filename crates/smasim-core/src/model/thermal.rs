@@ -3,6 +3,8 @@
 //! Temperatures in kelvin, h in W/(m²·K), diameters in m.
 
 pub use crate::constants::{GRAVITY, STEFAN_BOLTZMANN, ZERO_CELSIUS};
+use crate::error::{check, Invalid};
+use crate::units::Dimension;
 
 mod constant;
 mod cross_flow;
@@ -43,6 +45,19 @@ pub struct FluidProperties {
 }
 
 impl Fluid {
+    /// The fluids' names (`environment.medium`), in variant order.
+    pub const NAMES: &'static [&'static str] = &["air", "water", "oil"];
+
+    /// The fluid of a name.
+    pub fn from_name(name: &str) -> Option<Self> {
+        match name {
+            "air" => Some(Fluid::Air),
+            "water" => Some(Fluid::Water),
+            "oil" => Some(Fluid::Oil),
+            _ => None,
+        }
+    }
+
     /// Fluid properties at film temperature T_film (K).
     ///
     /// Air: k = 0.0241 + 7.7e-5 T_C, ν = 1.33e-5 + 9.0e-8 T_C, α = 1.87e-5 + 1.3e-7 T_C, β = 1/T_film [PHYSICS §1].
@@ -93,6 +108,69 @@ pub enum Cooling {
 }
 
 impl Cooling {
+    /// The laws' names, one per variant (each law is one file of `model/thermal/`).
+    pub const NAMES: &'static [&'static str] = &["natural", "cross_flow", "constant", "quadratic"];
+
+    /// The law's name.
+    pub fn name(&self) -> &'static str {
+        match self {
+            Cooling::Natural(_) => "natural",
+            Cooling::Forced { .. } => "cross_flow",
+            Cooling::Constant(_) => "constant",
+            Cooling::Quadratic { .. } => "quadratic",
+        }
+    }
+
+    /// The law that the surroundings' parameters choose (`[environment]` has no law name, its keys
+    /// choose): a given h0 and h2 the quadratic h, a given h alone the constant h, else the
+    /// medium's correlations ([`Cooling::medium`]). None when h2 comes without h0.
+    pub fn select(fluid: Fluid, flow_speed: f64, h: Option<f64>, h2: Option<f64>) -> Option<Self> {
+        match (h, h2) {
+            (Some(h0), Some(h2)) => Some(Cooling::Quadratic { h0, h2 }),
+            (Some(h), None) => Some(Cooling::Constant(h)),
+            (None, Some(_)) => None,
+            (None, None) => Some(Cooling::medium(fluid, flow_speed)),
+        }
+    }
+
+    /// A fluid's correlations: a cross-flow of `flow_speed` (m/s), or natural convection alone,
+    /// exactly, in a still fluid (speed 0).
+    pub fn medium(fluid: Fluid, flow_speed: f64) -> Self {
+        if flow_speed != 0.0 {
+            Cooling::Forced {
+                fluid,
+                speed: flow_speed,
+            }
+        } else {
+            Cooling::Natural(fluid)
+        }
+    }
+
+    /// Checks the law's parameters (fields named as in the `[environment]` table): a finite flow
+    /// speed ≥ 0; a positive finite h, and h2 ≥ 0, when given.
+    pub fn validate(&self) -> Result<(), Invalid> {
+        const P: &str = "environment";
+        use Dimension as D;
+        match *self {
+            Cooling::Natural(_) => {}
+            Cooling::Forced { speed, .. } => {
+                check::non_negative(P, "flow_speed", speed, D::Speed)?;
+                check::finite(P, "flow_speed", speed, D::Speed)?;
+            }
+            Cooling::Constant(h) => {
+                check::positive(P, "heat_transfer", h, D::HeatTransfer)?;
+                check::finite(P, "heat_transfer", h, D::HeatTransfer)?;
+            }
+            Cooling::Quadratic { h0, h2 } => {
+                check::positive(P, "heat_transfer", h0, D::HeatTransfer)?;
+                check::finite(P, "heat_transfer", h0, D::HeatTransfer)?;
+                check::non_negative(P, "heat_transfer_quadratic", h2, D::HeatTransferQuadratic)?;
+                check::finite(P, "heat_transfer_quadratic", h2, D::HeatTransferQuadratic)?;
+            }
+        }
+        Ok(())
+    }
+
     /// The cross-flow's fluid and speed (m/s), when there is one.
     pub fn flow(&self) -> Option<(Fluid, f64)> {
         match self {
@@ -162,4 +240,38 @@ pub fn lumped_constants(
 #[inline]
 pub fn radiation_flux(surface: f64, ambient: f64, emissivity: f64) -> f64 {
     emissivity * STEFAN_BOLTZMANN * (surface.powi(4) - ambient.powi(4))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_parameters_choose_one_named_law() {
+        let air = Fluid::Air;
+        let cases = [
+            (Cooling::select(air, 0.0, None, None), "natural"),
+            (Cooling::select(air, 2.0, None, None), "cross_flow"),
+            (Cooling::select(air, 2.0, Some(80.0), None), "constant"),
+            (
+                Cooling::select(air, 0.0, Some(80.0), Some(0.01)),
+                "quadratic",
+            ),
+        ];
+        for (law, name) in cases {
+            let law = law.expect("chosen");
+            assert_eq!(law.name(), name);
+            assert!(Cooling::NAMES.contains(&name));
+        }
+        assert_eq!(Cooling::select(air, 0.0, None, Some(0.01)), None);
+        // a still fluid is the natural correlation, exactly
+        assert_eq!(
+            Cooling::medium(Fluid::Water, 0.0),
+            Cooling::Natural(Fluid::Water)
+        );
+        for name in Fluid::NAMES {
+            assert!(Fluid::from_name(name).is_some(), "{name}");
+        }
+        assert_eq!(Fluid::from_name("glycerol"), None);
+    }
 }

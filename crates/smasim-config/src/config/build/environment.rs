@@ -21,28 +21,19 @@ impl B<'_> {
                 ),
             );
         }
-        let fluid = match self.text("environment.medium")? {
-            "water" => Fluid::Water,
-            "oil" => Fluid::Oil,
-            _ => Fluid::Air,
-        };
+        // the schema admits only the fluids' names
+        let fluid = Fluid::from_name(self.text("environment.medium")?).unwrap_or(Fluid::Air);
         let hk = "environment.heat_transfer";
         let h2k = "environment.heat_transfer_quadratic";
         let h = self.q(hk)?;
         let h2 = self.q(h2k)?;
         // a still fluid (0, the default) is the natural correlation alone, exactly
         let flow = self.q_def("environment.flow_speed")?;
-        let cooling = match (h, h2) {
-            (Some(h0), Some(h2)) => Cooling::Quadratic { h0, h2 },
-            (Some(h), None) => Cooling::Constant(h),
-            (None, Some(_)) => {
-                return Err(self.err(
-                    h2k,
-                    "needs environment.heat_transfer too (it is h0 of h = h0 + h2 T_C²)",
-                ))
-            }
-            (None, None) if flow != 0.0 => Cooling::Forced { fluid, speed: flow },
-            (None, None) => Cooling::Natural(fluid),
+        let Some(cooling) = Cooling::select(fluid, flow, h, h2) else {
+            return Err(self.err(
+                h2k,
+                "needs environment.heat_transfer too (it is h0 of h = h0 + h2 T_C²)",
+            ));
         };
         if h.is_some() && self.is_set("environment.medium") {
             self.warn(
