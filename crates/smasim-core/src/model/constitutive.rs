@@ -5,7 +5,7 @@
 //! martensite, kept on unloading) [PHYSICS §3.6]; a slack fibre (ε ≤ 0) carries nothing [PHYSICS §3].
 //!
 //! Each law is one file of `model/constitutive/` implementing [`StressStrainLaw`] over the phases'
-//! curves ([`Moduli`]), and one line of [`stress_strain_laws!`]'s registry below, which names it for
+//! curves ([`Moduli`]), and one line of `stress_strain_laws!`'s registry below, which names it for
 //! `simulation.sublayers`.
 
 use crate::model::material::Material;
@@ -174,7 +174,7 @@ impl Moduli {
 /// A stress–strain law: the fibre stress of a strain at a state, its inverse, and whether the law
 /// carries the integrated transformation strain ε_t (the state the simulator integrates, the
 /// detwinned share of the resistivity) [PHYSICS §3, §3.6]. Each law lives in its own file of
-/// `model/constitutive/` and is listed once in [`stress_strain_laws!`]'s registry below.
+/// `model/constitutive/` and is listed once in `stress_strain_laws!`'s registry below.
 pub trait StressStrainLaw {
     /// SS(ε, ξ) with its partial derivatives, Pa (ε ≤ 0 carries nothing); on a law with ε_t, the
     /// martensite formed under the present stress.

@@ -61,7 +61,7 @@ impl StressStrainLaw for Transformation {
         formed_under_load(m, eps, xi)
     }
 
-    /// The law at a state (ε, ξ, ε_t) ([`stress_at`]); a NaN ε_t is martensite formed under the
+    /// The law at a state (ε, ξ, ε_t) (`stress_at`); a NaN ε_t is martensite formed under the
     /// present stress ([`Transformation::stress`]).
     #[inline]
     fn stress_with(&self, m: &Moduli, eps: f64, xi: f64, eps_t: f64) -> StressState {
@@ -80,7 +80,7 @@ impl StressStrainLaw for Transformation {
         compliance(m, xi) * sigma + m.formed_strain(sigma, xi)
     }
 
-    /// ε = c(ξ) σ + smax(ε_t, ξ D(σ)) [PHYSICS §3.6], the inverse of [`stress_at`] (σ ≤ 0 gives 0).
+    /// ε = c(ξ) σ + smax(ε_t, ξ D(σ)) [PHYSICS §3.6], the inverse of `stress_at` (σ ≤ 0 gives 0).
     fn strain_with(&self, m: &Moduli, sigma: f64, xi: f64, eps_t: f64) -> f64 {
         if sigma <= 0.0 {
             return 0.0;
