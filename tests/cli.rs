@@ -360,7 +360,7 @@ fn temperature_curves_sit_on_the_heating_branch_at_their_own_stress() {
         let sigma = p["stress_Pa"].as_f64().unwrap();
         // Ikuta's logistic with the lgh97 (LT) temperatures A_s 68, A_f 78 °C, κ = 6.2, C_A = 10.3 MPa/K
         let u = 80.0 - sigma / 10.3e6;
-        let expect = 1.0 / (1.0 + (6.2 / 10.0 * (u - 73.0)).exp());
+        let expect = smasim_core::test_models::ikuta_heating(6.2, 68.0, 78.0, u);
         assert!(
             (xi - expect).abs() < 1e-9,
             "ξ {xi} vs {expect} at σ = {sigma}"

@@ -219,11 +219,10 @@ pub fn orientation_strain(m: &Material, sigma: f64) -> f64 {
     m.transformation_strain_max * (1.0 - (-sigma / m.orientation_stress).exp())
 }
 
-/// Ikuta's logistic major branch through the band [start, finish] (K) with steepness κ:
-/// ξ = 1/(1 + e^{κ (u − (start + finish)/2)/(finish − start)}) for heating (finish > start); for
-/// cooling pass (M_s, M_f) as (finish, start) reversed: [`ikuta_cooling`] [Ikuta 1991].
-pub fn ikuta_heating(kappa: f64, start: f64, finish: f64, u: f64) -> f64 {
-    1.0 / (1.0 + (kappa * (u - 0.5 * (start + finish)) / (finish - start)).exp())
+/// Ikuta's logistic major heating branch ξ = 1/(1 + e^{κ (u − (A_s + A_f)/2)/(A_f − A_s)}) with
+/// steepness κ, u, A_s and A_f in one temperature scale [Ikuta 1991].
+pub fn ikuta_heating(kappa: f64, a_start: f64, a_finish: f64, u: f64) -> f64 {
+    1.0 / (1.0 + (kappa * (u - 0.5 * (a_start + a_finish)) / (a_finish - a_start)).exp())
 }
 
 /// Ikuta's logistic major cooling branch ξ = 1/(1 + e^{κ (u − (M_s + M_f)/2)/(M_s − M_f)}) [Ikuta 1991].
@@ -264,5 +263,17 @@ mod tests {
         assert!((ikuta_heating(6.2, s, f, f) - 0.043_1).abs() < 1e-4);
         assert!((ikuta_cooling(6.2, f, s, f) - 0.043_1).abs() < 1e-4);
         assert!((ikuta_cooling(6.2, f, s, s) - 0.956_9).abs() < 1e-4);
+        // and they are the kinetics' major branches at zero stress
+        let m = flexinol_lt();
+        let kin = crate::model::phase::Kinetics::new(
+            crate::model::phase::KineticsKind::Ikuta { kappa: 6.2 },
+            &m,
+        );
+        for u in [320.0, 330.0, 341.0, 345.0, 350.0, 360.0] {
+            let (a_s, a_f) = (m.austenite_start, m.austenite_finish);
+            let (m_s, m_f) = (m.martensite_start, m.martensite_finish);
+            assert!((ikuta_heating(6.2, a_s, a_f, u) - kin.heating_branch(u)).abs() < 1e-12);
+            assert!((ikuta_cooling(6.2, m_s, m_f, u) - kin.cooling_branch(u)).abs() < 1e-12);
+        }
     }
 }
