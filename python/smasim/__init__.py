@@ -705,23 +705,33 @@ class Simulation:
 # curves, sweep, design, compare
 
 
-def _extension(extension) -> Optional[Tuple[float, float, int]]:
-    if extension is None:
-        return None
-    if isinstance(extension, str):
-        rng, sep, n = extension.rpartition(":")
-        if not sep:
-            rng, n = extension, "61"
-        a, sep2, b = rng.partition("..")
-        if not sep2:
-            raise InputError(f"extension `{extension}`: no `..` (expected A..B:N, e.g. \"0 mm..3 mm:61\")")
-        try:
-            count = int(n.strip())
-        except ValueError:
-            raise InputError(f"extension `{extension}`: `{n}` is not a count") from None
-        return (_si(a.strip(), "length", "extension"), _si(b.strip(), "length", "extension"), count)
+def _value_texts(values: Sequence[Any], unit: str, name: str) -> str:
+    """A list of curve values as the command's comma-separated option: numbers in `unit`."""
+    if isinstance(values, (str, bytes)) or not isinstance(values, Sequence):
+        raise TypeError(f"curves: `{name}` takes a list, not {type(values).__name__}")
+    return ",".join(_value_text(v, unit, name) for v in values)
+
+
+def _value_text(v: Any, unit: str, name: str) -> str:
+    """One value as the option takes it: a string as given (with its unit), a number in `unit`."""
+    if isinstance(v, str):
+        return v
+    if isinstance(v, bool) or not isinstance(v, (int, float, np.integer, np.floating)):
+        raise TypeError(f"curves: `{name}` takes numbers or strings with units, not {type(v).__name__}")
+    return f"{float(v)!r} {unit}".strip()
+
+
+def _length_text(v: Optional[Quantity], name: str) -> Optional[str]:
+    """A length as its option takes it: a string as given, a number in m."""
+    return None if v is None else _value_text(v, "m", name)
+
+
+def _extension(extension: Union[str, Tuple[Quantity, Quantity, int], None]) -> Optional[str]:
+    """The extension as ``--extension`` takes it: ``"A..B:N"``, numbers in m."""
+    if extension is None or isinstance(extension, str):
+        return extension
     a, b, n = extension
-    return (_si(a, "length", "extension"), _si(b, "length", "extension"), int(n))
+    return f"{_value_text(a, 'm', 'extension')}..{_value_text(b, 'm', 'extension')}:{int(n)}"
 
 
 def curves(
@@ -747,13 +757,13 @@ def curves(
     """
     import json
 
-    fr = None if fractions is None else [float(x) for x in fractions]
-    te = None if temperatures is None else [_si(t, "temperature", "temperature") for t in temperatures]
+    fr = None if fractions is None else _value_texts(fractions, "", "fractions")
+    te = None if temperatures is None else _value_texts(temperatures, "K", "temperatures")
     data = json.loads(scenario._native.curves(fr, te, _extension(extension)))
     out = []
     for c in data["curves"]:
         pts = c["points"]
-        xi, t = c["martensite_fraction"], c["temperature_C"]
+        xi, t = c["martensite_fraction"], c.get("temperature_C")
         label = f"ξ = {xi:.2f}" if xi is not None else f"{t:.1f} °C"
         d: Dict[str, Any] = {"curve": label, "curve_fraction": xi, "curve_temperature_C": t}
         for k in ("martensite_fraction", "displacement_m", "force_N", "strain", "stress_Pa"):
@@ -795,7 +805,7 @@ def sweep(
     else:
         varies = list(vary)
     metrics = [m.strip() for m in metric.split(",")] if isinstance(metric, str) else list(metric)
-    data = json.loads(scenario._native.sweep(varies, metrics, _opt_si(stroke, "length", "stroke")))
+    data = json.loads(scenario._native.sweep(varies, metrics, _length_text(stroke, "stroke")))
     pts = data["points"]
     out = SweepResult()
     for j, k in enumerate(data["keys"]):

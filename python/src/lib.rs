@@ -7,7 +7,6 @@ use pyo3::exceptions::PyException;
 use pyo3::prelude::*;
 use pyo3::types::PyBytes;
 use smasim_config::Config;
-use smasim_core::curves::{curves as curves_of, extension_range, Family};
 use smasim_core::scenario::Scenario;
 use smasim_core::sim::{self, Sample};
 use smasim_core::units::Dimension;
@@ -505,131 +504,53 @@ impl NativeScenario {
         r.map_err(|e| lib_err(py, e))
     }
 
-    /// `smasim curves`: fractions or absolute temperatures (K), an extension range (a, b, n) in m
-    /// from the memorized length (None: 0 to 1.5 × the rest extension, 61 points). JSON text.
+    /// `smasim curves`: the command's options as text (`--fractions`, `--temperatures`,
+    /// `--extension`), drawn, checked and limited by the application layer as the CLI's are. JSON
+    /// text: `curves --json`'s document.
     #[pyo3(signature = (fractions=None, temperatures=None, extension=None))]
     fn curves(
         &self,
         py: Python<'_>,
-        fractions: Option<Vec<f64>>,
-        temperatures: Option<Vec<f64>>,
-        extension: Option<(f64, f64, usize)>,
+        fractions: Option<String>,
+        temperatures: Option<String>,
+        extension: Option<String>,
     ) -> PyResult<String> {
         let sc = &self.scenario;
+        let req = smasim_app::curves::CurvesRequest {
+            fractions,
+            temperatures,
+            extension,
+        };
         let r = py.detach(|| -> Result<String, Error> {
-            let families: Vec<Family> = match (fractions, temperatures) {
-                (Some(_), Some(_)) => {
-                    return Err(input("give fractions or temperatures, not both"))
-                }
-                (_, Some(ts)) => ts
-                    .iter()
-                    .map(|&t| {
-                        smasim_config::check_limits("environment.ambient", t)
-                            .map(|()| Family::Temperature(t))
-                            .map_err(|e| input(format!("temperature {t} K: {e}")))
-                    })
-                    .collect::<Result<_, _>>()?,
-                (f, None) => f
-                    .unwrap_or_else(|| vec![0.0, 0.25, 0.5, 0.75, 1.0])
-                    .iter()
-                    .map(|&x| {
-                        if (0.0..=1.0).contains(&x) {
-                            Ok(Family::Fraction(x))
-                        } else {
-                            Err(input(format!("fraction {x}: expected a number in [0, 1]")))
-                        }
-                    })
-                    .collect::<Result<_, _>>()?,
-            };
-            if families.is_empty() || families.len() > 100 {
-                return Err(input(format!(
-                    "{} curves asked for; from 1 to 100 are drawn",
-                    families.len()
-                )));
-            }
-            let g = &sc.actuator.geometry;
-            let rest = g.rest_length() - g.memorized_length();
-            let l_mem = g.memorized_length();
-            let (a, b, n) = match extension {
-                Some((a, b, n)) => {
-                    if !(2..=100_000).contains(&n) {
-                        return Err(input(format!(
-                            "extension: {n} points; from 2 to 100000 are accepted"
-                        )));
-                    }
-                    if !(a.is_finite() && b.is_finite()) || b <= a {
-                        return Err(input("extension: the end must be above the start"));
-                    }
-                    if a <= -l_mem || b > l_mem {
-                        return Err(input(format!(
-                            "extension: the range must lie within ({}, {}] m (the memorized length compressed to nothing or doubled)",
-                            -l_mem, l_mem
-                        )));
-                    }
-                    (a, b, n)
-                }
-                None => (0.0, (1.5 * rest).max(1e-6), 61),
-            };
-            let xs = extension_range(a, b, n, Some(rest));
-            let cs = curves_of(sc, &families, &xs);
-            let list: Vec<serde_json::Value> = cs
-                .iter()
-                .map(|c| {
-                    let (xi, t) = match c.family {
-                        Family::Fraction(x) => (Some(x), None),
-                        Family::Temperature(t) => (None, Some(t - 273.15)),
-                    };
-                    serde_json::json!({
-                        "martensite_fraction": xi,
-                        "temperature_C": t,
-                        "points": c.points,
-                    })
-                })
-                .collect();
-            for c in &cs {
-                if c.points.iter().any(|p| {
-                    ![p.displacement_m, p.force_N, p.strain, p.stress_Pa, p.martensite_fraction]
-                        .iter()
-                        .all(|x| x.is_finite())
-                }) {
-                    return Err(Error::Run(
-                        "a curve is not finite over the extension range".into(),
-                    ));
-                }
-            }
-            json_text("curves", &serde_json::json!({ "rest_extension_m": rest, "curves": list }))
+            let report = req.run(sc)?;
+            json_text("curves", &report.json()?)
         });
         r.map_err(|e| lib_err(py, e))
     }
 
-    /// `smasim sweep`: one or two `KEY=A..B[:N]` specifications, metric names and the stroke (m)
-    /// for `force_at_stroke`. JSON text: the points in row-major order (GIL released; in parallel).
+    /// `smasim sweep`: one or two `KEY=A..B[:N]` specifications, metric names and the stroke of
+    /// `force_at_stroke` (text with its unit), planned and limited by the application layer as
+    /// the CLI's are. JSON text: the points in row-major order (GIL released; in parallel).
     #[pyo3(signature = (vary, metrics, stroke=None))]
     fn sweep(
         &self,
         py: Python<'_>,
         vary: Vec<String>,
         metrics: Vec<String>,
-        stroke: Option<f64>,
+        stroke: Option<String>,
     ) -> PyResult<String> {
-        use smasim_config::sweep::{parse_vary, sweep, Metric};
         let config = &self.config;
+        let req = smasim_app::sweep::SweepRequest {
+            vary,
+            metric: metrics,
+            stroke,
+        };
         let r = py.detach(|| -> Result<String, Error> {
-            if vary.is_empty() || vary.len() > 2 {
-                return Err(input("vary one or two keys"));
-            }
-            let varies = vary
-                .iter()
-                .map(|v| parse_vary(v))
-                .collect::<Result<Vec<_>, _>>()?;
-            let ms = metrics
-                .iter()
-                .map(|m| Metric::parse(m.trim()))
-                .collect::<Result<Vec<_>, _>>()?;
-            let points = sweep(config, &varies, &ms, stroke, &|| {})?;
-            let keys: Vec<String> = varies.iter().map(|v| v.key.clone()).collect();
-            let names: Vec<&str> = ms.iter().map(|m| m.name()).collect();
-            let pts: Vec<serde_json::Value> = points
+            let report = req.plan()?.run(config, &|| {})?;
+            let keys: Vec<&str> = report.plan.varies.iter().map(|v| v.key.as_str()).collect();
+            let names: Vec<&str> = report.plan.metrics.iter().map(|m| m.name()).collect();
+            let pts: Vec<serde_json::Value> = report
+                .points
                 .iter()
                 .map(|p| {
                     serde_json::json!({

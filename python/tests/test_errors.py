@@ -96,6 +96,36 @@ def test_bad_arguments_are_input_errors():
         smasim.load(42)
 
 
+def test_curves_and_sweep_are_refused_by_the_clis_own_rules(cli):
+    """The application layer checks Python's curves and sweep: what the CLI refuses, they refuse
+    with the same words."""
+    sc = smasim.example("prototype")
+    cases = [
+        (lambda: sc.curves(extension="0 mm..2 mm:1"),
+         ["curves", "--example", "prototype", "--extension", "0 mm..2 mm:1"],
+         "at least 2 points"),
+        (lambda: sc.curves(fractions=[0.1] * 101),
+         ["curves", "--example", "prototype", "--fractions", ",".join(["0.1"] * 101)],
+         "at most 100"),
+        (lambda: smasim.sweep(sc, ["actuator.gap=1 mm..4 mm:3"] * 2, "gain"),
+         ["sweep", "--example", "prototype", "--vary", "actuator.gap=1 mm..4 mm:3",
+          "--vary", "actuator.gap=1 mm..4 mm:3", "--metric", "gain"],
+         "given twice"),
+        (lambda: smasim.sweep(sc, "actuator.gap=1 mm..4 mm:3", "gain,gain"),
+         ["sweep", "--example", "prototype", "--vary", "actuator.gap=1 mm..4 mm:3",
+          "--metric", "gain", "--metric", "gain"],
+         "given twice"),
+    ]
+    with pytest.raises(smasim.InputError, match="not both"):
+        sc.curves(fractions=[0.5], temperatures=["20 degC"])
+    for call, argv, words in cases:
+        with pytest.raises(smasim.InputError, match=words):
+            call()
+        p = cli(*argv, check=False)
+        assert p.returncode == 2, argv
+        assert words in p.stderr, (argv, p.stderr)
+
+
 def test_stepping_errors():
     sim = smasim.example("prototype").simulation()
     with pytest.raises(smasim.InputError):

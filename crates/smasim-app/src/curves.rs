@@ -76,6 +76,11 @@ pub fn parse_range(text: &str, kind: Dimension, what: &str) -> Result<(f64, f64,
 impl CurvesRequest {
     /// The curves asked for: the temperatures, else the fractions (at most [`MAX_CURVES`]).
     pub fn families(&self) -> Result<Vec<Family>, Error> {
+        if self.fractions.is_some() && self.temperatures.is_some() {
+            return Err(Error::Input(
+                "give --fractions or --temperatures, not both".into(),
+            ));
+        }
         let families: Vec<Family> = if let Some(t) = &self.temperatures {
             t.split(',')
                 .map(|v| temperature_flag("temperatures", v).map(Family::Temperature))

@@ -32,8 +32,11 @@ pub struct SweepPlan {
 impl SweepRequest {
     /// Reads the ranges, metrics and stroke: at most two keys, none twice, no metric twice.
     pub fn plan(&self) -> Result<SweepPlan, Error> {
-        if self.vary.len() > MAX_VARIED_KEYS {
-            return Err(Error::Input("--vary at most two keys".into()));
+        if self.vary.is_empty() || self.vary.len() > MAX_VARIED_KEYS {
+            return Err(Error::Input(format!(
+                "--vary one or two keys, found {}",
+                self.vary.len()
+            )));
         }
         let varies = self
             .vary
@@ -178,7 +181,8 @@ mod tests {
     }
 
     #[test]
-    fn three_keys_a_key_twice_or_a_metric_twice_are_refused() {
+    fn no_key_three_keys_a_key_twice_or_a_metric_twice_are_refused() {
+        assert!(req(&[], &["gain"]).plan().is_err());
         let g = "actuator.gap=1 mm..4 mm:3";
         assert!(req(
             &[g, "actuator.disks=6..10:5", "actuator.notches=4..6:3"],
