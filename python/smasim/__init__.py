@@ -32,7 +32,7 @@ import math
 import os
 import warnings as _warnings
 from pathlib import Path
-from typing import Any, Dict, Iterable, List, Mapping, Optional, Sequence, Tuple, Union
+from typing import Any, Dict, Iterable, List, Mapping, Optional, Sequence, Tuple, Union, cast
 
 import numpy as np
 
@@ -174,35 +174,6 @@ def _si(value: Quantity, dim: str, name: str) -> float:
         except InputError as e:
             raise InputError(f"{name} {e}") from None
     raise TypeError(f"{name}: expected a number or a quantity string, found {value!r}")
-
-
-def _opt_si(value: Optional[Quantity], dim: str, name: str) -> Optional[float]:
-    return None if value is None else _si(value, dim, name)
-
-
-def _list_si(value: Union[Quantity, Sequence[Quantity], None], dim: str, name: str) -> Optional[List[float]]:
-    if value is None:
-        return None
-    if isinstance(value, (str, int, float)):
-        if isinstance(value, str) and "," in value:
-            return [_si(v.strip(), dim, name) for v in value.split(",")]
-        return [_si(value, dim, name)]
-    return [_si(v, dim, name) for v in value]
-
-
-def _int_range(value: Union[str, Tuple[int, int], None], name: str) -> Optional[Tuple[int, int]]:
-    if value is None:
-        return None
-    if isinstance(value, str):
-        a, sep, b = value.partition("..")
-        try:
-            if not sep:
-                raise ValueError
-            return (int(a.strip()), int(b.strip()))
-        except ValueError:
-            raise InputError(f"{name} `{value}`: expected A..B with whole numbers, A <= B") from None
-    a, b = value
-    return (int(a), int(b))
 
 
 def format_f64(v: float) -> str:
@@ -556,8 +527,8 @@ class Scenario:
         """``smasim simulate --with FIT --samples N --seed S``: prediction bands from the covariance
         of the fitted keys (see :meth:`with_fit`), drawn and simulated in parallel (GIL released).
         Raises InputError without a covariance, or for fewer than 2 samples."""
-        if not isinstance(samples, int) or isinstance(samples, bool) or not 2 <= samples <= 100000:
-            raise InputError(f"bands: samples must be an integer in 2..=100000, found {samples!r}")
+        if not isinstance(samples, int) or isinstance(samples, bool) or samples < 0:
+            raise InputError(f"bands: samples must be a whole number, found {samples!r}")
         if not isinstance(seed, int) or isinstance(seed, bool) or not 0 <= seed < 2**64:
             raise InputError(f"bands: seed must be an integer in 0..2**64, found {seed!r}")
         return Bands(self.name, self._native.bands(samples, seed))
@@ -708,7 +679,7 @@ class Simulation:
 def _value_texts(values: Sequence[Any], unit: str, name: str) -> str:
     """A list of curve values as the command's comma-separated option: numbers in `unit`."""
     if isinstance(values, (str, bytes)) or not isinstance(values, Sequence):
-        raise TypeError(f"curves: `{name}` takes a list, not {type(values).__name__}")
+        raise TypeError(f"`{name}` takes a list, not {type(values).__name__}")
     return ",".join(_value_text(v, unit, name) for v in values)
 
 
@@ -717,7 +688,9 @@ def _value_text(v: Any, unit: str, name: str) -> str:
     if isinstance(v, str):
         return v
     if isinstance(v, bool) or not isinstance(v, (int, float, np.integer, np.floating)):
-        raise TypeError(f"curves: `{name}` takes numbers or strings with units, not {type(v).__name__}")
+        raise TypeError(f"`{name}` takes numbers or strings with units, not {type(v).__name__}")
+    if not math.isfinite(float(v)):
+        raise InputError(f"`{name}` = {v}: expected a finite value")
     return f"{float(v)!r} {unit}".strip()
 
 
@@ -828,15 +801,8 @@ _DESIGN_UNITS = {
 
 
 def _option_text(key: str, v: Any) -> str:
-    """An option as the flag takes it: a string as given, a number in the option's SI unit."""
-    if isinstance(v, str):
-        return v
-    if isinstance(v, bool) or not isinstance(v, (int, float)):
-        raise TypeError(f"design: `{key}` takes a number or a string with a unit, not {type(v).__name__}")
-    if not math.isfinite(float(v)):
-        raise InputError(f"design: `{key}` = {v}: expected a finite value")
-    unit = _DESIGN_UNITS.get(key, "")
-    return f"{float(v)!r} {unit}".strip()
+    """A design option as the flag takes it: a string as given, a number in the option's SI unit."""
+    return _value_text(v, _DESIGN_UNITS.get(key, ""), key)
 
 
 def design(
@@ -934,6 +900,7 @@ def compare(
     length: Quantity,
     stroke: Quantity,
     *,
+    force: Optional[Quantity] = None,
     pressure: Quantity = "4 bar",
     current: Optional[Quantity] = None,
     fiber: Union[Quantity, Sequence[Quantity]] = "100 um",
@@ -941,31 +908,43 @@ def compare(
     max_stress: Optional[Quantity] = "172 MPa",
     top: int = 2,
     medium: str = "air",
+    flow_speed: Optional[Quantity] = None,
 ) -> Dict[str, Any]:
     """``smasim compare``: the best SMA designs against a solenoid and a McKibben muscle of the same
-    envelope (LGH97 §4.3–4.4). ``max_stress=None`` (or ``"none"``) lifts the stress limit.
+    envelope (LGH97 §4.3–4.4), with the command's defaults and checks. Numbers are SI, strings
+    carry units; ``max_stress=None`` (or ``"none"``) lifts the stress limit; ``force`` makes the SMA
+    designs the lightest that pull it at the stroke; ``flow_speed`` cools them in a cross flow.
 
     Returns:
         compare.json as a dict: ``actuators``, a list of rows with ``kind``, ``name``,
         ``force_at_stroke_N``, ``max_force_N``, ``stroke_m``, ``mass_kg``, ``rise_time_s``,
-        ``work_J``, ``work_per_mass_J_per_kg``, ``power_W``.
+        ``work_J``, ``work_per_mass_J_per_kg``, ``power_W`` (and ``meets_force`` with a force),
+        and ``required_force_N`` with a force.
     """
     import json
 
-    ms = None if max_stress is None or max_stress == "none" else _si(max_stress, "pressure", "max_stress")
-    rows = _smasim.compare(
-        _si(diameter, "length", "diameter"),
-        _si(length, "length", "length"),
-        _si(stroke, "length", "stroke"),
-        pressure=_si(pressure, "pressure", "pressure"),
-        current=_opt_si(current, "current", "current"),
-        fiber=_list_si(fiber, "length", "fiber"),
-        material_name=material,
-        max_stress=ms,
-        top=int(top),
-        medium_name=medium,
+    def text(v: Any, unit: str, name: str) -> str:
+        return _value_text(v, unit, name)
+
+    def opt(v: Optional[Quantity], unit: str, name: str) -> Optional[str]:
+        return None if v is None else text(v, unit, name)
+
+    fibers = [fiber] if isinstance(fiber, (str, int, float)) else list(fiber)
+    report = _smasim.compare(
+        text(diameter, "m", "diameter"),
+        text(length, "m", "length"),
+        text(stroke, "m", "stroke"),
+        opt(force, "N", "force"),
+        text(pressure, "Pa", "pressure"),
+        opt(current, "A", "current"),
+        [text(f, "m", "fiber") for f in fibers],
+        material,
+        "none" if max_stress is None else text(max_stress, "Pa", "max_stress"),
+        int(top),
+        medium,
+        opt(flow_speed, "m/s", "flow_speed"),
     )
-    return {"actuators": json.loads(rows)}
+    return cast(Dict[str, Any], json.loads(report))
 
 
 # ----------------------------------------------------------------------------------------------

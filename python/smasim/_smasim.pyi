@@ -74,16 +74,18 @@ def format_f64(v: float) -> str: ...
 def read_input(path: str) -> Tuple[Optional[str], Optional[str]]: ...
 def trace_header(antagonist: bool) -> List[str]: ...
 def compare(
-    diameter: float,
-    length: float,
-    stroke: float,
-    pressure: float = 4e5,
-    current: Optional[float] = None,
-    fiber: Optional[Sequence[float]] = None,
-    material_name: str = "flexinol-lt",
-    max_stress: Optional[float] = 172e6,
-    top: int = 2,
-    medium_name: str = "air",
+    diameter: str,
+    length: str,
+    stroke: str,
+    force: Optional[str],
+    pressure: str,
+    current: Optional[str],
+    fiber: Sequence[str],
+    material: str,
+    max_stress: str,
+    top: int,
+    medium: str,
+    flow_speed: Optional[str],
 ) -> str: ...
 def fit_isobaric(
     files: Sequence[str],

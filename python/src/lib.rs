@@ -662,45 +662,43 @@ impl NativeSimulation {
     }
 }
 
-/// `smasim compare`: every figure in SI. JSON text of compare.json's rows.
+/// `smasim compare`: the command's options as text with units, read, checked and run by the
+/// application layer as the CLI's are. JSON text of compare.json.
 #[pyfunction]
-#[pyo3(signature = (diameter, length, stroke, pressure=4e5, current=None, fiber=None,
-    material_name="flexinol-lt", max_stress=Some(172e6), top=2, medium_name="air"))]
+#[pyo3(signature = (diameter, length, stroke, force, pressure, current, fiber, material,
+    max_stress, top, medium, flow_speed))]
 #[allow(clippy::too_many_arguments)]
 fn compare(
     py: Python<'_>,
-    diameter: f64,
-    length: f64,
-    stroke: f64,
-    pressure: f64,
-    current: Option<f64>,
-    fiber: Option<Vec<f64>>,
-    material_name: &str,
-    max_stress: Option<f64>,
+    diameter: String,
+    length: String,
+    stroke: String,
+    force: Option<String>,
+    pressure: String,
+    current: Option<String>,
+    fiber: Vec<String>,
+    material: String,
+    max_stress: String,
     top: usize,
-    medium_name: &str,
+    medium: String,
+    flow_speed: Option<String>,
 ) -> PyResult<String> {
-    let material_name = material_name.to_string();
-    let medium_name = medium_name.to_string();
-    let r = py.detach(move || -> Result<String, Error> {
-        let material = smasim_app::inputs::material(&material_name)?;
-        let cooling = smasim_app::inputs::medium(&medium_name, None)?;
-        let req = smasim_core::compare::Request {
-            diameter,
-            length,
-            stroke,
-            pressure,
-            fibers: fiber.unwrap_or_else(|| vec![100e-6]),
-            current_per_fiber: current,
-            max_stress,
-            top,
-            speed_ambient: 293.15,
-            cooling,
-            model: smasim_app::inputs::preset_model(&material_name)?,
-        };
-        let cmp = smasim_core::compare::compare(&material, &req)?;
-        json_text("compare", &cmp.rows)
-    });
+    let req = smasim_app::compare::CompareRequest {
+        diameter,
+        length,
+        stroke,
+        force,
+        pressure,
+        current,
+        fiber,
+        material,
+        max_stress,
+        top,
+        medium,
+        flow_speed,
+    };
+    let r =
+        py.detach(move || -> Result<String, Error> { json_text("compare", &req.run()?.json()?) });
     r.map_err(|e| lib_err(py, e))
 }
 
@@ -729,7 +727,8 @@ fn fit_settings(
     seed: u64,
 ) -> Result<smasim_config::calibrate::Settings<'static>, Error> {
     let mut s = smasim_config::calibrate::Settings::default();
-    s.options.starts = within("starts", starts as f64, 1.0, 64.0)? as usize;
+    let max = smasim_config::calibrate::MAX_STARTS;
+    s.options.starts = within("starts", starts as f64, 1.0, max as f64)? as usize;
     s.options.seed = seed;
     Ok(s)
 }

@@ -77,5 +77,7 @@ def test_bands_refuse_what_they_cannot_draw(root, monkeypatch):
         sc.bands(10)
     with pytest.raises(smasim.InputError, match="samples"):
         sc.bands(1)
+    with pytest.raises(smasim.InputError, match="at most 100000"):
+        sc.bands(100001)
     with pytest.raises(smasim.ConfigError):
         sc.with_fit("missing-fragment.toml")

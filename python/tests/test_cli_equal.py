@@ -99,6 +99,21 @@ def test_compare_equals_cli_json(cli):
     assert got == json.loads(p.stdout)
 
 
+def test_compare_with_a_force_a_flow_and_si_numbers_equals_cli_json(cli):
+    """compare() with numbers in SI, a required force and a cross flow is the CLI's, and refuses
+    what it refuses (a fibre given twice, as "100 um" and 1e-4 m)."""
+    p = cli("compare", "--diameter", "6 mm", "--length", "13 mm", "--stroke", "3 mm",
+            "--force", "2 N", "--flow-speed", "2 m/s", "--fiber", "100 um,150 um", "--json",
+            "--out", "target/py-compare")
+    got = smasim.compare(diameter=6e-3, length=0.013, stroke="3 mm", force=2.0, flow_speed=2,
+                         fiber=["100 um", 150e-6])
+    want = json.loads(p.stdout)
+    assert got == want
+    assert want["required_force_N"] == 2.0
+    with pytest.raises(smasim.InputError, match="fiber"):
+        smasim.compare(diameter="6 mm", length="13 mm", stroke="3 mm", fiber=["100 um", 1e-4])
+
+
 def _digits(text: str) -> str:
     """The significant digits of a decimal numeral."""
     mant = text.lstrip("-").split("e")[0].replace(".", "")

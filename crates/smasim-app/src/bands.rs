@@ -19,6 +19,9 @@ pub const QUANTILES: [f64; 2] = [0.05, 0.95];
 /// row are taken (8 bytes a value).
 pub const MAX_BAND_BYTES: usize = 1_000_000_000;
 
+/// Most parameter sets one band draws (`--samples`).
+pub const MAX_SAMPLES: usize = 100_000;
+
 /// What the bands are drawn from: the configuration the fitted keys are set on, the nominal
 /// scenario (its name), and the fitted keys' covariance.
 pub struct BandRequest<'a> {
@@ -96,6 +99,11 @@ pub fn run(req: &BandRequest) -> Result<Bands, Error> {
     if n < 2 {
         return Err(Error::Input(format!(
             "--samples {n}: a band needs at least 2 samples"
+        )));
+    }
+    if n > MAX_SAMPLES {
+        return Err(Error::Input(format!(
+            "--samples {n}: at most {MAX_SAMPLES} are drawn"
         )));
     }
     check_memory(n, req.cells)?;

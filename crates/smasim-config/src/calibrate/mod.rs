@@ -380,6 +380,9 @@ impl Pairs {
     }
 }
 
+/// Most optimiser starts of one fit (`--starts`): each is a full search of its own.
+pub const MAX_STARTS: u32 = 64;
+
 /// How hard to search and whom to tell.
 pub struct Settings<'a> {
     pub options: Options,

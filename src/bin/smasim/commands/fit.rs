@@ -46,7 +46,7 @@ pub struct Common {
     #[arg(long)]
     pub no_plots: bool,
     /// Starts of the optimiser: the configured values and seeded draws inside the bounds
-    #[arg(long, default_value_t = 3, value_parser = clap::value_parser!(u32).range(1..=64))]
+    #[arg(long, default_value_t = 3, value_parser = clap::value_parser!(u32).range(1..=calibrate::MAX_STARTS as i64))]
     pub starts: u32,
     /// Seed of the extra starts
     #[arg(long, default_value_t = 1)]

@@ -29,7 +29,7 @@ pub struct SimulateArgs {
     /// fitted.toml), simulate each, and report the 5–95 % band of every trace column (bands.csv)
     /// and summary figure (summary.json "band"); at most as many as the traces fit in 1 GB (every
     /// sample's trace is held for the quantiles: 1000 rows of an 18-column trace take 144 kB)
-    #[arg(long, value_name = "N", value_parser = clap::value_parser!(u32).range(2..=100000))]
+    #[arg(long, value_name = "N", value_parser = clap::value_parser!(u32).range(2..=smasim_app::bands::MAX_SAMPLES as i64))]
     pub samples: Option<u32>,
     /// Seed of the --samples draws
     #[arg(long, default_value_t = 1, requires = "samples")]
