@@ -41,11 +41,11 @@ class NativeScenario:
     def time_simulate(self, n: int) -> float: ...
     def curves(
         self,
-        fractions: Optional[Sequence[float]] = None,
-        temperatures: Optional[Sequence[float]] = None,
-        extension: Optional[Tuple[float, float, int]] = None,
+        fractions: Optional[str] = None,
+        temperatures: Optional[str] = None,
+        extension: Optional[str] = None,
     ) -> str: ...
-    def sweep(self, vary: Sequence[str], metrics: Sequence[str], stroke: Optional[float] = None) -> str: ...
+    def sweep(self, vary: Sequence[str], metrics: Sequence[str], stroke: Optional[str] = None) -> str: ...
     def simulation(self) -> NativeSimulation: ...
 
 class NativeSimulation:
@@ -74,16 +74,18 @@ def format_f64(v: float) -> str: ...
 def read_input(path: str) -> Tuple[Optional[str], Optional[str]]: ...
 def trace_header(antagonist: bool) -> List[str]: ...
 def compare(
-    diameter: float,
-    length: float,
-    stroke: float,
-    pressure: float = 4e5,
-    current: Optional[float] = None,
-    fiber: Optional[Sequence[float]] = None,
-    material_name: str = "flexinol-lt",
-    max_stress: Optional[float] = 172e6,
-    top: int = 2,
-    medium_name: str = "air",
+    diameter: str,
+    length: str,
+    stroke: str,
+    force: Optional[str],
+    pressure: str,
+    current: Optional[str],
+    fiber: Sequence[str],
+    material: str,
+    max_stress: str,
+    top: int,
+    medium: str,
+    flow_speed: Optional[str],
 ) -> str: ...
 def fit_isobaric(
     files: Sequence[str],

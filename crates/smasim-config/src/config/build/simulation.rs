@@ -114,11 +114,8 @@ impl B<'_> {
             let name = self.text(&key::material::preset)?;
             preset(name).map_or("parallel", |p| p.sublayers)
         };
-        Ok(match sublayers_name {
-            "series" => Sublayers::Series,
-            "transformation" => Sublayers::Transformation,
-            _ => Sublayers::Parallel,
-        })
+        // the schema admits only the registry's names
+        Ok(Sublayers::from_name(sublayers_name).unwrap_or_default())
     }
 
     /// `[actuator] ends`, `[actuator] end_temperature` and `[simulation] axial_nodes` (PHYSICS §1.9): the
