@@ -330,3 +330,32 @@ fn gains_tuned_on_the_averaged_plant_beat_the_hand_gains_on_the_pwm_plant() {
         tuned.pid
     );
 }
+
+#[test]
+fn gains_on_the_upper_edge_of_the_box_are_named() {
+    use crate::fit::Bound;
+    let at = |kp: f64, ki: f64, kd: f64| Tuned {
+        pid: Pid {
+            kp,
+            ki,
+            kd,
+            anti_windup: true,
+        },
+        iae: 1.0,
+        searched_on: Plant::Full,
+        search_iae: 1.0,
+        bounds: [
+            Bound::new(0.0, 5e3),
+            Bound::new(0.0, 1.25e4),
+            Bound::new(0.0, 2e3),
+        ],
+        evaluations: 1,
+        converged: true,
+    };
+    assert_eq!(at(5e3, 1.25e4, 0.0).on_upper_edge(), ["kp", "ki"]);
+    assert_eq!(at(4.99e3, 1.0e4, 2e3).on_upper_edge(), ["kd"]);
+    assert!(at(4.99e3, 1.0e4, 0.0).on_upper_edge().is_empty());
+    assert!(at(4.99e3, 1.0e4, 0.0).edge_warning().is_none());
+    let w = at(5e3, 0.0, 0.0).edge_warning().unwrap();
+    assert!(w.contains("kp ended on the search box's upper edge"), "{w}");
+}

@@ -32,6 +32,37 @@ pub struct Tuned {
     pub converged: bool,
 }
 
+impl Tuned {
+    /// The gains that ended on the upper edge of their box (within 1e-9 of its width), by name:
+    /// there the box, not the IAE, chose them, and the IAE may fall further beyond.
+    pub fn on_upper_edge(&self) -> Vec<&'static str> {
+        let gains = [self.pid.kp, self.pid.ki, self.pid.kd];
+        ["kp", "ki", "kd"]
+            .into_iter()
+            .zip(gains.iter().zip(&self.bounds))
+            .filter(|(_, (g, b))| b.hi > b.lo && **g >= b.hi - 1e-9 * (b.hi - b.lo))
+            .map(|(name, _)| name)
+            .collect()
+    }
+
+    /// The warning for gains on the upper edge of the box, if any.
+    pub fn edge_warning(&self) -> Option<String> {
+        let edge = self.on_upper_edge();
+        if edge.is_empty() {
+            return None;
+        }
+        let b = &self.bounds;
+        Some(format!(
+            "--tune: {} ended on the search box's upper edge (kp ≤ {:.4e} = 20 U/E, ki ≤ {:.4e} = 20 kp_max/T, kd ≤ {:.4e} = kp_max T/20): the box chose {}, and the IAE may fall further with larger gains",
+            edge.join(" and "),
+            b[0].hi,
+            b[1].hi,
+            b[2].hi,
+            if edge.len() == 1 { "it" } else { "them" }
+        ))
+    }
+}
+
 /// The search box from the plant's scales: with U the largest command and E the largest distance
 /// of the set-point from the initial measurement over the ticks, K_p ≤ 20 U/E (full command at 5 %
 /// of the span), K_i ≤ K_p,max · 20/T (integral time ≥ T/20, T the duration) and K_d ≤ K_p,max T/20.

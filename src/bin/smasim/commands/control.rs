@@ -53,6 +53,9 @@ pub fn simulate(
     let tuned = if tune {
         eprintln!("tuning the PID gains (each evaluation is a closed-loop run) …");
         let t = smasim::control::tune(sc, &spec, 3).map_err(|e| at_key(loaded, e))?;
+        if let Some(w) = t.edge_warning() {
+            warn_all(std::slice::from_ref(&w));
+        }
         spec.kind = Law::Pid(t.pid);
         Some(t)
     } else {
@@ -107,12 +110,15 @@ pub fn simulate(
                     "iae": t.iae, "evaluations": t.evaluations, "converged": t.converged,
                     "searched_on": t.searched_on.name(), "search_iae": t.search_iae,
                     "kp_max": t.bounds[0].hi, "ki_max": t.bounds[1].hi, "kd_max": t.bounds[2].hi,
+                    "on_upper_edge": t.on_upper_edge(),
                 }),
             );
         }
+        let edge: Vec<String> = tuned.iter().filter_map(|t| t.edge_warning()).collect();
         let all: Vec<String> = loaded
             .warnings
             .iter()
+            .chain(&edge)
             .chain(&run_warnings)
             .cloned()
             .collect();
