@@ -5,6 +5,7 @@
 
 use rayon::prelude::*;
 use smasim_config::calibrate::FitCovariance;
+use smasim_config::key;
 use smasim_config::Config;
 use smasim_core::scenario::Scenario;
 use smasim_core::Error;
@@ -18,6 +19,9 @@ pub const QUANTILES: [f64; 2] = [0.05, 0.95];
 /// The memory the drawn traces may take: every sample's trace is held until the quantiles of each
 /// row are taken (8 bytes a value).
 pub const MAX_BAND_BYTES: usize = 1_000_000_000;
+
+/// Most parameter sets one band draws (`--samples`).
+pub const MAX_SAMPLES: usize = 100_000;
 
 /// What the bands are drawn from: the configuration the fitted keys are set on, the nominal
 /// scenario (its name), and the fitted keys' covariance.
@@ -81,11 +85,11 @@ pub fn check_memory(n: usize, cells: usize) -> Result<(), Error> {
         return Err(Error::Input(format!(
             "--samples {n}: the bands hold every sample's trace ({cells} values, {} kB each), {} MB \
              in all, above the {} MB allowed; give at most {fits} samples, or fewer trace rows (a \
-             longer simulation.output_interval)",
+             longer {output_interval})",
             per_sample / 1000,
             need / 1_000_000,
             MAX_BAND_BYTES / 1_000_000
-        )));
+        , output_interval = key::simulation::output_interval)));
     }
     Ok(())
 }
@@ -96,6 +100,11 @@ pub fn run(req: &BandRequest) -> Result<Bands, Error> {
     if n < 2 {
         return Err(Error::Input(format!(
             "--samples {n}: a band needs at least 2 samples"
+        )));
+    }
+    if n > MAX_SAMPLES {
+        return Err(Error::Input(format!(
+            "--samples {n}: at most {MAX_SAMPLES} are drawn"
         )));
     }
     check_memory(n, req.cells)?;

@@ -17,7 +17,7 @@ pub fn quantity_in(flag: &str, text: &str, dim: Dimension, lo: f64, hi: f64) -> 
     within(flag, text, quantity(flag, text, dim)?, dim, lo, hi)
 }
 
-/// A force or a hanging mass (its weight m g_n, as a configuration's `load.force` takes it), N,
+/// A force or a hanging mass (its weight m g_n, as a configuration's `[load] force` takes it), N,
 /// within [lo, hi]; the error names the option.
 pub fn force_in(flag: &str, text: &str, lo: f64, hi: f64) -> Result<f64, Error> {
     let v = smasim_config::config::force_or_weight(text)
@@ -148,15 +148,10 @@ pub fn medium(
     flow: Option<&str>,
 ) -> Result<smasim_core::model::thermal::Cooling, Error> {
     use smasim_core::model::thermal::{Cooling, Fluid};
-    let fluid = match name {
-        "air" => Fluid::Air,
-        "water" => Fluid::Water,
-        "oil" => Fluid::Oil,
-        other => {
-            return Err(Error::Input(format!(
-                "--medium `{other}`: expected air, water or oil"
-            )))
-        }
+    let Some(fluid) = Fluid::from_name(name) else {
+        return Err(Error::Input(format!(
+            "--medium `{name}`: expected air, water or oil"
+        )));
     };
     let speed = match flow {
         Some(text) => {
@@ -169,11 +164,7 @@ pub fn medium(
         }
         None => 0.0,
     };
-    Ok(if speed > 0.0 {
-        Cooling::Forced { fluid, speed }
-    } else {
-        Cooling::Natural(fluid)
-    })
+    Ok(Cooling::medium(fluid, speed))
 }
 
 /// The `[environment]` lines of a written configuration that name its fluid: `medium`, and

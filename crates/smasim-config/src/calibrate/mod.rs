@@ -10,10 +10,11 @@
 //!
 //! The model is always the full simulator, so a new material law or key slots in without change here.
 
+use crate::config::key;
 use crate::config::{key_doc, Config, KeyKind};
 pub use crate::config::{parse_fit_table, FitCovariance};
 use crate::data::{DataError, Dataset, Quantity};
-use crate::model::constitutive::Sublayers;
+use crate::model::constitutive::{StressStrainLaw, Sublayers};
 use crate::model::drive::{Drive, Source, Supply};
 use crate::model::load::Load;
 use crate::param::Param;
@@ -24,10 +25,10 @@ use smasim_core::fit::{least_squares_observed, Bound, FitError, Options, Solutio
 use std::time::Instant;
 
 /// The material parameters an isobaric fit varies by default under the transformation-strain law
-/// (`simulation.sublayers = "transformation"`, the Flexinol presets' default, PHYSICS §3.6), where
+/// (`[simulation] sublayers = "transformation"`, the Flexinol presets' default, PHYSICS §3.6), where
 /// an isobaric cycle is ε = c(ξ) σ + ξ H(σ) + offset: the transformation temperatures (so the band
-/// widths), the stress slopes (the finish/start boundaries' own slopes, `material.stress_slope_austenite_finish` and
-/// `material.stress_slope_martensite_start`, join by name: a band that widens with stress, PHYSICS §2.1), and H(σ) = H_sat (1 − exp(−σ/σ_H)) through H_sat and σ_H (σ_H needs
+/// widths), the stress slopes (the finish/start boundaries' own slopes, `[material] stress_slope_austenite_finish` and
+/// `[material] stress_slope_martensite_start`, join by name: a band that widens with stress, PHYSICS §2.1), and H(σ) = H_sat (1 − exp(−σ/σ_H)) through H_sat and σ_H (σ_H needs
 /// stresses below about 3 σ_H, where H has not saturated, else it is reported unidentified).
 ///
 /// The reference stress σ_ref is not fitted: the temperatures enter only as T − (σ − σ_ref)/C, so
@@ -60,9 +61,10 @@ pub const ISOBARIC_PARAMS_SUBLAYERS: &[Param] = &[
 /// The default isobaric parameters of a law: [`ISOBARIC_PARAMS`] for the transformation-strain
 /// law, [`ISOBARIC_PARAMS_SUBLAYERS`] for the others.
 pub fn isobaric_params(law: Sublayers) -> &'static [Param] {
-    match law {
-        Sublayers::Transformation => ISOBARIC_PARAMS,
-        Sublayers::Series | Sublayers::Parallel => ISOBARIC_PARAMS_SUBLAYERS,
+    if law.carries_transformation_strain() {
+        ISOBARIC_PARAMS
+    } else {
+        ISOBARIC_PARAMS_SUBLAYERS
     }
 }
 
@@ -110,7 +112,7 @@ impl From<CalibrationError> for crate::Error {
 /// One fitted quantity: a configuration key (or a per-file offset, which is not one).
 #[derive(Debug, Clone, PartialEq)]
 pub struct Fitted {
-    /// Configuration key (`material.austenite_start`) or `offset[FILE]`.
+    /// Configuration key (`[material] austenite_start`) or `offset[FILE]`.
     pub key: String,
     pub dimension: Dimension,
     /// SI unit ("" for a pure number).
@@ -188,7 +190,7 @@ pub struct Request {
 }
 
 impl Request {
-    /// `KEY` or `KEY=LOW..HIGH` with the bounds in the key's units (`material.austenite_start=60C..80C`
+    /// `KEY` or `KEY=LOW..HIGH` with the bounds in the key's units (`austenite_start` of `[material]` as `KEY=60C..80C`
     /// or plain SI numbers).
     pub fn parse(text: &str) -> Result<Request, CalibrationError> {
         let (key, range) = match text.split_once('=') {
@@ -268,8 +270,14 @@ pub fn default_bound(dim: Dimension, start: f64) -> Bound {
 
 /// Ordered pairs (low, high) that the material refuses reversed (A_s < A_f, M_f < M_s).
 const ORDERED: &[(&str, &str)] = &[
-    ("material.austenite_start", "material.austenite_finish"),
-    ("material.martensite_finish", "material.martensite_start"),
+    (
+        key::material::austenite_start.as_str(),
+        key::material::austenite_finish.as_str(),
+    ),
+    (
+        key::material::martensite_finish.as_str(),
+        key::material::martensite_start.as_str(),
+    ),
 ];
 
 /// The search runs in variables u where the high member of an ordered pair, when both are fitted,
@@ -379,6 +387,9 @@ impl Pairs {
         sol
     }
 }
+
+/// Most optimiser starts of one fit (`--starts`): each is a full search of its own.
+pub const MAX_STARTS: u32 = 64;
 
 /// How hard to search and whom to tell.
 pub struct Settings<'a> {

@@ -1,6 +1,6 @@
 //! The configuration layer: the only place that knows the file format.
 //!
-//! A TOML file (or text) is read into a flat map of dotted keys (`actuator.disks`), each with its
+//! A TOML file (or text) is read into a flat map of dotted keys (`[actuator] disks`), each with its
 //! value and where it came from (file and line, or a `--set KEY=VALUE`). Unknown tables and keys
 //! are rejected at once. [`Config::build`] then validates every value against the [`schema`] and
 //! produces the typed, SI [`crate::scenario::Scenario`], plus warnings about doubtful values.
@@ -13,8 +13,9 @@
 //!     None,
 //! )
 //! .unwrap();
-//! cfg.set("drive.kind=constant").unwrap();
-//! cfg.set("drive.current=200 mA").unwrap();
+//! use smasim_config::key;
+//! cfg.set(&format!("{}=constant", key::drive::kind)).unwrap();
+//! cfg.set(&format!("{}=200 mA", key::drive::current)).unwrap();
 //! let built = cfg.build().unwrap();
 //! assert_eq!(built.scenario.drive, smasim_core::model::drive::Drive::Constant { current: 0.2 });
 //! ```
@@ -36,11 +37,11 @@ pub use build::{
     check_limits, force_or_weight, Built, ControlConfig, STANDARD_GRAVITY, WEIGHT_KEYS,
 };
 pub use covariance::{parse_fit_table, FitCovariance};
-pub use keydoc::{KeyDoc, KeyKind, Limits};
+pub use keydoc::{Key, KeyDoc, KeyKind, Limits};
 pub use labels::DisplayUnit;
 pub use presets::{get_field as material_field, preset, presets, Preset};
 pub use reference::reference_markdown;
-pub use schema::Param;
+pub use schema::{key, Param};
 pub use schema::{
     key_doc, limits, schema, MATERIAL_KEYS, MAX_DRIVE_EDGES, MAX_DRIVE_POINTS, MAX_DURATION,
     MAX_FORCED_STEPS, MIN_TEMPERATURE, NITI_MELTING_POINT, PRESET_NAMES,
@@ -57,7 +58,7 @@ use std::path::{Path, PathBuf};
 
 /// Bad input: where it is (file and line, or the `--set` that gave it), which key, and what is wrong.
 ///
-/// Displays as `FILE:LINE: key `actuator.notches`: expected an integer >= 2, found 1`, leaving out
+/// Displays as `FILE:LINE: key `TABLE.NAME`: expected an integer >= 2, found 1`, leaving out
 /// the parts it lacks; for a `--set` origin `FILE` is `--set KEY=VALUE`.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 #[error("{}", self.render())]
@@ -125,7 +126,7 @@ fn canonical(key: &str) -> String {
     }
 }
 
-/// The typed parameter of a configuration key (`wire.diameter` is `actuator.diameter`), if the
+/// The typed parameter of a configuration key (`wire.NAME` is `actuator.NAME`), if the
 /// key is one of [`Param::ALL`]: the one map from keys to parameters is [`Param::key`].
 pub fn param(key: &str) -> Option<Param> {
     Param::from_key(&canonical(key))
@@ -183,8 +184,8 @@ impl Config {
         self.base_dir.as_deref()
     }
 
-    /// Validates every value and builds the scenario, reading the files it names (`drive.file`,
-    /// `control.file`) from the filesystem with [`read_input`]: the edge's form of
+    /// Validates every value and builds the scenario, reading the files it names (`[drive] file`,
+    /// `[control] file`) from the filesystem with [`read_input`]: the edge's form of
     /// [`Config::build_with`].
     pub fn build(&self) -> Result<Built, ConfigError> {
         self.build_with(&read_input)
@@ -222,6 +223,29 @@ impl Config {
 
     pub(crate) fn has_table(&self, table: &str) -> bool {
         self.tables.contains_key(table)
+    }
+
+    /// A run that stopped at a limit of its settings ([`crate::Error::Stopped`]), placed at the
+    /// limit's key when this configuration's file sets it (`FILE:LINE: ` before the message); any
+    /// other error as it is.
+    pub fn locate_stop(&self, e: crate::Error) -> crate::Error {
+        let crate::Error::Stopped { limit, message } = e else {
+            return e;
+        };
+        let at = key::ALL
+            .iter()
+            .find(|k| k.table() == limit.part && k.name() == limit.field)
+            .and_then(|k| self.entry(k))
+            .and_then(|e| match &e.origin {
+                Origin::File { line } => Some((self.name.as_str(), *line)),
+                Origin::Fragment { file, line } => Some((file.as_str(), *line)),
+                Origin::Set { .. } => None,
+            });
+        let message = match at {
+            Some((file, line)) => crate::error::render_located(file, Some(line), None, &message),
+            None => message,
+        };
+        crate::Error::Stopped { limit, message }
     }
 
     /// An error about `key`, located where its value came from (or at its table).

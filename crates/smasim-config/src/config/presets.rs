@@ -14,10 +14,10 @@ pub struct Preset {
     pub material: Material,
     /// Provenance: the source, then the notes (assumptions, alternatives).
     pub source: String,
-    /// The stress–strain law `simulation.sublayers` defaults to with this preset (`[preset] sublayers`,
+    /// The stress–strain law `[simulation] sublayers` defaults to with this preset (`[preset] sublayers`,
     /// default "parallel").
     pub sublayers: &'static str,
-    /// The Ikuta steepness κ `simulation.kappa` defaults to with this preset (`[preset] kappa`), if any.
+    /// The Ikuta steepness κ `[simulation] kappa` defaults to with this preset (`[preset] kappa`), if any.
     pub kappa: Option<f64>,
 }
 
@@ -27,11 +27,8 @@ impl Preset {
     pub fn model(&self) -> smasim_core::design::Model {
         use crate::model::constitutive::Sublayers;
         smasim_core::design::Model {
-            sublayers: match self.sublayers {
-                "series" => Sublayers::Series,
-                "transformation" => Sublayers::Transformation,
-                _ => Sublayers::Parallel,
-            },
+            // `load` admits only the registry's names
+            sublayers: Sublayers::from_name(self.sublayers).unwrap_or_default(),
             kinetics: crate::model::phase::KineticsKind::Ikuta {
                 kappa: self.kappa.unwrap_or(crate::model::phase::IKUTA_KAPPA),
             },
@@ -58,7 +55,7 @@ const FILES: &[(&str, &str)] = &[
     ),
 ];
 
-/// Every preset, in the order of `material.preset`'s allowed values.
+/// Every preset, in the order of `[material] preset`'s allowed values.
 pub fn presets() -> Vec<Preset> {
     static ALL: OnceLock<Vec<Preset>> = OnceLock::new();
     ALL.get_or_init(|| {

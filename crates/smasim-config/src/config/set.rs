@@ -6,12 +6,13 @@ use super::keydoc::{kind_text, KeyKind};
 use super::parse::to_raw;
 use super::raw::{Entry, Origin, Raw};
 use super::{canonical, key_doc, unknown_key_message, Config, ConfigError, Param};
+use crate::config::key;
 use crate::units::{self, fmt_num};
 use toml::de::DeValue;
 
 impl Config {
     /// Overrides one value: `"KEY=VALUE"`, VALUE read as a TOML value if it is one, else as a bare
-    /// string (`actuator.disks=12`, `environment.medium=water`, `environment.heat_transfer=150 W/m^2/K`).
+    /// string (`TABLE.NAME=VALUE`: a disk count `=12`, a medium `=water`, a heat transfer `=150 W/m^2/K`).
     pub fn set(&mut self, assignment: &str) -> Result<(), ConfigError> {
         let fail = |key: Option<String>, message: String| ConfigError {
             file: format!("--set {assignment}"),
@@ -22,7 +23,10 @@ impl Config {
         let Some((k, v)) = assignment.split_once('=') else {
             return Err(fail(
                 None,
-                "expected KEY=VALUE (e.g. --set actuator.disks=12)".into(),
+                format!(
+                    "expected KEY=VALUE (e.g. --set {}=12)",
+                    key::actuator::disks
+                ),
             ));
         };
         let written = k.trim().to_string();

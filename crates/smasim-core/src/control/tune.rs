@@ -3,8 +3,11 @@
 //! Σ_k |e_k| Δt over the ticks, by the same bounded Levenberg–Marquardt as `fit`
 //! ([`crate::fit::least_squares`]) on the residuals r_k = √(|e_k| Δt), so that Σ r_k² is the IAE.
 //! Every evaluation is a closed-loop run, so the temperature cut-off holds for every candidate.
+//! With duty output the search runs on the power-averaged PWM plant ([`Plant::PowerAveraged`]: no
+//! edge is a breakpoint, about 7× fewer steps on the wire example), and the chosen gains' figures
+//! come from one run of the PWM plant itself.
 
-use super::{run, ControlSpec, Law, Pid};
+use super::{run_on, ControlSpec, Law, Output, Pid, Plant};
 use crate::error::{Error, Invalid, Result};
 use crate::fit::{least_squares, Bound, Options};
 use crate::scenario::Scenario;
@@ -14,13 +17,50 @@ use crate::sim::Simulation;
 #[derive(Debug, Clone, PartialEq)]
 pub struct Tuned {
     pub pid: Pid,
-    /// Σ_k |r_k − y_k| Δt at the chosen gains (measured unit · s).
+    /// Σ_k |r_k − y_k| Δt at the chosen gains on the plant itself (measured unit · s).
     pub iae: f64,
+    /// The plant the search ran on (the power-averaged one for duty output).
+    pub searched_on: Plant,
+    /// The IAE at the chosen gains on the searched plant (measured unit · s).
+    pub search_iae: f64,
     /// The box searched: K_p, K_i, K_d.
     pub bounds: [Bound; 3],
-    /// Closed-loop runs made.
+    /// Closed-loop runs of the search, on `searched_on` (the one run on the PWM plant at the chosen
+    /// gains that gives `iae` is not counted).
     pub evaluations: usize,
+    /// Whether the search met its convergence test (not only its evaluation cap).
     pub converged: bool,
+}
+
+impl Tuned {
+    /// The gains that ended on the upper edge of their box (within 1e-9 of its width), by name:
+    /// there the box, not the IAE, chose them, and the IAE may fall further beyond.
+    pub fn on_upper_edge(&self) -> Vec<&'static str> {
+        let gains = [self.pid.kp, self.pid.ki, self.pid.kd];
+        ["kp", "ki", "kd"]
+            .into_iter()
+            .zip(gains.iter().zip(&self.bounds))
+            .filter(|(_, (g, b))| b.hi > b.lo && **g >= b.hi - 1e-9 * (b.hi - b.lo))
+            .map(|(name, _)| name)
+            .collect()
+    }
+
+    /// The warning for gains on the upper edge of the box, if any.
+    pub fn edge_warning(&self) -> Option<String> {
+        let edge = self.on_upper_edge();
+        if edge.is_empty() {
+            return None;
+        }
+        let b = &self.bounds;
+        Some(format!(
+            "--tune: {} ended on the search box's upper edge (kp ≤ {:.4e} = 20 U/E, ki ≤ {:.4e} = 20 kp_max/T, kd ≤ {:.4e} = kp_max T/20): the box chose {}, and the IAE may fall further with larger gains",
+            edge.join(" and "),
+            b[0].hi,
+            b[1].hi,
+            b[2].hi,
+            if edge.len() == 1 { "it" } else { "them" }
+        ))
+    }
 }
 
 /// The search box from the plant's scales: with U the largest command and E the largest distance
@@ -92,6 +132,16 @@ pub fn tune(sc: &Scenario, spec: &ControlSpec, starts: usize) -> Result<Tuned> {
         s.kind = Law::Pid(gains(x));
         s
     };
+    let plant = match spec.output {
+        Output::Duty { .. } => Plant::PowerAveraged,
+        Output::Current | Output::Voltage => Plant::Full,
+    };
+    let iae = |out: &super::ClosedLoop| {
+        out.records
+            .iter()
+            .map(|rec| (rec.setpoint - rec.truth).abs() * dt)
+            .sum::<f64>()
+    };
     let residuals = |x: &[f64], r: &mut [f64]| -> std::result::Result<(), String> {
         let s = with(x);
         if s.kind.validate().is_err() {
@@ -99,7 +149,7 @@ pub fn tune(sc: &Scenario, spec: &ControlSpec, starts: usize) -> Result<Tuned> {
             r.iter_mut().for_each(|v| *v = 1e3);
             return Ok(());
         }
-        let out = run(sc, &s).map_err(|e| e.to_string())?;
+        let out = run_on(sc, &s, plant).map_err(|e| e.to_string())?;
         for (v, rec) in r.iter_mut().zip(&out.records) {
             *v = ((rec.setpoint - rec.truth).abs() * dt).sqrt();
         }
@@ -121,9 +171,16 @@ pub fn tune(sc: &Scenario, spec: &ControlSpec, starts: usize) -> Result<Tuned> {
     };
     let sol = least_squares(&residuals, ticks, &x0, &b, &opts)
         .map_err(|e| Error::Run(format!("--tune: the optimiser failed: {e}")))?;
+    let pid = gains(&sol.x);
+    let full = match plant {
+        Plant::Full => sol.sum_squares,
+        Plant::PowerAveraged => iae(&run_on(sc, &with(&sol.x), Plant::Full)?),
+    };
     Ok(Tuned {
-        pid: gains(&sol.x),
-        iae: sol.sum_squares,
+        pid,
+        iae: full,
+        searched_on: plant,
+        search_iae: sol.sum_squares,
         bounds: b,
         evaluations: sol.evaluations,
         converged: sol.converged,

@@ -7,7 +7,8 @@ use super::dopri::{integrate, DenseStep, Stats, Tolerances};
 use super::state::{frac, strain, temp, ENERGY_IN, HEAT_LOST, LENGTH, UNITS, VELOCITY};
 use super::summary::{self, Probe};
 use super::{Sample, System, MAX_SAMPLES, N};
-use crate::error::{Error, Invalid, Result};
+use crate::error::{Error, Invalid, Result, Setting};
+use crate::model::constitutive::StressStrainLaw;
 use crate::model::drive::{Drive, Source, Supply};
 use crate::model::thermal::ZERO_CELSIUS;
 use crate::scenario::{Ends, Scenario};
@@ -28,8 +29,7 @@ fn tolerances(sc: &Scenario, energy_scale: f64) -> Tolerances<N> {
     // length to 1e-12 m and velocity to 1e-9 m/s at least (the relative part dominates)
     let mut atol = [0.0; N];
     let mut integral = [false; N];
-    let integrated =
-        sc.simulation.sublayers == crate::model::constitutive::Sublayers::Transformation;
+    let integrated = sc.simulation.sublayers.carries_transformation_strain();
     for k in 0..UNITS {
         atol[temp(k)] = at;
         atol[frac(k)] = ax;
@@ -57,15 +57,16 @@ pub fn simulate(sc: &Scenario) -> Result<Outcome> {
     simulate_with(sc, None)
 }
 
-/// The run-stopping error of a fibre of unit k above `simulation.max_temperature`.
+/// The run-stopping error of a fibre of unit k above [`Setting::MAX_TEMPERATURE`].
 fn overheated(sys: &mut System, t: f64, y: &[f64; N], k: usize, limit: f64) -> Error {
     let temp = y[temp(k)];
     let r = sys.terminal_resistance_at(k, y).unwrap_or(f64::NAN);
     let i = sys.terminal_current(k, t, r);
     let u = &sys.units[k];
     let (paths, per_path) = (u.spec.paths, u.spec.fibers_per_path());
-    Error::Run(format!(
-        "the {} fibres reach {:.0} °C at t = {t:.6} s, the limit simulation.max_temperature = {:.0} °C: {:.4} A per fibre ({:.4} A at the terminals, wired as {} parallel path{} of {} fibre{} in series); lower the current or raise the limit",
+    let limit_setting = Setting::MAX_TEMPERATURE;
+    let message = format!(
+        "the {} fibres reach {:.0} °C at t = {t:.6} s, the limit {limit_setting} = {:.0} °C: {:.4} A per fibre ({:.4} A at the terminals, wired as {} parallel path{} of {} fibre{} in series); lower the current or raise the limit",
         if k == 0 { "actuator's" } else { "antagonist's" },
         temp - ZERO_CELSIUS,
         limit - ZERO_CELSIUS,
@@ -75,7 +76,11 @@ fn overheated(sys: &mut System, t: f64, y: &[f64; N], k: usize, limit: f64) -> E
         if paths == 1 { "" } else { "s" },
         per_path,
         if per_path == 1.0 { "" } else { "s" },
-    ))
+    );
+    Error::Stopped {
+        limit: limit_setting,
+        message,
+    }
 }
 
 /// Simulates a scenario; `fixed_step` forces constant steps (no error control) for convergence studies.
@@ -119,7 +124,7 @@ pub struct Simulation {
 }
 
 /// The largest magnitudes [`Simulation::set_current`] takes: a configuration's bounds of
-/// `drive.current`, `drive.voltage` and `drive.power`.
+/// `[drive] current`, `[drive] voltage` and `[drive] power`.
 const MAX_SET_CURRENT: f64 = 1e4;
 const MAX_SET_VOLTAGE: f64 = 1e5;
 const MAX_SET_POWER: f64 = 1e6;
@@ -206,7 +211,7 @@ impl Simulation {
         self.t
     }
 
-    /// The end of the run (`simulation.duration`), s.
+    /// The end of the run (`[simulation] duration`), s.
     pub fn duration(&self) -> f64 {
         self.duration
     }

@@ -4,6 +4,7 @@
 //! [`simulate`] when the table is there.
 
 use super::common::{finite_json, print_json, report_written, warn_all, Loaded};
+use smasim::config::key;
 use smasim::config::ControlConfig;
 use smasim::control::{ClosedLoop, ControlSpec, Law, Measure, Output};
 use smasim::model::thermal::ZERO_CELSIUS;
@@ -23,7 +24,7 @@ fn law_json(spec: &ControlSpec) -> serde_json::Value {
         .unwrap_or(serde_json::Value::Null)
 }
 
-/// A field the core refused at run time (`control.rate`), located at its key's file and line.
+/// A field the core refused at run time (the control rate), located at its key's file and line.
 pub(super) fn at_key(loaded: &Loaded, e: smasim::Error) -> smasim::Error {
     match e {
         smasim::Error::Invalid {
@@ -52,6 +53,9 @@ pub fn simulate(
     let tuned = if tune {
         eprintln!("tuning the PID gains (each evaluation is a closed-loop run) …");
         let t = smasim::control::tune(sc, &spec, 3).map_err(|e| at_key(loaded, e))?;
+        if let Some(w) = t.edge_warning() {
+            warn_all(std::slice::from_ref(&w));
+        }
         spec.kind = Law::Pid(t.pid);
         Some(t)
     } else {
@@ -59,7 +63,7 @@ pub fn simulate(
             let e: smasim::Error = loaded
                 .config
                 .error_at(
-                    "control.kp",
+                    &key::control::kp,
                     "the PID gains kp, ki and kd are all 0; give them or run `simulate --tune` to choose them",
                 )
                 .into();
@@ -104,13 +108,17 @@ pub fn simulate(
                 serde_json::json!({
                     "kp": t.pid.kp, "ki": t.pid.ki, "kd": t.pid.kd,
                     "iae": t.iae, "evaluations": t.evaluations, "converged": t.converged,
+                    "searched_on": t.searched_on.name(), "search_iae": t.search_iae,
                     "kp_max": t.bounds[0].hi, "ki_max": t.bounds[1].hi, "kd_max": t.bounds[2].hi,
+                    "on_upper_edge": t.on_upper_edge(),
                 }),
             );
         }
+        let edge: Vec<String> = tuned.iter().filter_map(|t| t.edge_warning()).collect();
         let all: Vec<String> = loaded
             .warnings
             .iter()
+            .chain(&edge)
             .chain(&run_warnings)
             .cloned()
             .collect();
@@ -173,12 +181,16 @@ fn print_human(
     );
     if let Some(t) = tuned {
         outln!(
-            "  tuned gains        kp = {:.6e}, ki = {:.6e}, kd = {:.6e} (IAE {:.4e} {u}·s, {} runs{})",
+            "  tuned gains        kp = {:.6e}, ki = {:.6e}, kd = {:.6e} (IAE {:.4e} {u}·s, {} runs{}{})",
             t.pid.kp,
             t.pid.ki,
             t.pid.kd,
             t.iae,
             t.evaluations,
+            match t.searched_on {
+                smasim::control::Plant::Full => String::new(),
+                p => format!(" searched on the {} plant", p.name()),
+            },
             if t.converged { "" } else { ", not converged" }
         );
     }

@@ -3,6 +3,7 @@
 use super::common::{merge_fragments, out_dir, print_json, report_written, warn_all, ScenarioArgs};
 use clap::{Args, Subcommand};
 use smasim::calibrate::{self, Calibration, IsobaricSpec, Request, Settings, TraceData};
+use smasim::config::key;
 use smasim::config::Config;
 use smasim::data::{file_argument, Dataset, Quantity};
 use smasim::fit::Options;
@@ -46,7 +47,7 @@ pub struct Common {
     #[arg(long)]
     pub no_plots: bool,
     /// Starts of the optimiser: the configured values and seeded draws inside the bounds
-    #[arg(long, default_value_t = 3, value_parser = clap::value_parser!(u32).range(1..=64))]
+    #[arg(long, default_value_t = 3, value_parser = clap::value_parser!(u32).range(1..=calibrate::MAX_STARTS as i64))]
     pub starts: u32,
     /// Seed of the extra starts
     #[arg(long, default_value_t = 1)]
@@ -72,8 +73,10 @@ pub struct IsobaricArgs {
     /// Merge a configuration fragment over the start (repeatable, later wins)
     #[arg(long = "with", value_name = "FRAGMENT")]
     pub with: Vec<PathBuf>,
-    /// Override a start value (repeatable), e.g. --set material.austenite_start=60C
-    #[arg(long = "set", value_name = "KEY=VALUE")]
+    #[arg(long = "set", value_name = "KEY=VALUE", help = format!(
+        "Override a start value (repeatable), e.g. --set {}=60C",
+        key::material::austenite_start
+    ))]
     pub set: Vec<String>,
     /// Fit the austenite and martensite moduli too
     #[arg(long)]

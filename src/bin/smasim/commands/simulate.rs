@@ -31,7 +31,7 @@ pub struct SimulateArgs {
     /// fitted.toml), simulate each, and report the 5–95 % band of every trace column (bands.csv)
     /// and summary figure (summary.json "band"); at most as many as the traces fit in 1 GB (every
     /// sample's trace is held for the quantiles: 1000 rows of an 18-column trace take 144 kB)
-    #[arg(long, value_name = "N", value_parser = clap::value_parser!(u32).range(2..=100000))]
+    #[arg(long, value_name = "N", value_parser = clap::value_parser!(u32).range(2..=smasim_app::bands::MAX_SAMPLES as i64))]
     pub samples: Option<u32>,
     /// Seed of the --samples draws
     #[arg(long, default_value_t = 1, requires = "samples")]
@@ -64,7 +64,7 @@ pub fn exec(args: SimulateArgs) -> anyhow::Result<u8> {
     }
     warn_all(&loaded.warnings);
     let sc = &loaded.scenario;
-    let out = smasim::sim::simulate(sc)?;
+    let out = smasim::sim::simulate(sc).map_err(|e| loaded.config.locate_stop(e))?;
     let bands = match args.samples {
         Some(n) => {
             let cells = out.samples.len() * smasim::trace::header(sc.antagonist.is_some()).len();

@@ -6,6 +6,7 @@ use super::common::{
 };
 use clap::Args;
 use indicatif::{ProgressBar, ProgressStyle};
+use smasim::config::key;
 use smasim::output::write_csv_records;
 use smasim::plot::{write_chart, write_heatmap, Chart, HeatMap, Style};
 use smasim::sweep::{Gap, Metric, Point, Vary};
@@ -16,8 +17,10 @@ use std::path::{Path, PathBuf};
 pub struct SweepArgs {
     #[command(flatten)]
     pub scenario: ScenarioArgs,
-    /// A key and its range: KEY=A..B[:N][:log], units allowed ("actuator.gap=1 mm..4 mm:31"); one or two
-    #[arg(long, value_name = "KEY=A..B[:N]", required = true)]
+    #[arg(long, value_name = "KEY=A..B[:N]", required = true, help = format!(
+        "A key and its range: KEY=A..B[:N][:log], units allowed (\"{}=1 mm..4 mm:31\"); one or two",
+        key::actuator::gap
+    ))]
     pub vary: Vec<String>,
     /// Metrics, comma-separated: force_at_stroke, max_force, fiber_strain, fiber_stress, gain, length,
     /// fiber_mass, resistance, rise_time, fall_time, peak_temperature, max_stroke
@@ -207,7 +210,8 @@ fn print_table(report: &SweepReport, keys: &[KeyLabel]) {
         .any(|p| p.gaps.contains(&Some(Gap::NotReached)))
     {
         outln!(
-            "  not reached: the run ended (simulation.duration) before the 90 % or 10 % level; lengthen it"
+            "  not reached: the run ended ({}) before the 90 % or 10 % level; lengthen it",
+            key::simulation::duration
         );
     }
     if points.iter().any(|p| p.gaps.contains(&Some(Gap::NoStroke))) {

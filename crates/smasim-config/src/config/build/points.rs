@@ -1,16 +1,17 @@
-//! The points of a drive table (`drive.points`) and the rows of a drive CSV: `[time, value]`
+//! The points of a drive table (`[drive] points`) and the rows of a drive CSV: `[time, value]`
 //! pairs with strictly increasing times, the value a current, voltage, power or temperature.
 
 use super::super::schema::{MAX_DRIVE_POINTS, MIN_TEMPERATURE, NITI_MELTING_POINT};
 use super::super::Raw;
 use super::value::{quantity_of, within_limits};
+use crate::config::key;
 use crate::units::{self, fmt_num, format_quantity, Dimension};
 
 /// (time s, current A) pairs of a table drive.
 pub(super) type Points = Vec<(f64, f64)>;
 
 /// What a drive table's second column holds: a current (the default) or a temperature
-/// (`drive.kind = "temperature"`), with its name and an example for the messages.
+/// (`[drive] kind = "temperature"`), with its name and an example for the messages.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub(crate) struct Column {
     pub dim: Dimension,
@@ -121,7 +122,7 @@ pub(super) fn too_many_points(n: usize) -> String {
     )
 }
 
-/// A drive point's time or current within the bounds of `drive.start` and `drive.current`.
+/// A drive point's time or current within the bounds of `[drive] start` and `[drive] current`.
 pub(super) fn point_limits(v: f64, d: Dimension) -> Result<f64, String> {
     if d == Dimension::Temperature {
         // a prescribed fibre temperature: from the lowest the model takes to NiTi's melting point
@@ -137,9 +138,9 @@ pub(super) fn point_limits(v: f64, d: Dimension) -> Result<f64, String> {
         };
     }
     let key = if d == Dimension::Time {
-        "drive.start"
+        &key::drive::start
     } else {
-        "drive.current"
+        &key::drive::current
     };
     within_limits(key, v, d)
         .map(|()| v)
