@@ -50,27 +50,7 @@ pub fn simulate(
     warn_all(&loaded.warnings);
     let sc = &loaded.scenario;
     let mut spec = ctl.resolve(sc).map_err(|e| at_key(loaded, e))?;
-    let tuned = if tune {
-        eprintln!("tuning the PID gains (each evaluation is a closed-loop run) …");
-        let t = smasim::control::tune(sc, &spec, 3).map_err(|e| at_key(loaded, e))?;
-        if let Some(w) = t.edge_warning() {
-            warn_all(std::slice::from_ref(&w));
-        }
-        spec.kind = Law::Pid(t.pid);
-        Some(t)
-    } else {
-        if ctl.untuned {
-            let e: smasim::Error = loaded
-                .config
-                .error_at(
-                    &key::control::kp,
-                    "the PID gains kp, ki and kd are all 0; give them or run `simulate --tune` to choose them",
-                )
-                .into();
-            return Err(e.into());
-        }
-        None
-    };
+    let tuned = choose_gains(loaded, ctl, &mut spec, tune)?;
     let cl = smasim::control::run(sc, &spec)?;
     let set = smasim::output::OutputSet::begin(out)?;
     let dir = set.dir().to_path_buf();
@@ -83,62 +63,13 @@ pub fn simulate(
     written.push(trace);
     let run_warnings = smasim::sim::run_warnings(&cl.outcome.summary);
     warn_all(&run_warnings);
-    let mut summary = finite_json("summary.json", &cl.outcome.summary)?;
-    let control = finite_json("summary.json", &cl.summary)?;
-    if let (serde_json::Value::Object(m), serde_json::Value::Object(c)) = (&mut summary, control) {
-        m.insert("name".into(), sc.name.clone().into());
-        m.insert("samples".into(), cl.outcome.samples.len().into());
-        // the closed loop's figures (its peak temperature counts the antagonist at every tick)
-        for (k, v) in c {
-            m.insert(k, v);
-        }
-        let mut law = law_json(&spec);
-        if let serde_json::Value::Object(l) = &mut law {
-            l.insert("measure".into(), spec.measure.name().into());
-            l.insert("output".into(), spec.output.name().into());
-            l.insert("rate_Hz".into(), spec.rate.into());
-            l.insert("ticks".into(), cl.records.len().into());
-            l.insert("error_unit".into(), spec.error_unit().into());
-            l.insert("command_unit".into(), spec.command_unit().into());
-        }
-        m.insert("control".into(), law);
-        if let Some(t) = &tuned {
-            m.insert(
-                "tuned".into(),
-                serde_json::json!({
-                    "kp": t.pid.kp, "ki": t.pid.ki, "kd": t.pid.kd,
-                    "iae": t.iae, "evaluations": t.evaluations, "converged": t.converged,
-                    "searched_on": t.searched_on.name(), "search_iae": t.search_iae,
-                    "kp_max": t.bounds[0].hi, "ki_max": t.bounds[1].hi, "kd_max": t.bounds[2].hi,
-                    "on_upper_edge": t.on_upper_edge(),
-                }),
-            );
-        }
-        let edge: Vec<String> = tuned.iter().filter_map(|t| t.edge_warning()).collect();
-        let all: Vec<String> = loaded
-            .warnings
-            .iter()
-            .chain(&edge)
-            .chain(&run_warnings)
-            .cloned()
-            .collect();
-        m.insert("warnings".into(), all.into());
-    }
+    let summary = summary_json(loaded, &spec, &cl, tuned.as_ref(), &run_warnings)?;
     let sp = dir.join("summary.json");
     write_json(&sp, &summary)?;
     written.push(sp);
     if let Some(t) = &tuned {
         let gains = dir.join("gains.toml");
-        let text = format!(
-            "# PID gains chosen by `smasim simulate --tune` for {} (IAE {:.6e} {}·s); merge over the configuration\n[control]\nkp = {:e}\nki = {:e}\nkd = {:e}\n",
-            sc.name,
-            t.iae,
-            spec.error_unit(),
-            t.pid.kp,
-            t.pid.ki,
-            t.pid.kd
-        );
-        write_atomic(&gains, text.as_bytes())?;
+        write_atomic(&gains, gains_toml(sc, &spec, t).as_bytes())?;
         written.push(gains);
     }
     if !no_plots {
@@ -158,6 +89,108 @@ pub fn simulate(
     let written = set.commit(&written)?;
     report_written(&written);
     Ok(0)
+}
+
+/// The PID gains the run uses: with `tune`, the tuner's (put into `spec`, warning when one ends
+/// on the search box's upper edge); without, the configuration's, refused at `kp` when all are 0.
+fn choose_gains(
+    loaded: &Loaded,
+    ctl: &ControlConfig,
+    spec: &mut ControlSpec,
+    tune: bool,
+) -> anyhow::Result<Option<smasim::control::Tuned>> {
+    if tune {
+        eprintln!("tuning the PID gains (each evaluation is a closed-loop run) …");
+        let t = smasim::control::tune(&loaded.scenario, spec, 3).map_err(|e| at_key(loaded, e))?;
+        if let Some(w) = t.edge_warning() {
+            warn_all(std::slice::from_ref(&w));
+        }
+        spec.kind = Law::Pid(t.pid);
+        Ok(Some(t))
+    } else {
+        if ctl.untuned {
+            let e: smasim::Error = loaded
+                .config
+                .error_at(
+                    &key::control::kp,
+                    "the PID gains kp, ki and kd are all 0; give them or run `simulate --tune` to choose them",
+                )
+                .into();
+            return Err(e.into());
+        }
+        Ok(None)
+    }
+}
+
+/// summary.json: the open-loop run's summary, the closed loop's figures over it, the law with its
+/// measure, output and rate, the tuner's result when there is one, and every warning.
+fn summary_json(
+    loaded: &Loaded,
+    spec: &ControlSpec,
+    cl: &ClosedLoop,
+    tuned: Option<&smasim::control::Tuned>,
+    run_warnings: &[String],
+) -> anyhow::Result<serde_json::Value> {
+    let sc = &loaded.scenario;
+    let mut summary = finite_json("summary.json", &cl.outcome.summary)?;
+    let control = finite_json("summary.json", &cl.summary)?;
+    if let (serde_json::Value::Object(m), serde_json::Value::Object(c)) = (&mut summary, control) {
+        m.insert("name".into(), sc.name.clone().into());
+        m.insert("samples".into(), cl.outcome.samples.len().into());
+        // the closed loop's figures (its peak temperature counts the antagonist at every tick)
+        for (k, v) in c {
+            m.insert(k, v);
+        }
+        let mut law = law_json(spec);
+        if let serde_json::Value::Object(l) = &mut law {
+            l.insert("measure".into(), spec.measure.name().into());
+            l.insert("output".into(), spec.output.name().into());
+            l.insert("rate_Hz".into(), spec.rate.into());
+            l.insert("ticks".into(), cl.records.len().into());
+            l.insert("error_unit".into(), spec.error_unit().into());
+            l.insert("command_unit".into(), spec.command_unit().into());
+        }
+        m.insert("control".into(), law);
+        if let Some(t) = tuned {
+            m.insert(
+                "tuned".into(),
+                serde_json::json!({
+                    "kp": t.pid.kp, "ki": t.pid.ki, "kd": t.pid.kd,
+                    "iae": t.iae, "evaluations": t.evaluations, "converged": t.converged,
+                    "searched_on": t.searched_on.name(), "search_iae": t.search_iae,
+                    "kp_max": t.bounds[0].hi, "ki_max": t.bounds[1].hi, "kd_max": t.bounds[2].hi,
+                    "on_upper_edge": t.on_upper_edge(),
+                }),
+            );
+        }
+        let edge: Vec<String> = tuned.iter().filter_map(|t| t.edge_warning()).collect();
+        let all: Vec<String> = loaded
+            .warnings
+            .iter()
+            .chain(&edge)
+            .chain(run_warnings)
+            .cloned()
+            .collect();
+        m.insert("warnings".into(), all.into());
+    }
+    Ok(summary)
+}
+
+/// gains.toml: the tuned gains as a `[control]` table to merge over the configuration.
+fn gains_toml(
+    sc: &smasim::scenario::Scenario,
+    spec: &ControlSpec,
+    t: &smasim::control::Tuned,
+) -> String {
+    format!(
+        "# PID gains chosen by `smasim simulate --tune` for {} (IAE {:.6e} {}·s); merge over the configuration\n[control]\nkp = {:e}\nki = {:e}\nkd = {:e}\n",
+        sc.name,
+        t.iae,
+        spec.error_unit(),
+        t.pid.kp,
+        t.pid.ki,
+        t.pid.kd
+    )
 }
 
 fn print_human(
