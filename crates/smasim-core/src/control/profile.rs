@@ -111,22 +111,6 @@ impl Profile {
     /// [0, 1] and a table that is empty or not strictly increasing in time, naming the field of
     /// the `control` part (`ramp_time`) that a configuration layer locates.
     pub fn validate(&self) -> std::result::Result<(), Invalid> {
-        let bad = |field: &'static str, what: String| {
-            Err(Invalid::message("control", field, None, f64::NAN, what))
-        };
-        let finite = |field: &'static str, v: f64| -> std::result::Result<(), Invalid> {
-            if v.is_finite() {
-                Ok(())
-            } else {
-                Err(Invalid::message(
-                    "control",
-                    field,
-                    None,
-                    v,
-                    format!("must be finite, found {v}"),
-                ))
-            }
-        };
         match self {
             Profile::Step { initial, value, at } => {
                 finite("initial", *initial)?;
@@ -180,32 +164,55 @@ impl Profile {
                 }
                 Ok(())
             }
-            Profile::Table { points } => {
-                if points.is_empty() {
-                    return bad("points", "the table has no points".into());
-                }
-                for (j, p) in points.iter().enumerate() {
-                    if !(p.0.is_finite() && p.1.is_finite()) {
-                        return bad(
-                            "points",
-                            format!("point {j} ({}, {}) is not finite", p.0, p.1),
-                        );
-                    }
-                    if j > 0 && p.0 <= points[j - 1].0 {
-                        return bad(
-                            "points",
-                            format!(
-                                "times must increase strictly: point {j} at {} s follows {} s",
-                                p.0,
-                                points[j - 1].0
-                            ),
-                        );
-                    }
-                }
-                Ok(())
-            }
+            Profile::Table { points } => validate_table(points),
         }
     }
+}
+
+/// An invalid `control` field, with a message and no value.
+fn bad(field: &'static str, what: String) -> std::result::Result<(), Invalid> {
+    Err(Invalid::message("control", field, None, f64::NAN, what))
+}
+
+/// Refuses a non-finite value of a `control` field.
+fn finite(field: &'static str, v: f64) -> std::result::Result<(), Invalid> {
+    if v.is_finite() {
+        Ok(())
+    } else {
+        Err(Invalid::message(
+            "control",
+            field,
+            None,
+            v,
+            format!("must be finite, found {v}"),
+        ))
+    }
+}
+
+/// Refuses a table that is empty, has a non-finite point or times that do not increase strictly.
+fn validate_table(points: &[(f64, f64)]) -> std::result::Result<(), Invalid> {
+    if points.is_empty() {
+        return bad("points", "the table has no points".into());
+    }
+    for (j, p) in points.iter().enumerate() {
+        if !(p.0.is_finite() && p.1.is_finite()) {
+            return bad(
+                "points",
+                format!("point {j} ({}, {}) is not finite", p.0, p.1),
+            );
+        }
+        if j > 0 && p.0 <= points[j - 1].0 {
+            return bad(
+                "points",
+                format!(
+                    "times must increase strictly: point {j} at {} s follows {} s",
+                    p.0,
+                    points[j - 1].0
+                ),
+            );
+        }
+    }
+    Ok(())
 }
 
 #[cfg(test)]

@@ -3,7 +3,7 @@
 
 use crate::error::{check, Invalid};
 use crate::model::constitutive::{Constitutive, StressState};
-use crate::model::geometry::{Geometry, Kinematics};
+use crate::model::geometry::{Geometry, Kinematics, Wire, Woven};
 use crate::model::load::CellSprings;
 use crate::model::material::Material;
 use crate::units::Dimension;
@@ -179,76 +179,18 @@ impl ActuatorSpec {
     /// offset angle in (0, 180°], a non-negative disk thickness, a positive memorized length,
     /// non-negative cell springs, and a number of parallel paths that divides the fibres.
     pub fn validate(&self) -> Result<(), Invalid> {
-        const P: &str = "actuator";
-        use Dimension::{Angle, Dimensionless, Force, Length, Stiffness};
         match &self.geometry {
-            Geometry::Woven(w) => {
-                check::positive(P, "fiber_diameter", w.fiber_diameter, Length)?;
-                if w.disks < 2 {
-                    return Err(Invalid::expected(
-                        P,
-                        "disks",
-                        w.disks as f64,
-                        Dimensionless,
-                        "an integer >= 2",
-                    ));
-                }
-                if w.notches < 2 {
-                    return Err(Invalid::expected(
-                        P,
-                        "notches",
-                        w.notches as f64,
-                        Dimensionless,
-                        "an integer >= 2",
-                    ));
-                }
-                if !(w.offset_angle > 0.0 && w.offset_angle <= PI) {
-                    return Err(Invalid::expected(
-                        P,
-                        "offset_angle",
-                        w.offset_angle,
-                        Angle,
-                        "an angle in (0, 180 deg]",
-                    ));
-                }
-                check::positive(P, "notch_diameter", w.notch_diameter, Length)?;
-                check::non_negative(P, "disk_thickness", w.disk_thickness, Length)?;
-                check::finite(P, "disk_thickness", w.disk_thickness, Length)?;
-                check::positive(P, "gap", w.rest_gap, Length)?;
-                check::positive(P, "prestrain", w.memorized_fiber_length, Length)?;
-                for (f, v) in [
-                    ("fiber_diameter", w.fiber_diameter),
-                    ("notch_diameter", w.notch_diameter),
-                    ("gap", w.rest_gap),
-                    ("prestrain", w.memorized_fiber_length),
-                ] {
-                    check::finite(P, f, v, Length)?;
-                }
-            }
-            Geometry::Wire(w) => {
-                check::positive(P, "diameter", w.diameter, Length)?;
-                check::finite(P, "diameter", w.diameter, Length)?;
-                if w.count < 1 {
-                    return Err(Invalid::expected(
-                        P,
-                        "count",
-                        0.0,
-                        Dimensionless,
-                        "an integer >= 1",
-                    ));
-                }
-                check::positive(P, "length", w.rest_length, Length)?;
-                check::finite(P, "length", w.rest_length, Length)?;
-                check::positive(P, "prestrain", w.memorized_length, Length)?;
-                check::finite(P, "prestrain", w.memorized_length, Length)?;
-            }
+            Geometry::Woven(w) => validate_woven(w)?,
+            Geometry::Wire(w) => validate_wire(w)?,
         }
         if let Some(s) = &self.springs {
-            check::non_negative(P, "spring_stiffness", s.stiffness, Stiffness)?;
-            check::finite(P, "spring_stiffness", s.stiffness, Stiffness)?;
-            check::non_negative(P, "spring_preload", s.preload, Force)?;
-            check::finite(P, "spring_preload", s.preload, Force)?;
+            validate_springs(s)?;
         }
+        self.validate_paths()
+    }
+
+    /// Refuses a number of parallel paths that does not divide the fibres, listing the divisors.
+    fn validate_paths(&self) -> Result<(), Invalid> {
         let n = self.geometry.fiber_count();
         let paths = self.paths;
         if paths == 0 || !n.is_multiple_of(paths) {
@@ -276,4 +218,87 @@ impl ActuatorSpec {
         }
         Ok(())
     }
+}
+
+/// The table the actuator's fields are named in.
+const P: &str = "actuator";
+
+/// The woven geometry's fields: positive finite diameters, gap and memorized length, at least 2
+/// disks and notches, an offset angle in (0, 180°] and a finite non-negative disk thickness.
+fn validate_woven(w: &Woven) -> Result<(), Invalid> {
+    use Dimension::{Angle, Dimensionless, Length};
+    check::positive(P, "fiber_diameter", w.fiber_diameter, Length)?;
+    if w.disks < 2 {
+        return Err(Invalid::expected(
+            P,
+            "disks",
+            w.disks as f64,
+            Dimensionless,
+            "an integer >= 2",
+        ));
+    }
+    if w.notches < 2 {
+        return Err(Invalid::expected(
+            P,
+            "notches",
+            w.notches as f64,
+            Dimensionless,
+            "an integer >= 2",
+        ));
+    }
+    if !(w.offset_angle > 0.0 && w.offset_angle <= PI) {
+        return Err(Invalid::expected(
+            P,
+            "offset_angle",
+            w.offset_angle,
+            Angle,
+            "an angle in (0, 180 deg]",
+        ));
+    }
+    check::positive(P, "notch_diameter", w.notch_diameter, Length)?;
+    check::non_negative(P, "disk_thickness", w.disk_thickness, Length)?;
+    check::finite(P, "disk_thickness", w.disk_thickness, Length)?;
+    check::positive(P, "gap", w.rest_gap, Length)?;
+    check::positive(P, "prestrain", w.memorized_fiber_length, Length)?;
+    for (f, v) in [
+        ("fiber_diameter", w.fiber_diameter),
+        ("notch_diameter", w.notch_diameter),
+        ("gap", w.rest_gap),
+        ("prestrain", w.memorized_fiber_length),
+    ] {
+        check::finite(P, f, v, Length)?;
+    }
+    Ok(())
+}
+
+/// The wire bundle's fields: a positive finite diameter, rest and memorized length, and at least
+/// one wire.
+fn validate_wire(w: &Wire) -> Result<(), Invalid> {
+    use Dimension::{Dimensionless, Length};
+    check::positive(P, "diameter", w.diameter, Length)?;
+    check::finite(P, "diameter", w.diameter, Length)?;
+    if w.count < 1 {
+        return Err(Invalid::expected(
+            P,
+            "count",
+            0.0,
+            Dimensionless,
+            "an integer >= 1",
+        ));
+    }
+    check::positive(P, "length", w.rest_length, Length)?;
+    check::finite(P, "length", w.rest_length, Length)?;
+    check::positive(P, "prestrain", w.memorized_length, Length)?;
+    check::finite(P, "prestrain", w.memorized_length, Length)?;
+    Ok(())
+}
+
+/// The cell springs: a finite non-negative stiffness and preload.
+fn validate_springs(s: &CellSprings) -> Result<(), Invalid> {
+    use Dimension::{Force, Stiffness};
+    check::non_negative(P, "spring_stiffness", s.stiffness, Stiffness)?;
+    check::finite(P, "spring_stiffness", s.stiffness, Stiffness)?;
+    check::non_negative(P, "spring_preload", s.preload, Force)?;
+    check::finite(P, "spring_preload", s.preload, Force)?;
+    Ok(())
 }

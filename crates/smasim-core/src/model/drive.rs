@@ -470,45 +470,51 @@ impl Drive {
                 check::non_negative(P, "start", *start, Time)?;
                 check::finite(P, "start", *start, Time)?;
             }
-            Drive::Table { points } => {
-                if points.is_empty() {
-                    return Err(Invalid::message(
-                        P,
-                        "points",
-                        None,
-                        f64::NAN,
-                        "needs at least one [time, current] pair",
-                    ));
-                }
-                for (n, w) in points.iter().enumerate() {
-                    if !(w.0.is_finite() && w.1.is_finite()) {
-                        return Err(Invalid::message(
-                            P,
-                            "points",
-                            None,
-                            if w.0.is_finite() { w.1 } else { w.0 },
-                            format!("point {}: expected finite numbers", n + 1),
-                        ));
-                    }
-                    if n > 0 && w.0 <= points[n - 1].0 {
-                        return Err(Invalid::message(
-                            P,
-                            "points",
-                            None,
-                            w.0,
-                            format!(
-                                "point {}: time {} s is not after the previous point's {} s (times must be strictly increasing)",
-                                n + 1,
-                                fmt_num(w.0),
-                                fmt_num(points[n - 1].0)
-                            ),
-                        ));
-                    }
-                }
-            }
+            Drive::Table { points } => validate_table(points)?,
         }
         Ok(())
     }
+}
+
+/// Refuses an empty table, a non-finite point or times that do not increase strictly (points
+/// counted from 1).
+fn validate_table(points: &[(f64, f64)]) -> Result<(), Invalid> {
+    const P: &str = "drive";
+    if points.is_empty() {
+        return Err(Invalid::message(
+            P,
+            "points",
+            None,
+            f64::NAN,
+            "needs at least one [time, current] pair",
+        ));
+    }
+    for (n, w) in points.iter().enumerate() {
+        if !(w.0.is_finite() && w.1.is_finite()) {
+            return Err(Invalid::message(
+                P,
+                "points",
+                None,
+                if w.0.is_finite() { w.1 } else { w.0 },
+                format!("point {}: expected finite numbers", n + 1),
+            ));
+        }
+        if n > 0 && w.0 <= points[n - 1].0 {
+            return Err(Invalid::message(
+                P,
+                "points",
+                None,
+                w.0,
+                format!(
+                    "point {}: time {} s is not after the previous point's {} s (times must be strictly increasing)",
+                    n + 1,
+                    fmt_num(w.0),
+                    fmt_num(points[n - 1].0)
+                ),
+            ));
+        }
+    }
+    Ok(())
 }
 
 impl Supply {
