@@ -95,27 +95,7 @@ pub fn bounds(sc: &Scenario, spec: &ControlSpec) -> Result<[Bound; 3]> {
 /// Chooses PID gains for `spec` (whose kind must be "pid"; its gains, clamped into the box, are
 /// the first start, or a tenth of the box in K_p and K_i when they are all 0) on the scenario.
 pub fn tune(sc: &Scenario, spec: &ControlSpec, starts: usize) -> Result<Tuned> {
-    let Law::Pid(p0) = spec.kind else {
-        return Err(Invalid::message(
-            "control",
-            "kind",
-            None,
-            f64::NAN,
-            format!(
-                "--tune chooses PID gains; it needs kind = \"pid\", found \"{}\"",
-                spec.kind.kind()
-            ),
-        )
-        .into());
-    };
-    // all gains 0 is how a configuration asks for tuning: check the rest of the spec with a
-    // placeholder gain (the first start replaces it below)
-    let untuned = p0.kp == 0.0 && p0.ki == 0.0 && p0.kd == 0.0;
-    let mut check = spec.clone();
-    if untuned {
-        check.kind = Law::Pid(Pid { kp: 1.0, ..p0 });
-    }
-    check.validate_for(sc)?;
+    let (p0, untuned) = given_gains(sc, spec)?;
     let b = bounds(sc, spec)?;
     let dt = 1.0 / spec.rate;
     let ticks = ((sc.simulation.duration * spec.rate) * (1.0 - 1e-12))
@@ -132,16 +112,7 @@ pub fn tune(sc: &Scenario, spec: &ControlSpec, starts: usize) -> Result<Tuned> {
         s.kind = Law::Pid(gains(x));
         s
     };
-    let plant = match spec.output {
-        Output::Duty { .. } => Plant::PowerAveraged,
-        Output::Current | Output::Voltage => Plant::Full,
-    };
-    let iae = |out: &super::ClosedLoop| {
-        out.records
-            .iter()
-            .map(|rec| (rec.setpoint - rec.truth).abs() * dt)
-            .sum::<f64>()
-    };
+    let plant = search_plant(&spec.output);
     let residuals = |x: &[f64], r: &mut [f64]| -> std::result::Result<(), String> {
         let s = with(x);
         if s.kind.validate().is_err() {
@@ -174,7 +145,7 @@ pub fn tune(sc: &Scenario, spec: &ControlSpec, starts: usize) -> Result<Tuned> {
     let pid = gains(&sol.x);
     let full = match plant {
         Plant::Full => sol.sum_squares,
-        Plant::PowerAveraged => iae(&run_on(sc, &with(&sol.x), Plant::Full)?),
+        Plant::PowerAveraged => iae(&run_on(sc, &with(&sol.x), Plant::Full)?, dt),
     };
     Ok(Tuned {
         pid,
@@ -185,4 +156,47 @@ pub fn tune(sc: &Scenario, spec: &ControlSpec, starts: usize) -> Result<Tuned> {
         evaluations: sol.evaluations,
         converged: sol.converged,
     })
+}
+
+/// The spec's PID gains and whether they are all 0 (how a configuration asks for tuning), after
+/// refusing a law that is not PID and checking the rest of the spec (with a placeholder K_p = 1
+/// when the gains are all 0: the first start replaces it).
+fn given_gains(sc: &Scenario, spec: &ControlSpec) -> Result<(Pid, bool)> {
+    let Law::Pid(p0) = spec.kind else {
+        return Err(Invalid::message(
+            "control",
+            "kind",
+            None,
+            f64::NAN,
+            format!(
+                "--tune chooses PID gains; it needs kind = \"pid\", found \"{}\"",
+                spec.kind.kind()
+            ),
+        )
+        .into());
+    };
+    let untuned = p0.kp == 0.0 && p0.ki == 0.0 && p0.kd == 0.0;
+    let mut check = spec.clone();
+    if untuned {
+        check.kind = Law::Pid(Pid { kp: 1.0, ..p0 });
+    }
+    check.validate_for(sc)?;
+    Ok((p0, untuned))
+}
+
+/// The plant the search runs on: the power-averaged one for duty output (no PWM edge is a
+/// breakpoint), the full one otherwise.
+fn search_plant(output: &Output) -> Plant {
+    match output {
+        Output::Duty { .. } => Plant::PowerAveraged,
+        Output::Current | Output::Voltage => Plant::Full,
+    }
+}
+
+/// IAE = Σ_k |r_k − y_k| Δt over the ticks of a closed-loop run (measured unit · s).
+fn iae(out: &super::ClosedLoop, dt: f64) -> f64 {
+    out.records
+        .iter()
+        .map(|rec| (rec.setpoint - rec.truth).abs() * dt)
+        .sum::<f64>()
 }
