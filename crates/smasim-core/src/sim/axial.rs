@@ -25,7 +25,7 @@ use crate::model::load::Load;
 use crate::model::material::Material;
 use crate::model::phase::{Kinetics, ReturnMemory};
 use crate::model::thermal::ZERO_CELSIUS;
-use crate::scenario::{Ends, Scenario, MAX_AXIAL_NODES};
+use crate::scenario::{Ends, Scenario, SimulationSettings, MAX_AXIAL_NODES};
 
 /// Dimension of the clamped wire's state: (T, ξ, ε_t) per node, then the energy integrals.
 const M: usize = 3 * MAX_AXIAL_NODES + 2;
@@ -444,6 +444,64 @@ impl Axial {
         }
     }
 
+    /// The integrator's tolerances: `atol_temperature` on the node temperatures, a hundredth of it
+    /// on the fractions (a twentieth of that on the transformation sublayer), that fraction of
+    /// the heat capacity `energy_scale` (J/K) on the energy integrals; the rest frozen.
+    fn tolerances(&self, s: &SimulationSettings, energy_scale: f64) -> Tolerances<M> {
+        let at = s.atol_temperature;
+        let ax = at / 100.0;
+        let mut atol = [f64::INFINITY; M];
+        let mut integral = [false; M];
+        for i in 0..self.n {
+            atol[t_(i)] = at;
+            atol[x_(i)] = ax;
+            if self.transformation {
+                atol[e_(i)] = 0.05 * ax;
+            }
+        }
+        for i in [E_IN, Q_LOST] {
+            atol[i] = energy_scale * ax;
+            integral[i] = true;
+        }
+        Tolerances {
+            rtol: s.rtol,
+            atol,
+            max_step: s.max_step,
+            fixed_step: None,
+            max_steps: s.max_steps,
+            integral,
+        }
+    }
+
+    /// Energy stored in the nodes since `y0`, Σ m_i c_p ΔT_i − Σ m_i ΔH Δξ_i, J: with the heat
+    /// lost, what E_in should equal [PHYSICS §1].
+    fn stored_energy(&self, y: &[f64; M], y0: &[f64; M]) -> f64 {
+        let mut stored = 0.0;
+        for i in 0..self.n {
+            let m = self.fibers * self.share[i] * self.mcp / self.material.specific_heat;
+            stored += m * self.material.specific_heat * (y[t_(i)] - y0[t_(i)])
+                - m * self.material.latent_heat * (y[x_(i)] - y0[x_(i)]);
+        }
+        stored
+    }
+
+    /// `peak` raised to the hottest node's temperature on eight points of the step, K; stopped
+    /// at the first point above `max_temperature`.
+    #[inline]
+    fn step_peak(&self, step: &DenseStep<M>, peak: f64, max_temperature: f64) -> Result<f64> {
+        let mut peak = peak;
+        for j in 1..=8 {
+            let tj = step.t0 + step.h * j as f64 / 8.0;
+            let yj = step.eval(tj);
+            let hot = self.hottest(&yj);
+            peak = peak.max(hot);
+            if hot > max_temperature {
+                return Err(too_hot(hot, tj, max_temperature));
+            }
+        }
+        Ok(peak)
+    }
+
     /// The hottest node's temperature, K.
     fn hottest(&self, y: &[f64; M]) -> f64 {
         (0..self.n)
@@ -500,15 +558,9 @@ fn crossing(points: &[(f64, f64)], after: f64, level: f64, rising: bool) -> Opti
     None
 }
 
-/// Simulates a clamped wire from t = 0 to the duration: the trace and its summary (peaks on eight
-/// points of every step, the hottest node's; rise and fall times interpolated between each step's
-/// midpoint and end and the written rows).
-pub fn simulate(sc: &Scenario) -> Result<Outcome> {
-    let started = Clock::now();
-    sc.validate()?;
-    let mut sys = Axial::new(sc)?;
-    let y0 = sys.initial_state();
-    let s = &sc.simulation;
+/// The trace's rows after the first, the duration over the output interval; refused above
+/// [`MAX_SAMPLES`] (at `output_interval`).
+fn trace_rows(s: &SimulationSettings) -> Result<usize> {
     let (duration, dt_out) = (s.duration, s.output_interval);
     let rows = (duration / dt_out * (1.0 + 1e-12)).floor();
     if !(rows.is_finite() && rows <= MAX_SAMPLES as f64) {
@@ -523,38 +575,70 @@ pub fn simulate(sc: &Scenario) -> Result<Outcome> {
         )
         .into());
     }
-    let n_rows = rows as usize;
-    let at = s.atol_temperature;
-    let ax = at / 100.0;
-    let energy_scale = sys.fibers * sys.mcp;
-    let mut atol = [f64::INFINITY; M];
-    let mut integral = [false; M];
-    for i in 0..sys.n {
-        atol[t_(i)] = at;
-        atol[x_(i)] = ax;
-        if sys.transformation {
-            atol[e_(i)] = 0.05 * ax;
-        }
-    }
-    for i in [E_IN, Q_LOST] {
-        atol[i] = energy_scale * ax;
-        integral[i] = true;
-    }
-    let tol = Tolerances {
-        rtol: s.rtol,
-        atol,
-        max_step: s.max_step,
-        fixed_step: None,
-        max_steps: s.max_steps,
-        integral,
-    };
-    let l0 = sys.sample(0.0, &y0, 0.0).length;
-    let max_temperature = s.max_temperature;
-    let mut bps: Vec<f64> = sys.drive.breakpoints(duration);
+    Ok(rows as usize)
+}
+
+/// The ends of the integration segments: the drive's breakpoints inside (0, duration), then the
+/// duration, sorted and without repeats (the integrator never steps across a waveform edge).
+fn segment_ends(drive: &Drive, duration: f64) -> Vec<f64> {
+    let mut bps: Vec<f64> = drive.breakpoints(duration);
     bps.retain(|&b| b > 0.0 && b < duration);
     bps.push(duration);
     bps.sort_by(f64::total_cmp);
     bps.dedup();
+    bps
+}
+
+/// The rise time (from the drive's first rise, [`drive_onsets`], to 90 % of the largest stroke)
+/// and fall time (from its last fall to 10 %), s, linear between the stroke points; none without
+/// a stroke to time.
+fn rise_fall(
+    sc: &Scenario,
+    points: &[(f64, f64)],
+    max_stroke: f64,
+    duration: f64,
+) -> (Option<f64>, Option<f64>) {
+    let (rise_on, fall_on) = drive_onsets(sc, duration);
+    let timed = max_stroke > 0.0 && has_stroke(sc, max_stroke);
+    let rise = rise_on
+        .filter(|_| timed)
+        .and_then(|t0| crossing(points, t0, 0.9 * max_stroke, true).map(|t| t - t0));
+    let fall = fall_on
+        .filter(|_| timed)
+        .and_then(|t0| crossing(points, t0, 0.1 * max_stroke, false).map(|t| t - t0));
+    (rise, fall)
+}
+
+/// The stop when the hottest node passes the temperature limit (K) at time `t` (s).
+fn too_hot(hot: f64, t: f64, max_temperature: f64) -> Error {
+    let limit = Setting::MAX_TEMPERATURE;
+    Error::Stopped {
+        limit,
+        message: format!(
+            "the clamped wire's hottest point reaches {:.0} °C by t = {t:.6} s, the limit {limit} = {:.0} °C; lower the current or raise the limit",
+            hot - ZERO_CELSIUS,
+            max_temperature - ZERO_CELSIUS
+        ),
+    }
+}
+
+/// Simulates a clamped wire from t = 0 to the duration: the trace and its summary (peaks on eight
+/// points of every step, the hottest node's; rise and fall times interpolated between each step's
+/// midpoint and end and the written rows).
+pub fn simulate(sc: &Scenario) -> Result<Outcome> {
+    let started = Clock::now();
+    sc.validate()?;
+    let mut sys = Axial::new(sc)?;
+    let y0 = sys.initial_state();
+    let s = &sc.simulation;
+    let (duration, dt_out) = (s.duration, s.output_interval);
+    let n_rows = trace_rows(s)?;
+    let at = s.atol_temperature;
+    let energy_scale = sys.fibers * sys.mcp;
+    let tol = sys.tolerances(s, energy_scale);
+    let l0 = sys.sample(0.0, &y0, 0.0).length;
+    let max_temperature = s.max_temperature;
+    let bps = segment_ends(&sys.drive, duration);
     let mut stats = Stats::default();
     let mut samples: Vec<Sample> = Vec::with_capacity(n_rows + 2);
     sys.segment = (0.0, bps[0]);
@@ -580,23 +664,7 @@ pub fn simulate(sc: &Scenario) -> Result<Outcome> {
             &tol,
             &mut stats,
             |sys, step: &DenseStep<M>| {
-                for j in 1..=8 {
-                    let tj = step.t0 + step.h * j as f64 / 8.0;
-                    let yj = step.eval(tj);
-                    let hot = sys.hottest(&yj);
-                    peak_t = peak_t.max(hot);
-                    if hot > max_temperature {
-                        let limit = Setting::MAX_TEMPERATURE;
-                        return Err(Error::Stopped {
-                            limit,
-                            message: format!(
-                        "the clamped wire's hottest point reaches {:.0} °C by t = {tj:.6} s, the limit {limit} = {:.0} °C; lower the current or raise the limit",
-                        hot - ZERO_CELSIUS,
-                        max_temperature - ZERO_CELSIUS
-                    ),
-                        });
-                    }
-                }
+                peak_t = sys.step_peak(step, peak_t, max_temperature)?;
                 let (tm, t1) = (step.t0 + 0.5 * step.h, step.t1());
                 let mut take = |s: &Sample, points: &mut Vec<(f64, f64)>| {
                     min_xi = min_xi.min(s.martensite_fraction);
@@ -640,21 +708,8 @@ pub fn simulate(sc: &Scenario) -> Result<Outcome> {
         samples.push(sys.sample(t, &y, l0));
     }
     let peak_stress = sys.stress;
-    let (rise_on, fall_on) = drive_onsets(sc, duration);
-    let timed = max_stroke > 0.0 && has_stroke(sc, max_stroke);
-    let rise = rise_on
-        .filter(|_| timed)
-        .and_then(|t0| crossing(&points, t0, 0.9 * max_stroke, true).map(|t| t - t0));
-    let fall = fall_on
-        .filter(|_| timed)
-        .and_then(|t0| crossing(&points, t0, 0.1 * max_stroke, false).map(|t| t - t0));
-    // E_in = Σ m_i c_p ΔT_i − Σ m_i ΔH Δξ_i + Q_lost over the integrated nodes [PHYSICS §1]
-    let mut stored = 0.0;
-    for i in 0..sys.n {
-        let m = sys.fibers * sys.share[i] * sys.mcp / sys.material.specific_heat;
-        stored += m * sys.material.specific_heat * (y[t_(i)] - y0[t_(i)])
-            - m * sys.material.latent_heat * (y[x_(i)] - y0[x_(i)]);
-    }
+    let (rise, fall) = rise_fall(sc, &points, max_stroke, duration);
+    let stored = sys.stored_energy(&y, &y0);
     let e_in = y[E_IN];
     let scale = e_in.max(energy_scale * at);
     Ok(Outcome {
