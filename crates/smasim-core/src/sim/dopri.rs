@@ -174,14 +174,7 @@ pub fn integrate<const N: usize, S: OdeSystem<N>>(
     if span <= 0.0 {
         return Ok((y, h_guess));
     }
-    let mut k1 = sys.rhs(t, &y)?;
-    stats.evaluations += 1;
-    if !k1.iter().all(|v| v.is_finite()) {
-        return Err(Error::Run(format!(
-            "the model's rates are not finite at t = {t:.6e} s ({})",
-            sys.describe(&y)
-        )));
-    }
+    let mut k1 = first_rates(sys, t, &y, stats)?;
     let mut h = match tol.fixed_step {
         Some(hf) => hf,
         None if h_guess > 0.0 => h_guess,
@@ -201,33 +194,14 @@ pub fn integrate<const N: usize, S: OdeSystem<N>>(
         if quiet >= 16 && tol.fixed_step.is_none() {
             quiet = 0;
             if let Some(rates) = sys.rest_rates(t, &y, &k1, tol) {
-                let mut r = [[0.0; N]; 5];
-                for i in 0..N {
-                    r[0][i] = y[i];
-                    r[1][i] = remaining * rates[i];
-                    y[i] += remaining * rates[i];
-                }
-                let step = DenseStep {
-                    t0: t,
-                    h: remaining,
-                    r,
-                    y1: y,
-                };
+                let step = rest_step(t, &mut y, remaining, &rates);
                 stats.steps += 1;
                 on_step(sys, &step)?;
                 break;
             }
         }
         if stats.steps + stats.rejected >= tol.max_steps {
-            let (limit, duration) = (Setting::MAX_STEPS, Setting::DURATION);
-            return Err(Error::Stopped {
-                limit,
-                message: format!(
-                "the work budget of {} integrator steps ({limit}) is spent at t = {t:.6e} s of {t1:.6e} s ({}); raise {limit}, or shorten {duration}",
-                tol.max_steps,
-                sys.describe(&y)
-            ),
-            });
+            return Err(budget_spent(sys, t, t1, &y, tol));
         }
         let last = h >= remaining * (1.0 - 1e-12);
         if last {
@@ -263,11 +237,7 @@ pub fn integrate<const N: usize, S: OdeSystem<N>>(
                 y1: y_new,
             };
             stats.steps += 1;
-            let still = (0..N).all(|i| {
-                (y_new[i] - y[i]).abs() <= 0.1 * (tol.atol[i] + tol.rtol * y[i].abs())
-                    || tol.integral[i]
-            });
-            quiet = if still { quiet + 1 } else { 0 };
+            quiet = if still(&y, &y_new, tol) { quiet + 1 } else { 0 };
             t = if last { t1 } else { t + h };
             y = y_new;
             k1 = if sys.accepted(t, &y, &k7) && !last {
@@ -299,6 +269,77 @@ pub fn integrate<const N: usize, S: OdeSystem<N>>(
         }
     }
     Ok((y, last_h))
+}
+
+/// The rates at the start, counted as an evaluation; refused when not finite.
+#[inline]
+fn first_rates<const N: usize, S: OdeSystem<N>>(
+    sys: &mut S,
+    t: f64,
+    y: &[f64; N],
+    stats: &mut Stats,
+) -> Result<[f64; N]> {
+    let k1 = sys.rhs(t, y)?;
+    stats.evaluations += 1;
+    if !k1.iter().all(|v| v.is_finite()) {
+        return Err(Error::Run(format!(
+            "the model's rates are not finite at t = {t:.6e} s ({})",
+            sys.describe(y)
+        )));
+    }
+    Ok(k1)
+}
+
+/// The step to the end at rest: y advances linearly at `rates` over `remaining` (in place), and
+/// its dense output is that line.
+#[inline]
+fn rest_step<const N: usize>(
+    t: f64,
+    y: &mut [f64; N],
+    remaining: f64,
+    rates: &[f64; N],
+) -> DenseStep<N> {
+    let mut r = [[0.0; N]; 5];
+    for i in 0..N {
+        r[0][i] = y[i];
+        r[1][i] = remaining * rates[i];
+        y[i] += remaining * rates[i];
+    }
+    DenseStep {
+        t0: t,
+        h: remaining,
+        r,
+        y1: *y,
+    }
+}
+
+/// The stop when the work budget of steps is spent, at time `t` of the segment ending at `t1`.
+#[cold]
+fn budget_spent<const N: usize, S: OdeSystem<N>>(
+    sys: &S,
+    t: f64,
+    t1: f64,
+    y: &[f64; N],
+    tol: &Tolerances<N>,
+) -> Error {
+    let (limit, duration) = (Setting::MAX_STEPS, Setting::DURATION);
+    Error::Stopped {
+        limit,
+        message: format!(
+            "the work budget of {} integrator steps ({limit}) is spent at t = {t:.6e} s of {t1:.6e} s ({}); raise {limit}, or shorten {duration}",
+            tol.max_steps,
+            sys.describe(y)
+        ),
+    }
+}
+
+/// Whether an accepted step changed nothing: every component but the running integrals moved by
+/// at most a tenth of its tolerance, atol + rtol |y|.
+#[inline]
+fn still<const N: usize>(y: &[f64; N], y_new: &[f64; N], tol: &Tolerances<N>) -> bool {
+    (0..N).all(|i| {
+        (y_new[i] - y[i]).abs() <= 0.1 * (tol.atol[i] + tol.rtol * y[i].abs()) || tol.integral[i]
+    })
 }
 
 /// The error when the step size has collapsed: time, state and the last reason for rejection.
