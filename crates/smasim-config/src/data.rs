@@ -218,9 +218,57 @@ impl Dataset {
                 l.split_whitespace().map(str::to_string).collect()
             }
         };
-        let names = split(header);
+        let (mut columns, read) = Self::header_columns(&split(header), hline, &fail)?;
+        let mut lines = Vec::new();
+        for (ln, l) in rows {
+            if lines.len() >= MAX_ROWS {
+                return Err(fail(
+                    Some(ln),
+                    None,
+                    format!("more than {MAX_ROWS} rows: thin the data first"),
+                ));
+            }
+            let all = split(l);
+            if all.len() != read.len() {
+                return Err(fail(
+                    Some(ln),
+                    None,
+                    format!(
+                        "expected {} values (as the header names), found {}",
+                        read.len(),
+                        all.len()
+                    ),
+                ));
+            }
+            Self::read_row(&mut columns, &all, &read, ln, &fail)?;
+            lines.push(ln);
+        }
+        if lines.is_empty() {
+            return Err(fail(
+                Some(hline),
+                None,
+                "the header is followed by no data rows".into(),
+            ));
+        }
+        let d = Dataset {
+            file: file.to_string(),
+            columns: columns.into_iter().map(|(c, _)| c).collect(),
+            lines,
+        };
+        d.check_values()?;
+        Ok(d)
+    }
+
+    /// The columns a header row names, each with its unit conversion, and which fields of a row
+    /// are read (the other columns of a smasim trace.csv are skipped); an error locates an unknown
+    /// or repeated column.
+    #[allow(clippy::type_complexity)]
+    fn header_columns(
+        names: &[String],
+        hline: usize,
+        fail: &impl Fn(Option<usize>, Option<String>, String) -> DataError,
+    ) -> Result<(Vec<(Column, &'static ColumnName)>, Vec<bool>), DataError> {
         let mut columns: Vec<(Column, &ColumnName)> = Vec::new();
-        // which fields are read (the other columns of a smasim trace.csv are skipped)
         let mut read: Vec<bool> = Vec::new();
         for (j, n) in names.iter().enumerate() {
             let n = n.trim_matches('"');
@@ -257,66 +305,42 @@ impl Dataset {
                 c,
             ));
         }
-        let mut lines = Vec::new();
-        for (ln, l) in rows {
-            if lines.len() >= MAX_ROWS {
+        Ok((columns, read))
+    }
+
+    /// Appends the read fields of data row `ln` to their columns, converted to SI; an error
+    /// locates a field that is not a finite number.
+    fn read_row(
+        columns: &mut [(Column, &ColumnName)],
+        all: &[String],
+        read: &[bool],
+        ln: usize,
+        fail: &impl Fn(Option<usize>, Option<String>, String) -> DataError,
+    ) -> Result<(), DataError> {
+        let fields: Vec<&String> = all
+            .iter()
+            .zip(read)
+            .filter(|(_, r)| **r)
+            .map(|(f, _)| f)
+            .collect();
+        for ((c, conv), f) in columns.iter_mut().zip(fields) {
+            let v: f64 = f.parse().map_err(|_| {
+                fail(
+                    Some(ln),
+                    Some(c.header.clone()),
+                    format!("expected a number, found \"{}\"", clip(f, MAX_QUOTE_CHARS)),
+                )
+            })?;
+            if !v.is_finite() {
                 return Err(fail(
                     Some(ln),
-                    None,
-                    format!("more than {MAX_ROWS} rows: thin the data first"),
+                    Some(c.header.clone()),
+                    format!("expected a finite number, found {f}"),
                 ));
             }
-            let all = split(l);
-            if all.len() != read.len() {
-                return Err(fail(
-                    Some(ln),
-                    None,
-                    format!(
-                        "expected {} values (as the header names), found {}",
-                        read.len(),
-                        all.len()
-                    ),
-                ));
-            }
-            let fields: Vec<&String> = all
-                .iter()
-                .zip(&read)
-                .filter(|(_, r)| **r)
-                .map(|(f, _)| f)
-                .collect();
-            for ((c, conv), f) in columns.iter_mut().zip(fields) {
-                let v: f64 = f.parse().map_err(|_| {
-                    fail(
-                        Some(ln),
-                        Some(c.header.clone()),
-                        format!("expected a number, found \"{}\"", clip(f, MAX_QUOTE_CHARS)),
-                    )
-                })?;
-                if !v.is_finite() {
-                    return Err(fail(
-                        Some(ln),
-                        Some(c.header.clone()),
-                        format!("expected a finite number, found {f}"),
-                    ));
-                }
-                c.values.push(v * conv.scale + conv.offset);
-            }
-            lines.push(ln);
+            c.values.push(v * conv.scale + conv.offset);
         }
-        if lines.is_empty() {
-            return Err(fail(
-                Some(hline),
-                None,
-                "the header is followed by no data rows".into(),
-            ));
-        }
-        let d = Dataset {
-            file: file.to_string(),
-            columns: columns.into_iter().map(|(c, _)| c).collect(),
-            lines,
-        };
-        d.check_values()?;
-        Ok(d)
+        Ok(())
     }
 
     /// Physical checks: time strictly increasing, absolute temperatures positive.

@@ -241,85 +241,8 @@ pub fn isobaric(
     let began = Instant::now();
     let curves = isobaric_curves(files)?;
     let rig = isobaric_rig(base)?;
-    // the parameter table
-    let mut params: Vec<Param> = isobaric_params(rig.simulation.sublayers).to_vec();
-    // a configuration whose bands widen with stress fits each boundary's slope (PHYSICS §2.1); a
-    // rigid one fits one slope per phase, which carries the other boundary with it
-    let m = &rig.material;
-    for (own, other, own_value, other_value) in [
-        (
-            Param::StressSlopeAustenite,
-            Param::StressSlopeAusteniteFinish,
-            m.stress_slope_austenite,
-            m.stress_slope_austenite_finish,
-        ),
-        (
-            Param::StressSlopeMartensite,
-            Param::StressSlopeMartensiteStart,
-            m.stress_slope_martensite,
-            m.stress_slope_martensite_start,
-        ),
-    ] {
-        if own_value != other_value && params.contains(&own) && !params.contains(&other) {
-            params.push(other);
-        }
-    }
-    if spec.moduli {
-        params.extend_from_slice(ISOBARIC_MODULI);
-    }
-    let mut explicit_bounds: Vec<(Param, Bound)> = Vec::new();
-    for r in &spec.extra {
-        let p = Param::from_key(&r.key).ok_or_else(|| {
-            CalibrationError::Input(format!(
-                "--param `{}`: an isobaric fit varies scenario parameters (material.*), and this key is not one",
-                r.key
-            ))
-        })?;
-        if !params.contains(&p) {
-            params.push(p);
-        }
-        if let Some(b) = r.bound {
-            explicit_bounds.push((p, b));
-        }
-    }
-    for f in &spec.fixed {
-        let k = canonical_key(f);
-        if Param::from_key(&k).is_none() {
-            return Err(CalibrationError::Input(format!(
-                "--fix `{f}`: not a parameter of an isobaric fit ({})",
-                params
-                    .iter()
-                    .map(|p| p.key())
-                    .collect::<Vec<_>>()
-                    .join(", ")
-            )));
-        }
-    }
-    params.retain(|p| !spec.fixed.iter().any(|f| canonical_key(f) == p.key()));
-    params.retain(|p| p.get(&rig).is_some());
-    // a slope (and σ_H) needs two stresses
-    let mut stresses: Vec<f64> = curves.iter().map(|c| c.stress).collect();
-    stresses.sort_by(f64::total_cmp);
-    stresses.dedup_by(|a, b| (*a - *b).abs() <= 0.005 * b.abs());
-    let multi: Vec<Param> = params
-        .iter()
-        .copied()
-        .filter(|p| MULTI_STRESS.contains(p))
-        .collect();
-    if stresses.len() < 2 && !multi.is_empty() {
-        let files: Vec<&str> = files.iter().map(|(d, _)| d.file.as_str()).collect();
-        let fixes: Vec<String> = multi.iter().map(|p| format!("--fix {}", p.key())).collect();
-        return Err(DataError::file(
-            &files.join(", "),
-            None,
-            format!(
-                "every curve is at one stress ({:.4} MPa): the stress slopes and the orientation stress need cycles at two or more stresses (or {})",
-                stresses[0] / 1e6,
-                fixes.join(" ")
-            ),
-        )
-        .into());
-    }
+    let (params, explicit_bounds) = isobaric_param_table(&rig, spec)?;
+    require_two_stresses(&curves, files, &params)?;
     let mut keys: Vec<String> = params.iter().map(|p| p.key().to_string()).collect();
     let mut starts: Vec<f64> = params.iter().map(|p| p.get(&rig).unwrap()).collect();
     let mut explicit: Vec<bool> = params
@@ -340,20 +263,7 @@ pub fn isobaric(
     let np = params.len();
     // one strain offset per file, started at the mean misfit of the start model
     let rig_ref = &rig;
-    for (fi, (d, _)) in files.iter().enumerate() {
-        let mut sum = 0.0;
-        let mut n = 0usize;
-        for c in curves.iter().filter(|c| c.file == fi) {
-            let m = isobaric_model(rig_ref, c).map_err(|e| {
-                CalibrationError::Input(format!(
-                    "{}: the start model cannot be evaluated: {e}",
-                    d.file
-                ))
-            })?;
-            sum += c.strain.iter().zip(&m).map(|(a, b)| a - b).sum::<f64>();
-            n += m.len();
-        }
-        let off = sum / n as f64;
+    for ((d, _), off) in files.iter().zip(start_offsets(rig_ref, &curves, files)?) {
         keys.push(format!("offset[{}]", d.file));
         starts.push(off);
         bounds.push(Bound::new(off - 0.1, off + 0.1));
@@ -409,7 +319,147 @@ pub fn isobaric(
     )?;
     let model = eval(&sol.x).map_err(CalibrationError::Input)?;
     let sol = pairs.externalize(sol);
-    let series = curves
+    let series = isobaric_series(files, &curves, model);
+    let parameters = fitted(&keys, &starts, &bounds, &sol, np);
+    Ok(Calibration {
+        parameters,
+        solution: sol,
+        series,
+        elapsed_s: began.elapsed().as_secs_f64(),
+        scaled: false,
+    })
+}
+
+/// The material parameters an isobaric fit varies on `rig` ([`ISOBARIC_PARAMS`], the moduli and
+/// `--param` keys on request, less the `--fix` keys and those the rig lacks), with the bounds
+/// `--param` gave explicitly.
+fn isobaric_param_table(
+    rig: &Scenario,
+    spec: &IsobaricSpec,
+) -> Result<(Vec<Param>, Vec<(Param, Bound)>), CalibrationError> {
+    let mut params: Vec<Param> = isobaric_params(rig.simulation.sublayers).to_vec();
+    // a configuration whose bands widen with stress fits each boundary's slope (PHYSICS §2.1); a
+    // rigid one fits one slope per phase, which carries the other boundary with it
+    let m = &rig.material;
+    for (own, other, own_value, other_value) in [
+        (
+            Param::StressSlopeAustenite,
+            Param::StressSlopeAusteniteFinish,
+            m.stress_slope_austenite,
+            m.stress_slope_austenite_finish,
+        ),
+        (
+            Param::StressSlopeMartensite,
+            Param::StressSlopeMartensiteStart,
+            m.stress_slope_martensite,
+            m.stress_slope_martensite_start,
+        ),
+    ] {
+        if own_value != other_value && params.contains(&own) && !params.contains(&other) {
+            params.push(other);
+        }
+    }
+    if spec.moduli {
+        params.extend_from_slice(ISOBARIC_MODULI);
+    }
+    let mut explicit_bounds: Vec<(Param, Bound)> = Vec::new();
+    for r in &spec.extra {
+        let p = Param::from_key(&r.key).ok_or_else(|| {
+            CalibrationError::Input(format!(
+                "--param `{}`: an isobaric fit varies scenario parameters (material.*), and this key is not one",
+                r.key
+            ))
+        })?;
+        if !params.contains(&p) {
+            params.push(p);
+        }
+        if let Some(b) = r.bound {
+            explicit_bounds.push((p, b));
+        }
+    }
+    for f in &spec.fixed {
+        let k = canonical_key(f);
+        if Param::from_key(&k).is_none() {
+            return Err(CalibrationError::Input(format!(
+                "--fix `{f}`: not a parameter of an isobaric fit ({})",
+                params
+                    .iter()
+                    .map(|p| p.key())
+                    .collect::<Vec<_>>()
+                    .join(", ")
+            )));
+        }
+    }
+    params.retain(|p| !spec.fixed.iter().any(|f| canonical_key(f) == p.key()));
+    params.retain(|p| p.get(rig).is_some());
+    Ok((params, explicit_bounds))
+}
+
+/// A slope (and σ_H) needs two stresses: an error naming the `--fix` flags when every curve is at
+/// one stress and `params` holds one of [`MULTI_STRESS`].
+fn require_two_stresses(
+    curves: &[Curve],
+    files: &[(Dataset, Option<f64>)],
+    params: &[Param],
+) -> Result<(), CalibrationError> {
+    let mut stresses: Vec<f64> = curves.iter().map(|c| c.stress).collect();
+    stresses.sort_by(f64::total_cmp);
+    stresses.dedup_by(|a, b| (*a - *b).abs() <= 0.005 * b.abs());
+    let multi: Vec<Param> = params
+        .iter()
+        .copied()
+        .filter(|p| MULTI_STRESS.contains(p))
+        .collect();
+    if stresses.len() < 2 && !multi.is_empty() {
+        let files: Vec<&str> = files.iter().map(|(d, _)| d.file.as_str()).collect();
+        let fixes: Vec<String> = multi.iter().map(|p| format!("--fix {}", p.key())).collect();
+        return Err(DataError::file(
+            &files.join(", "),
+            None,
+            format!(
+                "every curve is at one stress ({:.4} MPa): the stress slopes and the orientation stress need cycles at two or more stresses (or {})",
+                stresses[0] / 1e6,
+                fixes.join(" ")
+            ),
+        )
+        .into());
+    }
+    Ok(())
+}
+
+/// Each file's start strain offset: the mean misfit (measured − model) of the start model over
+/// that file's curves.
+fn start_offsets(
+    rig: &Scenario,
+    curves: &[Curve],
+    files: &[(Dataset, Option<f64>)],
+) -> Result<Vec<f64>, CalibrationError> {
+    let mut offsets = Vec::with_capacity(files.len());
+    for (fi, (d, _)) in files.iter().enumerate() {
+        let mut sum = 0.0;
+        let mut n = 0usize;
+        for c in curves.iter().filter(|c| c.file == fi) {
+            let m = isobaric_model(rig, c).map_err(|e| {
+                CalibrationError::Input(format!(
+                    "{}: the start model cannot be evaluated: {e}",
+                    d.file
+                ))
+            })?;
+            sum += c.strain.iter().zip(&m).map(|(a, b)| a - b).sum::<f64>();
+            n += m.len();
+        }
+        offsets.push(sum / n as f64);
+    }
+    Ok(offsets)
+}
+
+/// The fitted model's strain against each curve's measurement, one series per curve.
+fn isobaric_series(
+    files: &[(Dataset, Option<f64>)],
+    curves: &[Curve],
+    model: Vec<Vec<f64>>,
+) -> Vec<SeriesFit> {
+    curves
         .iter()
         .zip(model)
         .map(|(c, mv)| {
@@ -428,15 +478,7 @@ pub fn isobaric(
                 residual_rms: rms,
             }
         })
-        .collect();
-    let parameters = fitted(&keys, &starts, &bounds, &sol, np);
-    Ok(Calibration {
-        parameters,
-        solution: sol,
-        series,
-        elapsed_s: began.elapsed().as_secs_f64(),
-        scaled: false,
-    })
+        .collect()
 }
 
 pub(super) fn rms_diff(a: &[f64], b: &[f64]) -> f64 {

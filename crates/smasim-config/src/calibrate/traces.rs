@@ -195,20 +195,7 @@ pub fn trace(
     let mut explicit = Vec::new();
     for r in requests {
         let dim = key_dimension(&r.key)?;
-        let start = config
-            .get_number(&r.key)
-            .or_else(|| Param::from_key(&r.key).and_then(|p| p.get(&base)))
-            .or_else(|| {
-                // the key's documented default ("300 degC"), when it has one
-                let d = key_doc(&r.key)?;
-                crate::units::parse(d.default, dim).ok().map(|p| p.value)
-            })
-            .ok_or_else(|| {
-                CalibrationError::Input(format!(
-                    "--param `{}`: the configuration gives no value to start from (set it, e.g. --set {}=...)",
-                    r.key, r.key
-                ))
-            })?;
+        let start = start_value(config, &base, &r.key, dim)?;
         keys.push(r.key.clone());
         starts.push(start);
         bounds.push(r.bound.unwrap_or_else(|| default_bound(dim, start)));
@@ -235,21 +222,7 @@ pub fn trace(
         .map(|q| trace.data.column(*q).unwrap())
         .collect();
     let scaled = trace.targets.len() > 1;
-    let scales: Vec<f64> = measured
-        .iter()
-        .map(|v| {
-            if !scaled {
-                return 1.0;
-            }
-            let mean = v.iter().sum::<f64>() / v.len() as f64;
-            let sd = (v.iter().map(|x| (x - mean).powi(2)).sum::<f64>() / v.len() as f64).sqrt();
-            if sd > 0.0 {
-                sd
-            } else {
-                mean.abs().max(1e-30)
-            }
-        })
-        .collect();
+    let scales = column_scales(&measured, scaled);
     let scenario_at = |u: &[f64]| -> Result<Scenario, String> {
         let x = pairs.external(u);
         let mut c = config.clone();
@@ -281,31 +254,92 @@ pub fn trace(
         settings.observe,
     )
     .map_err(|e| match e {
-        FitError::Flat => CalibrationError::Data(DataError::file(
-            &trace.data.file,
-            None,
-            format!(
-                "the residual against {} does not change with {}: these data cannot determine it; fit it to data it moves, or leave out its --param",
-                trace
-                    .targets
-                    .iter()
-                    .map(|q| trace.data.header(*q).unwrap_or(""))
-                    .collect::<Vec<_>>()
-                    .join(", "),
-                keys.join(", ")
-            ),
-        )),
+        FitError::Flat => flat_residual(trace, &keys),
         other => other.into(),
     })?;
     let sc = scenario_at(&sol.x).map_err(CalibrationError::Input)?;
     let sol = pairs.externalize(sol);
     let model = trace_model(&sc, trace).map_err(|e| CalibrationError::Input(e.to_string()))?;
+    let series = trace_series(trace, model, &measured);
+    let n = keys.len();
+    Ok(Calibration {
+        parameters: fitted(&keys, &starts, &bounds, &sol, n),
+        solution: sol,
+        series,
+        elapsed_s: began.elapsed().as_secs_f64(),
+        scaled,
+    })
+}
+
+/// Where a trace fit starts `key`: the configuration's value, else the built scenario's, else the
+/// key's documented default; an error asking for a value when none of them has one.
+fn start_value(
+    config: &Config,
+    base: &Scenario,
+    key: &str,
+    dim: Dimension,
+) -> Result<f64, CalibrationError> {
+    config
+        .get_number(key)
+        .or_else(|| Param::from_key(key).and_then(|p| p.get(base)))
+        .or_else(|| {
+            // the key's documented default ("300 degC"), when it has one
+            let d = key_doc(key)?;
+            crate::units::parse(d.default, dim).ok().map(|p| p.value)
+        })
+        .ok_or_else(|| {
+            CalibrationError::Input(format!(
+                "--param `{key}`: the configuration gives no value to start from (set it, e.g. --set {key}=...)"
+            ))
+        })
+}
+
+/// The divisor of each target column's residuals: its standard deviation when several columns
+/// are fitted together (its mean's magnitude when it is constant), 1 for a single column.
+fn column_scales(measured: &[&[f64]], scaled: bool) -> Vec<f64> {
+    measured
+        .iter()
+        .map(|v| {
+            if !scaled {
+                return 1.0;
+            }
+            let mean = v.iter().sum::<f64>() / v.len() as f64;
+            let sd = (v.iter().map(|x| (x - mean).powi(2)).sum::<f64>() / v.len() as f64).sqrt();
+            if sd > 0.0 {
+                sd
+            } else {
+                mean.abs().max(1e-30)
+            }
+        })
+        .collect()
+}
+
+/// The error of a flat residual: the data cannot tell the parameters `keys` apart from a constant.
+fn flat_residual(trace: &TraceData, keys: &[String]) -> CalibrationError {
+    CalibrationError::Data(DataError::file(
+        &trace.data.file,
+        None,
+        format!(
+            "the residual against {} does not change with {}: these data cannot determine it; fit it to data it moves, or leave out its --param",
+            trace
+                .targets
+                .iter()
+                .map(|q| trace.data.header(*q).unwrap_or(""))
+                .collect::<Vec<_>>()
+                .join(", "),
+            keys.join(", ")
+        ),
+    ))
+}
+
+/// The fitted model's columns against the measured ones, one series per target column.
+fn trace_series(trace: &TraceData, model: Vec<Vec<f64>>, measured: &[&[f64]]) -> Vec<SeriesFit> {
     let time = trace.data.column(Quantity::Time).unwrap();
-    let series = trace
+    trace
         .targets
         .iter()
         .zip(model)
-        .zip(&measured)
+        .zip(measured)
         .map(|((q, mv), dv)| SeriesFit {
             label: format!(
                 "{}: {}",
@@ -319,13 +353,5 @@ pub fn trace(
             residual_rms: rms_diff(&mv, dv),
             model: mv,
         })
-        .collect();
-    let n = keys.len();
-    Ok(Calibration {
-        parameters: fitted(&keys, &starts, &bounds, &sol, n),
-        solution: sol,
-        series,
-        elapsed_s: began.elapsed().as_secs_f64(),
-        scaled,
-    })
+        .collect()
 }

@@ -14,43 +14,15 @@ pub struct FitCovariance {
 
 /// Reads the `[fit]` table of a fragment (the text holds only the `[fit]` tables, on their own
 /// lines): `keys` and `[fit.covariance]` rows, square and symmetric.
-#[allow(clippy::needless_range_loop)] // a symmetric matrix reads best by index
 pub fn parse_fit_table(file: &str, text: &str) -> Result<FitCovariance, ConfigError> {
     // the text keeps the fragment's line numbering: a key is found on its line for the message
     let lines: Vec<&str> = text.lines().collect();
     let header = lines
         .iter()
         .position(|l| l.trim_start().starts_with("[fit.covariance]"));
-    let line_of = |key: Option<&str>| -> Option<usize> {
-        let key = key?;
-        if let Some(row) = key.strip_prefix("fit.covariance.") {
-            let start = header?;
-            let bare = row.trim_matches('"');
-            return lines[start..]
-                .iter()
-                .position(|l| {
-                    let l = l.trim_start();
-                    [row.to_string(), format!("'{bare}'"), bare.to_string()]
-                        .iter()
-                        .any(|k| {
-                            l.strip_prefix(k.as_str())
-                                .is_some_and(|r| r.trim_start().starts_with('='))
-                        })
-                })
-                .map(|i| start + i + 1);
-        }
-        if key == "fit.covariance" {
-            return header.map(|i| i + 1);
-        }
-        let leaf = key.rsplit('.').next()?;
-        lines
-            .iter()
-            .position(|l| l.trim_start().starts_with(leaf))
-            .map(|i| i + 1)
-    };
     let fail = |key: Option<&str>, message: String| ConfigError {
         file: file.to_string(),
-        line: line_of(key),
+        line: key_line(&lines, header, key),
         key: key.map(str::to_string),
         message,
     };
@@ -86,8 +58,64 @@ pub fn parse_fit_table(file: &str, text: &str) -> Result<FitCovariance, ConfigEr
             })
         }
     };
+    let covariance = covariance_rows(cov_t, &keys, &fail)?;
+    check_symmetric(&covariance, &fail)?;
+    if let Err((k, why)) = positive_semidefinite(&covariance) {
+        return Err(fail(
+            Some(&format!("fit.covariance.\"{}\"", keys[k])),
+            format!(
+                "the covariance is not positive semi-definite: {why} (a covariance of fitted keys \
+                 gives every combination of them a variance of at least 0)",
+            ),
+        ));
+    }
+    Ok(FitCovariance {
+        file: file.to_string(),
+        keys,
+        covariance,
+    })
+}
+
+/// The 1-based line of `key` in the fragment's `lines` (`header` is the index of the
+/// `[fit.covariance]` line): a covariance row is looked for below that header, under any of its
+/// quotings; another key by its last segment.
+fn key_line(lines: &[&str], header: Option<usize>, key: Option<&str>) -> Option<usize> {
+    let key = key?;
+    if let Some(row) = key.strip_prefix("fit.covariance.") {
+        let start = header?;
+        let bare = row.trim_matches('"');
+        return lines[start..]
+            .iter()
+            .position(|l| {
+                let l = l.trim_start();
+                [row.to_string(), format!("'{bare}'"), bare.to_string()]
+                    .iter()
+                    .any(|k| {
+                        l.strip_prefix(k.as_str())
+                            .is_some_and(|r| r.trim_start().starts_with('='))
+                    })
+            })
+            .map(|i| start + i + 1);
+    }
+    if key == "fit.covariance" {
+        return header.map(|i| i + 1);
+    }
+    let leaf = key.rsplit('.').next()?;
+    lines
+        .iter()
+        .position(|l| l.trim_start().starts_with(leaf))
+        .map(|i| i + 1)
+}
+
+/// The rows of `[fit.covariance]` in the order of `keys`: one per key, each of one finite number
+/// per key.
+fn covariance_rows(
+    cov_t: &toml::Table,
+    keys: &[String],
+    fail: &impl Fn(Option<&str>, String) -> ConfigError,
+) -> Result<Vec<Vec<f64>>, ConfigError> {
     let mut covariance = Vec::new();
-    for k in &keys {
+    for k in keys {
         let key = format!("fit.covariance.\"{k}\"");
         let row = cov_t.get(k).and_then(|v| v.as_array()).ok_or_else(|| {
             fail(
@@ -116,7 +144,16 @@ pub fn parse_fit_table(file: &str, text: &str) -> Result<FitCovariance, ConfigEr
         }
         covariance.push(row);
     }
-    for i in 0..keys.len() {
+    Ok(covariance)
+}
+
+/// Refuses a covariance whose entries across the diagonal differ beyond rounding.
+#[allow(clippy::needless_range_loop)] // a symmetric matrix reads best by index
+fn check_symmetric(
+    covariance: &[Vec<f64>],
+    fail: &impl Fn(Option<&str>, String) -> ConfigError,
+) -> Result<(), ConfigError> {
+    for i in 0..covariance.len() {
         for j in 0..i {
             let (a, b) = (covariance[i][j], covariance[j][i]);
             if (a - b).abs() > 1e-9 * (a.abs() + b.abs()) {
@@ -127,20 +164,7 @@ pub fn parse_fit_table(file: &str, text: &str) -> Result<FitCovariance, ConfigEr
             }
         }
     }
-    if let Err((k, why)) = positive_semidefinite(&covariance) {
-        return Err(fail(
-            Some(&format!("fit.covariance.\"{}\"", keys[k])),
-            format!(
-                "the covariance is not positive semi-definite: {why} (a covariance of fitted keys \
-                 gives every combination of them a variance of at least 0)",
-            ),
-        ));
-    }
-    Ok(FitCovariance {
-        file: file.to_string(),
-        keys,
-        covariance,
-    })
+    Ok(())
 }
 
 /// Checks that a symmetric matrix is positive semi-definite, by Cholesky factorisation of its
