@@ -119,6 +119,14 @@ fn count_range(text: &str) -> Result<(u32, u32), Error> {
 impl WireRequest {
     /// The requirement and the search space.
     pub fn inputs(&self) -> Result<(WireRequirement, WireSpace), Error> {
+        let req = self.requirement()?;
+        let space = self.space()?;
+        Ok((req, space))
+    }
+
+    /// What a design must do: the load and stroke, and the limits on its size, speed, supply,
+    /// surroundings and working stress and strain.
+    fn requirement(&self) -> Result<WireRequirement, Error> {
         let force = self
             .force
             .as_deref()
@@ -165,6 +173,19 @@ impl WireRequest {
             1e5,
             None,
         )?;
+        self.supply_limits(&mut req)?;
+        if let Some(a) = &self.ambient {
+            req.ambient = temperature_flag("ambient", a)?;
+        }
+        req.cooling = medium(&self.medium, self.flow_speed.as_deref())?;
+        self.stress_strain_limits(&mut req)?;
+        // sized and simulated with the law and kinetics the written configurations build to
+        req.model = preset_model(&self.material)?;
+        Ok(req)
+    }
+
+    /// The supply's voltage and current limits (none: unlimited).
+    fn supply_limits(&self, req: &mut WireRequirement) -> Result<(), Error> {
         req.max_voltage = limit(
             "max-voltage",
             &self.max_voltage,
@@ -183,10 +204,11 @@ impl WireRequest {
             None,
         )?
         .unwrap_or(f64::INFINITY);
-        if let Some(a) = &self.ambient {
-            req.ambient = temperature_flag("ambient", a)?;
-        }
-        req.cooling = medium(&self.medium, self.flow_speed.as_deref())?;
+        Ok(())
+    }
+
+    /// The working stress (the long-life stress unless given) and strain limits.
+    fn stress_strain_limits(&self, req: &mut WireRequirement) -> Result<(), Error> {
         req.max_stress = limit(
             "max-stress",
             &self.max_stress,
@@ -206,8 +228,12 @@ impl WireRequest {
             0.15,
             None,
         )?;
-        // sized and simulated with the law and kinetics the written configurations build to
-        req.model = preset_model(&self.material)?;
+        Ok(())
+    }
+
+    /// Where the search looks: the fibres, counts, drive and per-wire current, the margin and
+    /// what ranks the designs.
+    fn space(&self) -> Result<WireSpace, Error> {
         let mut space = WireSpace {
             top: self.top.max(1),
             ..WireSpace::default()
@@ -238,7 +264,7 @@ impl WireRequest {
             None => WireObjective::Energy,
             Some(o) => o.parse()?,
         };
-        Ok((req, space))
+        Ok(space)
     }
 
     /// Searches the designs.
@@ -285,18 +311,9 @@ impl WireReport {
     }
 }
 
-/// A configuration that `simulate`, `check` and `curves` run as it is: the design's wire, wiring,
-/// bias, surroundings and its PWM cycles, every number in SI (exact) with its value in
-/// engineering units beside it.
-pub fn wire_config(
-    preset: &str,
-    medium: &str,
-    req: &WireRequirement,
-    d: &WireDesign,
-    rank: usize,
-    total: usize,
-) -> String {
-    let mut w = ConfigWriter::new();
+/// The comment block that heads a design's configuration: its rank, wire and bias, and the
+/// figures it was simulated to.
+fn design_comments(w: &mut ConfigWriter, preset: &str, d: &WireDesign, rank: usize, total: usize) {
     w.comment(&format!(
         "smasim design --kind wire: design {rank:02} of {total}, {} × {:.0} µm {} wire{} against a {}.",
         d.count, d.diameter_m * 1e6, preset, if d.count > 1 { "s" } else { "" }, d.bias
@@ -310,6 +327,21 @@ pub fn wire_config(
         d.rise_time_s * 1e3, d.fall_time_s * 1e3, d.simulated_stroke_m * 1e3, d.energy_per_cycle_J,
         d.peak_stress_Pa * 1e-6, d.recoverable_strain * 100.0
     ));
+}
+
+/// A configuration that `simulate`, `check` and `curves` run as it is: the design's wire, wiring,
+/// bias, surroundings and its PWM cycles, every number in SI (exact) with its value in
+/// engineering units beside it.
+pub fn wire_config(
+    preset: &str,
+    medium: &str,
+    req: &WireRequirement,
+    d: &WireDesign,
+    rank: usize,
+    total: usize,
+) -> String {
+    let mut w = ConfigWriter::new();
+    design_comments(&mut w, preset, d, rank, total);
     w.text(key::material::preset, preset, None);
     w.text(key::actuator::kind, "wire", None);
     let um = format!("m ({:.0} µm)", d.diameter_m * 1e6);
@@ -330,6 +362,24 @@ pub fn wire_config(
     );
     w.number(key::environment::ambient, req.ambient, Some(&celsius));
     w.line(&medium_lines(medium, &req.cooling));
+    bias_lines(&mut w, d);
+    drive_lines(&mut w, req, d);
+    let duration = wire::CYCLES as f64 * d.period_s;
+    w.number(key::simulation::duration, duration, Some("s"));
+    w.number(
+        key::simulation::output_interval,
+        duration / wire::SAMPLES,
+        Some("s"),
+    );
+    // the law and kinetics the design was sized and simulated with, stated (they are the
+    // preset's defaults; stated, the file reproduces the design whatever the defaults become)
+    let mut t = w.finish();
+    t.push_str(&req.model.config_lines());
+    t
+}
+
+/// The `[load]` of the design's bias: the dead weight, the preloaded spring or the antagonist.
+fn bias_lines(w: &mut ConfigWriter, d: &WireDesign) {
     match d.bias {
         Bias::Weight => {
             w.text(key::load::kind, "force", None);
@@ -358,6 +408,10 @@ pub fn wire_config(
             w.table("antagonist");
         }
     }
+}
+
+/// The `[drive]`: the PWM at the design's current or voltage, the supply's limits and the cycles.
+fn drive_lines(w: &mut ConfigWriter, req: &WireRequirement, d: &WireDesign) {
     w.text(key::drive::kind, "pwm", None);
     match d.source {
         DriveSource::Current => {
@@ -389,16 +443,4 @@ pub fn wire_config(
     let on = format!("({:.2} %: {:.2} ms on)", d.duty * 100.0, d.on_time_s * 1e3);
     w.number(key::drive::duty, d.duty, Some(&on));
     w.set(key::drive::count, wire::CYCLES, None);
-    let duration = wire::CYCLES as f64 * d.period_s;
-    w.number(key::simulation::duration, duration, Some("s"));
-    w.number(
-        key::simulation::output_interval,
-        duration / wire::SAMPLES,
-        Some("s"),
-    );
-    // the law and kinetics the design was sized and simulated with, stated (they are the
-    // preset's defaults; stated, the file reproduces the design whatever the defaults become)
-    let mut t = w.finish();
-    t.push_str(&req.model.config_lines());
-    t
 }
