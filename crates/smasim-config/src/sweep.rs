@@ -179,21 +179,7 @@ pub fn parse_vary(spec: &str) -> Result<Vary> {
     };
     let mut parts = range.split(':');
     let span = parts.next().unwrap_or("");
-    let mut n: Option<usize> = None;
-    let mut spacing = Spacing::Linear;
-    for p in parts {
-        let p = p.trim();
-        if p == "log" {
-            spacing = Spacing::Log;
-        } else if p == "lin" {
-            spacing = Spacing::Linear;
-        } else {
-            n = Some(
-                p.parse()
-                    .map_err(|_| bad(&format!("`{p}` is not a count")))?,
-            );
-        }
-    }
+    let (n, spacing) = count_and_spacing(parts, &bad)?;
     let (a, b) = span.split_once("..").ok_or_else(|| bad("no `..`"))?;
     let a = units::parse(a.trim().trim_matches('"'), dim)
         .map_err(|e| bad(&e.to_string()))?
@@ -220,34 +206,7 @@ pub fn parse_vary(spec: &str) -> Result<Vary> {
         }
     }
     let values: Vec<f64> = if integer {
-        if a.fract() != 0.0 || b.fract() != 0.0 {
-            return Err(bad(&format!("`{key}` takes whole numbers")));
-        }
-        let count = b - a + 1.0;
-        if n.is_none() && count > MAX_SWEEP_POINTS as f64 {
-            return Err(bad(&format!(
-                "{} whole numbers from A to B; at most {MAX_SWEEP_POINTS} points are accepted: give :N",
-                crate::units::fmt_num(count)
-            )));
-        }
-        let all: Vec<f64> = if count > MAX_SWEEP_POINTS as f64 {
-            Vec::new()
-        } else {
-            (a as i64..=b as i64).map(|v| v as f64).collect()
-        };
-        match n {
-            Some(n) if n >= 2 && (count > MAX_SWEEP_POINTS as f64 || n < all.len()) => {
-                let mut v: Vec<f64> = (0..n)
-                    .map(|k| spaced(a, b, k, n, spacing).round())
-                    .collect();
-                v.dedup();
-                v
-            }
-            Some(_) if count > MAX_SWEEP_POINTS as f64 => {
-                return Err(bad("at least 2 points"));
-            }
-            _ => all,
-        }
+        whole_values(key, a, b, n, spacing, &bad)?
     } else {
         let n = n.unwrap_or(21);
         if n < 2 {
@@ -261,6 +220,67 @@ pub fn parse_vary(spec: &str) -> Result<Vary> {
         integer,
         spacing,
     })
+}
+
+/// The `:N` and `:log`/`:lin` options after a range (the last of each wins; linear unless told).
+fn count_and_spacing<'a>(
+    options: impl Iterator<Item = &'a str>,
+    bad: &impl Fn(&str) -> Error,
+) -> Result<(Option<usize>, Spacing)> {
+    let mut n: Option<usize> = None;
+    let mut spacing = Spacing::Linear;
+    for p in options {
+        let p = p.trim();
+        if p == "log" {
+            spacing = Spacing::Log;
+        } else if p == "lin" {
+            spacing = Spacing::Linear;
+        } else {
+            n = Some(
+                p.parse()
+                    .map_err(|_| bad(&format!("`{p}` is not a count")))?,
+            );
+        }
+    }
+    Ok((n, spacing))
+}
+
+/// The values of an integer key from `a` to `b`: every whole number, or `n` of them spaced and
+/// rounded (duplicates dropped) when `:N` asks for fewer or the range is too long to list.
+fn whole_values(
+    key: &str,
+    a: f64,
+    b: f64,
+    n: Option<usize>,
+    spacing: Spacing,
+    bad: &impl Fn(&str) -> Error,
+) -> Result<Vec<f64>> {
+    if a.fract() != 0.0 || b.fract() != 0.0 {
+        return Err(bad(&format!("`{key}` takes whole numbers")));
+    }
+    let count = b - a + 1.0;
+    if n.is_none() && count > MAX_SWEEP_POINTS as f64 {
+        return Err(bad(&format!(
+            "{} whole numbers from A to B; at most {MAX_SWEEP_POINTS} points are accepted: give :N",
+            crate::units::fmt_num(count)
+        )));
+    }
+    let all: Vec<f64> = if count > MAX_SWEEP_POINTS as f64 {
+        Vec::new()
+    } else {
+        (a as i64..=b as i64).map(|v| v as f64).collect()
+    };
+    match n {
+        Some(n) if n >= 2 && (count > MAX_SWEEP_POINTS as f64 || n < all.len()) => {
+            let mut v: Vec<f64> = (0..n)
+                .map(|k| spaced(a, b, k, n, spacing).round())
+                .collect();
+            v.dedup();
+            Ok(v)
+        }
+        Some(_) if count > MAX_SWEEP_POINTS as f64 => Err(bad("at least 2 points")),
+        _ => Ok(all),
+    }
 }
 
 /// One point of a sweep: the varied values, the metrics (None where failed) and why it failed.
@@ -381,6 +401,20 @@ pub fn sweep(
     stroke: Option<f64>,
     progress: &(dyn Fn() + Sync),
 ) -> Result<Vec<Point>> {
+    check_request(varies, metrics, stroke)?;
+    Ok(grid(varies)
+        .into_par_iter()
+        .map(|values| {
+            let point = run_point(base, varies, metrics, stroke, values);
+            progress();
+            point
+        })
+        .collect())
+}
+
+/// Refuses a sweep request that cannot run: no or more than two varied keys, force_at_stroke
+/// without a stroke, a stroke that is not finite, a repeated metric or key, too many points.
+fn check_request(varies: &[Vary], metrics: &[Metric], stroke: Option<f64>) -> Result<()> {
     if varies.is_empty() || varies.len() > 2 {
         return Err(Error::Input("vary one or two keys".into()));
     }
@@ -424,6 +458,11 @@ pub fn sweep(
                 .join(" × ")
         )));
     }
+    Ok(())
+}
+
+/// The grid's points in row-major order (the last varied key fastest), each the varied values.
+fn grid(varies: &[Vary]) -> Vec<Vec<f64>> {
     let mut grid: Vec<Vec<f64>> = vec![vec![]];
     for v in varies {
         grid = grid
@@ -437,45 +476,51 @@ pub fn sweep(
             })
             .collect();
     }
-    Ok(grid
-        .into_par_iter()
-        .map(|values| {
-            let mut cfg = base.clone();
-            let result = varies
+    grid
+}
+
+/// One point of the sweep: the base configuration with the varied values set, run for the
+/// metrics; a failure (or a metric that is not finite) gives a failed point.
+fn run_point(
+    base: &Config,
+    varies: &[Vary],
+    metrics: &[Metric],
+    stroke: Option<f64>,
+    values: Vec<f64>,
+) -> Point {
+    let mut cfg = base.clone();
+    let result = varies
+        .iter()
+        .zip(&values)
+        .try_for_each(|(v, &x)| cfg.set_number(&v.key, x).map_err(Error::from))
+        .and_then(|_| evaluate(&cfg, metrics, stroke))
+        .and_then(|m| {
+            // a metric that is not a finite number is a failed point, never a NaN in the CSV
+            match metrics
                 .iter()
-                .zip(&values)
-                .try_for_each(|(v, &x)| cfg.set_number(&v.key, x).map_err(Error::from))
-                .and_then(|_| evaluate(&cfg, metrics, stroke))
-                .and_then(|m| {
-                    // a metric that is not a finite number is a failed point, never a NaN in the CSV
-                    match metrics
-                        .iter()
-                        .zip(&m)
-                        .find(|(_, x)| x.is_ok_and(|x| !x.is_finite()))
-                    {
-                        Some((name, x)) => Err(Error::Run(format!(
-                            "metric {} is not finite ({})",
-                            name.name(),
-                            x.unwrap_or(f64::NAN)
-                        ))),
-                        None => Ok(m),
-                    }
-                });
-            progress();
-            match result {
-                Ok(m) => Point {
-                    values,
-                    metrics: m.iter().map(|x| x.ok()).collect(),
-                    error: None,
-                    gaps: m.iter().map(|x| x.err()).collect(),
-                },
-                Err(e) => Point {
-                    values,
-                    metrics: vec![None; metrics.len()],
-                    error: Some(e.to_string()),
-                    gaps: vec![Some(Gap::Failed); metrics.len()],
-                },
+                .zip(&m)
+                .find(|(_, x)| x.is_ok_and(|x| !x.is_finite()))
+            {
+                Some((name, x)) => Err(Error::Run(format!(
+                    "metric {} is not finite ({})",
+                    name.name(),
+                    x.unwrap_or(f64::NAN)
+                ))),
+                None => Ok(m),
             }
-        })
-        .collect())
+        });
+    match result {
+        Ok(m) => Point {
+            values,
+            metrics: m.iter().map(|x| x.ok()).collect(),
+            error: None,
+            gaps: m.iter().map(|x| x.err()).collect(),
+        },
+        Err(e) => Point {
+            values,
+            metrics: vec![None; metrics.len()],
+            error: Some(e.to_string()),
+            gaps: vec![Some(Gap::Failed); metrics.len()],
+        },
+    }
 }
