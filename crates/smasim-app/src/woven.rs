@@ -354,28 +354,10 @@ pub fn terminals(m: &Material, d: &Design, speeds: &SpeedSettings) -> Result<Ter
     })
 }
 
-/// A configuration of a woven design that `simulate`, `check` and `curves` run as they are: the
-/// design at its rest gap, held there (blocked, as its speed was simulated), one pulse of the
-/// speed current for its rise time, then cooling. SI numbers (exact), engineering values beside.
-fn woven_config(
-    material: &Material,
-    preset: &str,
-    medium: &str,
-    speeds: &SpeedSettings,
-    d: &Design,
-    t: &Terminals,
-    (rank, total): (usize, usize),
-) -> String {
-    let (ambient, model) = (speeds.ambient, speeds.model);
-    let width = d.rise_time_s.unwrap_or(0.05);
-    let duration = width + d.cooling_time_s.map_or(1.0, |c| 1.5 * c);
-    let horizon = transient::rise_horizon(
-        material,
-        d.fiber_diameter_m,
-        &speeds.for_fiber(material, d.fiber_diameter_m),
-    );
+/// The comment block that heads a woven design's configuration: its geometry and figures, how it
+/// is held, and the command that reproduces its timed rise (a constant current for `horizon`, s).
+fn woven_comments(w: &mut ConfigWriter, d: &Design, horizon: f64, (rank, total): (usize, usize)) {
     let ms = |v: Option<f64>| v.map_or("—".into(), |r| format!("{:.1} ms", r * 1e3));
-    let mut w = ConfigWriter::new();
     w.comment(&format!(
         "smasim design (woven): design {rank:02} of {total}, {} disks, {} notches, {:.1}°, {:.0} µm fibre.",
         d.disks, d.notches, d.offset_angle_deg, d.fiber_diameter_m * 1e6
@@ -394,7 +376,10 @@ fn woven_config(
     ));
     w.comment("As written (one pulse of the rise time, then cooling), `simulate` reports the cooling as the fall");
     w.comment("time, and a shorter rise: to 90 % of the pull that pulse reaches.");
-    w.text(key::material::preset, preset, None);
+}
+
+/// The `[actuator]` lines of a woven design: fibre, disks, notches and offset, at its rest gap.
+fn geometry_lines(w: &mut ConfigWriter, d: &Design) {
     w.text(key::actuator::kind, "woven", None);
     let um = format!("m ({:.0} µm)", d.fiber_diameter_m * 1e6);
     w.number(key::actuator::fiber_diameter, d.fiber_diameter_m, Some(&um));
@@ -423,6 +408,32 @@ fn woven_config(
         d.stroke_m,
         Some(&mm(d.stroke_m, 4, "")),
     );
+}
+
+/// A configuration of a woven design that `simulate`, `check` and `curves` run as they are: the
+/// design at its rest gap, held there (blocked, as its speed was simulated), one pulse of the
+/// speed current for its rise time, then cooling. SI numbers (exact), engineering values beside.
+fn woven_config(
+    material: &Material,
+    preset: &str,
+    medium: &str,
+    speeds: &SpeedSettings,
+    d: &Design,
+    t: &Terminals,
+    (rank, total): (usize, usize),
+) -> String {
+    let (ambient, model) = (speeds.ambient, speeds.model);
+    let width = d.rise_time_s.unwrap_or(0.05);
+    let duration = width + d.cooling_time_s.map_or(1.0, |c| 1.5 * c);
+    let horizon = transient::rise_horizon(
+        material,
+        d.fiber_diameter_m,
+        &speeds.for_fiber(material, d.fiber_diameter_m),
+    );
+    let mut w = ConfigWriter::new();
+    woven_comments(&mut w, d, horizon, (rank, total));
+    w.text(key::material::preset, preset, None);
+    geometry_lines(&mut w, d);
     w.set(
         key::electrical::paths,
         2 * d.notches,
@@ -502,6 +513,13 @@ fn requirement(args: &WovenRequest) -> Result<Requirement, Error> {
         )?,
         length,
     );
+    limits(args, &mut req)?;
+    Ok(req)
+}
+
+/// The limits of the requirement: stress, contraction, clearance, strain, notch pitch and rise
+/// time, each from its flag when given.
+fn limits(args: &WovenRequest, req: &mut Requirement) -> Result<(), Error> {
     // buildable by default: the long-life stress and a contraction limit, each lifted by `none`
     req.max_stress = Some(LONG_LIFE_STRESS);
     req.max_contraction = Some(DEFAULT_MAX_CONTRACTION);
@@ -549,7 +567,7 @@ fn requirement(args: &WovenRequest) -> Result<Requirement, Error> {
     if let Some(t) = &args.max_rise_time {
         req.max_rise_time = Some(quantity_in("max-rise-time", t, Dimension::Time, 1e-9, 1e6)?);
     }
-    Ok(req)
+    Ok(())
 }
 
 /// The search space from the arguments (the speed is set by the caller).
