@@ -249,17 +249,7 @@ pub fn isobaric(
         .iter()
         .map(|p| explicit_bounds.iter().any(|(q, _)| q == p))
         .collect();
-    let mut bounds: Vec<Bound> = params
-        .iter()
-        .zip(&starts)
-        .map(|(p, &s)| {
-            explicit_bounds
-                .iter()
-                .find(|(q, _)| q == p)
-                .map(|(_, b)| *b)
-                .unwrap_or_else(|| default_bound(p.dimension(), s))
-        })
-        .collect();
+    let mut bounds = param_bounds(&params, &starts, &explicit_bounds);
     let np = params.len();
     // one strain offset per file, started at the mean misfit of the start model
     let rig_ref = &rig;
@@ -270,18 +260,8 @@ pub fn isobaric(
         explicit.push(false);
     }
     let m: usize = curves.iter().map(|c| c.strain.len()).sum();
-    if m <= keys.len() {
-        let files: Vec<&str> = files.iter().map(|(d, _)| d.file.as_str()).collect();
-        return Err(DataError::file(
-            &files.join(", "),
-            None,
-            format!(
-                "{m} data points for {} parameters: a fit needs more points than parameters",
-                keys.len()
-            ),
-        )
-        .into());
-    }
+    let names: Vec<&str> = files.iter().map(|(d, _)| d.file.as_str()).collect();
+    require_more_points(&names.join(", "), m, keys.len())?;
     let pairs = Pairs::find(&keys, &explicit);
     let (u0, ubounds) = pairs.internal(&starts, &bounds);
     let eval = |u: &[f64]| -> Result<Vec<Vec<f64>>, String> {
@@ -393,6 +373,25 @@ fn isobaric_param_table(
     params.retain(|p| !spec.fixed.iter().any(|f| canonical_key(f) == p.key()));
     params.retain(|p| p.get(rig).is_some());
     Ok((params, explicit_bounds))
+}
+
+/// Each parameter's search box: the one `--param` gave, else the default around its start.
+fn param_bounds(
+    params: &[Param],
+    starts: &[f64],
+    explicit_bounds: &[(Param, Bound)],
+) -> Vec<Bound> {
+    params
+        .iter()
+        .zip(starts)
+        .map(|(p, &s)| {
+            explicit_bounds
+                .iter()
+                .find(|(q, _)| q == p)
+                .map(|(_, b)| *b)
+                .unwrap_or_else(|| default_bound(p.dimension(), s))
+        })
+        .collect()
 }
 
 /// A slope (and σ_H) needs two stresses: an error naming the `--fix` flags when every curve is at

@@ -250,6 +250,19 @@ pub fn key_dimension(key: &str) -> Result<Dimension, CalibrationError> {
     }
 }
 
+/// Refuses a fit of `n` parameters to no more than `n` data points; `file` names the data.
+pub(super) fn require_more_points(file: &str, m: usize, n: usize) -> Result<(), CalibrationError> {
+    if m <= n {
+        return Err(DataError::file(
+            file,
+            None,
+            format!("{m} data points for {n} parameters: a fit needs more points than parameters"),
+        )
+        .into());
+    }
+    Ok(())
+}
+
 /// The default search box around a start value: ±40 K for a temperature, a factor of 3 either
 /// way for anything else (a fraction stays within 0..1).
 pub fn default_bound(dim: Dimension, start: f64) -> Bound {

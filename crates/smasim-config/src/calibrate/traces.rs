@@ -74,6 +74,14 @@ pub struct TraceData {
 }
 
 impl TraceData {
+    /// The measured target columns, in the order of `targets`.
+    fn measured(&self) -> Vec<&[f64]> {
+        self.targets
+            .iter()
+            .map(|q| self.data.column(*q).unwrap())
+            .collect()
+    }
+
     /// Chooses the drive column and the targets (every trace column present other than the
     /// drive; `only` restricts them).
     pub fn new(data: Dataset, only: Option<&[Quantity]>) -> Result<TraceData, CalibrationError> {
@@ -205,22 +213,8 @@ pub fn trace(
     let (u0, ubounds) = pairs.internal(&starts, &bounds);
     let m_each = trace.data.len();
     let m = m_each * trace.targets.len();
-    if m <= keys.len() {
-        return Err(DataError::file(
-            &trace.data.file,
-            None,
-            format!(
-                "{m} data points for {} parameters: a fit needs more points than parameters",
-                keys.len()
-            ),
-        )
-        .into());
-    }
-    let measured: Vec<&[f64]> = trace
-        .targets
-        .iter()
-        .map(|q| trace.data.column(*q).unwrap())
-        .collect();
+    require_more_points(&trace.data.file, m, keys.len())?;
+    let measured = trace.measured();
     let scaled = trace.targets.len() > 1;
     let scales = column_scales(&measured, scaled);
     let scenario_at = |u: &[f64]| -> Result<Scenario, String> {
