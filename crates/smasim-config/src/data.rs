@@ -96,6 +96,9 @@ const fn col(name: &'static str, quantity: Quantity, scale: f64, offset: f64) ->
     }
 }
 
+/// The columns a header names, each with its conversion, and which fields of a row are read.
+type HeaderColumns = (Vec<(Column, &'static ColumnName)>, Vec<bool>);
+
 /// Every accepted header name and its conversion to SI.
 const COLUMNS: &[ColumnName] = &[
     col("time_s", Quantity::Time, 1.0, 0.0),
@@ -262,12 +265,11 @@ impl Dataset {
     /// The columns a header row names, each with its unit conversion, and which fields of a row
     /// are read (the other columns of a smasim trace.csv are skipped); an error locates an unknown
     /// or repeated column.
-    #[allow(clippy::type_complexity)]
     fn header_columns(
         names: &[String],
         hline: usize,
         fail: &impl Fn(Option<usize>, Option<String>, String) -> DataError,
-    ) -> Result<(Vec<(Column, &'static ColumnName)>, Vec<bool>), DataError> {
+    ) -> Result<HeaderColumns, DataError> {
         let mut columns: Vec<(Column, &ColumnName)> = Vec::new();
         let mut read: Vec<bool> = Vec::new();
         for (j, n) in names.iter().enumerate() {

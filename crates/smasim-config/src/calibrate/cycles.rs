@@ -310,13 +310,16 @@ pub fn isobaric(
     })
 }
 
+/// The parameters a fit varies, and the bounds given for some of them.
+type ParamTable = (Vec<Param>, Vec<(Param, Bound)>);
+
 /// The material parameters an isobaric fit varies on `rig` ([`ISOBARIC_PARAMS`], the moduli and
 /// `--param` keys on request, less the `--fix` keys and those the rig lacks), with the bounds
 /// `--param` gave explicitly.
 fn isobaric_param_table(
     rig: &Scenario,
     spec: &IsobaricSpec,
-) -> Result<(Vec<Param>, Vec<(Param, Bound)>), CalibrationError> {
+) -> Result<ParamTable, CalibrationError> {
     let mut params: Vec<Param> = isobaric_params(rig.simulation.sublayers).to_vec();
     // a configuration whose bands widen with stress fits each boundary's slope (PHYSICS §2.1); a
     // rigid one fits one slope per phase, which carries the other boundary with it
