@@ -4,12 +4,11 @@
 
 use super::super::schema::PROFILE_KEYS;
 use super::super::Raw;
-use super::{csv_rows, path_of, quantity_of, ConfigError, B};
+use super::{csv_rows, quantity_of, ConfigError, B};
 use crate::config::key;
 use crate::control::{Calibrate, ControlSpec, Law, Measure, Noise, Output, Pid, Profile};
 use crate::scenario::Scenario;
 use crate::units::{self, Dimension};
-use std::path::Path;
 
 /// A closed loop as configured: the spec and, for self-sensing, how its calibration is taken
 /// (from the open-loop run of `[drive]`, made by [`ControlConfig::resolve`]).
@@ -433,32 +432,10 @@ impl B<'_> {
 
     /// A set-point CSV, `file`: `time, value` rows, values of `abs`.
     fn csv_profile(&self, abs: Dimension, ctx: &str) -> Result<Profile, ConfigError> {
-        let key = &key::control::file;
-        let Some(e) = self.cfg.entry(key) else {
-            return Err(self.err(
-                key,
-                format!("is required {ctx} (e.g. {key} = \"setpoint.csv\")"),
-            ));
-        };
-        let rel = path_of(&e.value).map_err(|m| self.err(key, m))?;
-        let p = Path::new(rel);
-        let full = match self.cfg.base_dir() {
-            Some(base) if p.is_relative() && !base.as_os_str().is_empty() => base.join(p),
-            _ => p.to_path_buf(),
-        };
-        let text = (self.read)(&full).map_err(|err| {
-            self.err(
-                key,
-                format!("cannot read the set-point file {}: {err}", full.display()),
-            )
-        })?;
-        let points = parse_series(&text, abs).map_err(|(row, m)| {
-            let at = match row {
-                Some(r) => format!("{} row {r}", full.display()),
-                None => full.display().to_string(),
-            };
-            self.err(key, format!("{at}: {m}"))
-        })?;
+        let points =
+            self.data_file(&key::control::file, ctx, "setpoint.csv", "set-point", |t| {
+                parse_series(t, abs)
+            })?;
         Ok(Profile::Table { points })
     }
 }

@@ -5,12 +5,10 @@ use super::super::schema::MAX_DRIVE_EDGES;
 use super::points::{
     parse_csv_in, points_in, Column, Points, CURRENT, POWER, TEMPERATURE, VOLTAGE,
 };
-use super::value::path_of;
 use super::{ConfigError, Side, B};
 use crate::config::key;
 use crate::model::drive::{Drive, Source, Supply};
 use crate::units::{fmt_num, format_quantity, Dimension};
-use std::path::Path;
 
 impl B<'_> {
     pub(super) fn drive(&mut self, side: Side) -> Result<Drive, ConfigError> {
@@ -115,31 +113,7 @@ impl B<'_> {
         col: Column,
     ) -> Result<Points, ConfigError> {
         let fk = side.key(key::drive::file);
-        let Some(e) = self.cfg.entry(&fk) else {
-            return Err(self.err(
-                &fk,
-                format!("is required {ctx} (e.g. {fk} = \"drive.csv\")"),
-            ));
-        };
-        let rel = path_of(&e.value).map_err(|m| self.err(&fk, m))?;
-        let p = Path::new(rel);
-        let full = match self.cfg.base_dir() {
-            Some(base) if p.is_relative() && !base.as_os_str().is_empty() => base.join(p),
-            _ => p.to_path_buf(),
-        };
-        let text = (self.read)(&full).map_err(|err| {
-            self.err(
-                &fk,
-                format!("cannot read the drive file {}: {err}", full.display()),
-            )
-        })?;
-        parse_csv_in(&text, col).map_err(|(row, m)| {
-            let at = match row {
-                Some(r) => format!("{} row {r}", full.display()),
-                None => full.display().to_string(),
-            };
-            self.err(&fk, format!("{at}: {m}"))
-        })
+        self.data_file(&fk, ctx, "drive.csv", "drive", |t| parse_csv_in(t, col))
     }
 
     /// The waveform's amplitude for constant, pulse and pwm: exactly one of `current`, `voltage` or

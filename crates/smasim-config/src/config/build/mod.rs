@@ -228,6 +228,44 @@ impl<'a> B<'a> {
         self.cfg.error_at(key, msg)
     }
 
+    /// The data file a path key names (relative to the configuration's directory), parsed by
+    /// `parse`; refusals at the key: the key missing (with `example` as its value), the file
+    /// unreadable (`what`: "set-point", "drive"), or a row of it (at the file and row).
+    fn data_file<T>(
+        &self,
+        key: &str,
+        ctx: &str,
+        example: &str,
+        what: &str,
+        parse: impl FnOnce(&str) -> Result<T, (Option<usize>, String)>,
+    ) -> Result<T, ConfigError> {
+        let Some(e) = self.cfg.entry(key) else {
+            return Err(self.err(
+                key,
+                format!("is required {ctx} (e.g. {key} = \"{example}\")"),
+            ));
+        };
+        let rel = path_of(&e.value).map_err(|m| self.err(key, m))?;
+        let p = Path::new(rel);
+        let full = match self.cfg.base_dir() {
+            Some(base) if p.is_relative() && !base.as_os_str().is_empty() => base.join(p),
+            _ => p.to_path_buf(),
+        };
+        let text = (self.read)(&full).map_err(|err| {
+            self.err(
+                key,
+                format!("cannot read the {what} file {}: {err}", full.display()),
+            )
+        })?;
+        parse(&text).map_err(|(row, m)| {
+            let at = match row {
+                Some(r) => format!("{} row {r}", full.display()),
+                None => full.display().to_string(),
+            };
+            self.err(key, format!("{at}: {m}"))
+        })
+    }
+
     fn warn(&mut self, key: &str, msg: impl Into<String>) {
         let w = self.cfg.error_at(key, msg).to_string();
         self.warnings.push(w);
