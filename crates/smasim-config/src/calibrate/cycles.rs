@@ -241,7 +241,85 @@ pub fn isobaric(
     let began = Instant::now();
     let curves = isobaric_curves(files)?;
     let rig = isobaric_rig(base)?;
-    // the parameter table
+    let (params, explicit_bounds) = isobaric_param_table(&rig, spec)?;
+    require_two_stresses(&curves, files, &params)?;
+    let mut keys: Vec<String> = params.iter().map(|p| p.key().to_string()).collect();
+    let mut starts: Vec<f64> = params.iter().map(|p| p.get(&rig).unwrap()).collect();
+    let mut explicit: Vec<bool> = params
+        .iter()
+        .map(|p| explicit_bounds.iter().any(|(q, _)| q == p))
+        .collect();
+    let mut bounds = param_bounds(&params, &starts, &explicit_bounds);
+    let np = params.len();
+    // one strain offset per file, started at the mean misfit of the start model
+    let rig_ref = &rig;
+    for ((d, _), off) in files.iter().zip(start_offsets(rig_ref, &curves, files)?) {
+        keys.push(format!("offset[{}]", d.file));
+        starts.push(off);
+        bounds.push(Bound::new(off - 0.1, off + 0.1));
+        explicit.push(false);
+    }
+    let m: usize = curves.iter().map(|c| c.strain.len()).sum();
+    let names: Vec<&str> = files.iter().map(|(d, _)| d.file.as_str()).collect();
+    require_more_points(&names.join(", "), m, keys.len())?;
+    let pairs = Pairs::find(&keys, &explicit);
+    let (u0, ubounds) = pairs.internal(&starts, &bounds);
+    let eval = |u: &[f64]| -> Result<Vec<Vec<f64>>, String> {
+        let x = pairs.external(u);
+        let mut sc = rig_ref.clone();
+        let values: Vec<(Param, f64)> = params.iter().copied().zip(x.iter().copied()).collect();
+        Param::set_many(&mut sc, &values).map_err(|e| e.to_string())?;
+        curves
+            .iter()
+            .map(|c| {
+                isobaric_model(&sc, c)
+                    .map(|v| v.into_iter().map(|e| e + x[np + c.file]).collect())
+                    .map_err(|e| e.to_string())
+            })
+            .collect()
+    };
+    let residuals = |x: &[f64], r: &mut [f64]| -> Result<(), String> {
+        let model = eval(x)?;
+        let mut k = 0;
+        for (c, mv) in curves.iter().zip(&model) {
+            for (a, b) in mv.iter().zip(&c.strain) {
+                r[k] = a - b;
+                k += 1;
+            }
+        }
+        Ok(())
+    };
+    let sol = least_squares_observed(
+        &residuals,
+        m,
+        &u0,
+        &ubounds,
+        &settings.options,
+        settings.observe,
+    )?;
+    let model = eval(&sol.x).map_err(CalibrationError::Input)?;
+    let sol = pairs.externalize(sol);
+    let series = isobaric_series(files, &curves, model);
+    let parameters = fitted(&keys, &starts, &bounds, &sol, np);
+    Ok(Calibration {
+        parameters,
+        solution: sol,
+        series,
+        elapsed_s: began.elapsed().as_secs_f64(),
+        scaled: false,
+    })
+}
+
+/// The parameters a fit varies, and the bounds given for some of them.
+type ParamTable = (Vec<Param>, Vec<(Param, Bound)>);
+
+/// The material parameters an isobaric fit varies on `rig` ([`ISOBARIC_PARAMS`], the moduli and
+/// `--param` keys on request, less the `--fix` keys and those the rig lacks), with the bounds
+/// `--param` gave explicitly.
+fn isobaric_param_table(
+    rig: &Scenario,
+    spec: &IsobaricSpec,
+) -> Result<ParamTable, CalibrationError> {
     let mut params: Vec<Param> = isobaric_params(rig.simulation.sublayers).to_vec();
     // a configuration whose bands widen with stress fits each boundary's slope (PHYSICS §2.1); a
     // rigid one fits one slope per phase, which carries the other boundary with it
@@ -296,8 +374,36 @@ pub fn isobaric(
         }
     }
     params.retain(|p| !spec.fixed.iter().any(|f| canonical_key(f) == p.key()));
-    params.retain(|p| p.get(&rig).is_some());
-    // a slope (and σ_H) needs two stresses
+    params.retain(|p| p.get(rig).is_some());
+    Ok((params, explicit_bounds))
+}
+
+/// Each parameter's search box: the one `--param` gave, else the default around its start.
+fn param_bounds(
+    params: &[Param],
+    starts: &[f64],
+    explicit_bounds: &[(Param, Bound)],
+) -> Vec<Bound> {
+    params
+        .iter()
+        .zip(starts)
+        .map(|(p, &s)| {
+            explicit_bounds
+                .iter()
+                .find(|(q, _)| q == p)
+                .map(|(_, b)| *b)
+                .unwrap_or_else(|| default_bound(p.dimension(), s))
+        })
+        .collect()
+}
+
+/// A slope (and σ_H) needs two stresses: an error naming the `--fix` flags when every curve is at
+/// one stress and `params` holds one of [`MULTI_STRESS`].
+fn require_two_stresses(
+    curves: &[Curve],
+    files: &[(Dataset, Option<f64>)],
+    params: &[Param],
+) -> Result<(), CalibrationError> {
     let mut stresses: Vec<f64> = curves.iter().map(|c| c.stress).collect();
     stresses.sort_by(f64::total_cmp);
     stresses.dedup_by(|a, b| (*a - *b).abs() <= 0.005 * b.abs());
@@ -320,31 +426,22 @@ pub fn isobaric(
         )
         .into());
     }
-    let mut keys: Vec<String> = params.iter().map(|p| p.key().to_string()).collect();
-    let mut starts: Vec<f64> = params.iter().map(|p| p.get(&rig).unwrap()).collect();
-    let mut explicit: Vec<bool> = params
-        .iter()
-        .map(|p| explicit_bounds.iter().any(|(q, _)| q == p))
-        .collect();
-    let mut bounds: Vec<Bound> = params
-        .iter()
-        .zip(&starts)
-        .map(|(p, &s)| {
-            explicit_bounds
-                .iter()
-                .find(|(q, _)| q == p)
-                .map(|(_, b)| *b)
-                .unwrap_or_else(|| default_bound(p.dimension(), s))
-        })
-        .collect();
-    let np = params.len();
-    // one strain offset per file, started at the mean misfit of the start model
-    let rig_ref = &rig;
+    Ok(())
+}
+
+/// Each file's start strain offset: the mean misfit (measured − model) of the start model over
+/// that file's curves.
+fn start_offsets(
+    rig: &Scenario,
+    curves: &[Curve],
+    files: &[(Dataset, Option<f64>)],
+) -> Result<Vec<f64>, CalibrationError> {
+    let mut offsets = Vec::with_capacity(files.len());
     for (fi, (d, _)) in files.iter().enumerate() {
         let mut sum = 0.0;
         let mut n = 0usize;
         for c in curves.iter().filter(|c| c.file == fi) {
-            let m = isobaric_model(rig_ref, c).map_err(|e| {
+            let m = isobaric_model(rig, c).map_err(|e| {
                 CalibrationError::Input(format!(
                     "{}: the start model cannot be evaluated: {e}",
                     d.file
@@ -353,63 +450,18 @@ pub fn isobaric(
             sum += c.strain.iter().zip(&m).map(|(a, b)| a - b).sum::<f64>();
             n += m.len();
         }
-        let off = sum / n as f64;
-        keys.push(format!("offset[{}]", d.file));
-        starts.push(off);
-        bounds.push(Bound::new(off - 0.1, off + 0.1));
-        explicit.push(false);
+        offsets.push(sum / n as f64);
     }
-    let m: usize = curves.iter().map(|c| c.strain.len()).sum();
-    if m <= keys.len() {
-        let files: Vec<&str> = files.iter().map(|(d, _)| d.file.as_str()).collect();
-        return Err(DataError::file(
-            &files.join(", "),
-            None,
-            format!(
-                "{m} data points for {} parameters: a fit needs more points than parameters",
-                keys.len()
-            ),
-        )
-        .into());
-    }
-    let pairs = Pairs::find(&keys, &explicit);
-    let (u0, ubounds) = pairs.internal(&starts, &bounds);
-    let eval = |u: &[f64]| -> Result<Vec<Vec<f64>>, String> {
-        let x = pairs.external(u);
-        let mut sc = rig_ref.clone();
-        let values: Vec<(Param, f64)> = params.iter().copied().zip(x.iter().copied()).collect();
-        Param::set_many(&mut sc, &values).map_err(|e| e.to_string())?;
-        curves
-            .iter()
-            .map(|c| {
-                isobaric_model(&sc, c)
-                    .map(|v| v.into_iter().map(|e| e + x[np + c.file]).collect())
-                    .map_err(|e| e.to_string())
-            })
-            .collect()
-    };
-    let residuals = |x: &[f64], r: &mut [f64]| -> Result<(), String> {
-        let model = eval(x)?;
-        let mut k = 0;
-        for (c, mv) in curves.iter().zip(&model) {
-            for (a, b) in mv.iter().zip(&c.strain) {
-                r[k] = a - b;
-                k += 1;
-            }
-        }
-        Ok(())
-    };
-    let sol = least_squares_observed(
-        &residuals,
-        m,
-        &u0,
-        &ubounds,
-        &settings.options,
-        settings.observe,
-    )?;
-    let model = eval(&sol.x).map_err(CalibrationError::Input)?;
-    let sol = pairs.externalize(sol);
-    let series = curves
+    Ok(offsets)
+}
+
+/// The fitted model's strain against each curve's measurement, one series per curve.
+fn isobaric_series(
+    files: &[(Dataset, Option<f64>)],
+    curves: &[Curve],
+    model: Vec<Vec<f64>>,
+) -> Vec<SeriesFit> {
+    curves
         .iter()
         .zip(model)
         .map(|(c, mv)| {
@@ -428,15 +480,7 @@ pub fn isobaric(
                 residual_rms: rms,
             }
         })
-        .collect();
-    let parameters = fitted(&keys, &starts, &bounds, &sol, np);
-    Ok(Calibration {
-        parameters,
-        solution: sol,
-        series,
-        elapsed_s: began.elapsed().as_secs_f64(),
-        scaled: false,
-    })
+        .collect()
 }
 
 pub(super) fn rms_diff(a: &[f64], b: &[f64]) -> f64 {
