@@ -15,7 +15,7 @@ use super::dopri::{integrate, DenseStep, OdeSystem, Stats, Tolerances};
 use super::rates::solve_directed;
 use super::run::{Clock, Outcome};
 use super::summary::{drive_onsets, has_stroke, Summary};
-use super::{Sample, MAX_SAMPLES};
+use super::{trace_rows, Sample};
 use crate::error::{Error, Invalid, Result, Setting};
 use crate::model::actuator::ActuatorSpec;
 use crate::model::constitutive::{Constitutive, Sublayers};
@@ -556,26 +556,6 @@ fn crossing(points: &[(f64, f64)], after: f64, level: f64, rising: bool) -> Opti
         prev = Some((t, v));
     }
     None
-}
-
-/// The trace's rows after the first, the duration over the output interval; refused above
-/// [`MAX_SAMPLES`] (at `output_interval`).
-fn trace_rows(s: &SimulationSettings) -> Result<usize> {
-    let (duration, dt_out) = (s.duration, s.output_interval);
-    let rows = (duration / dt_out * (1.0 + 1e-12)).floor();
-    if !(rows.is_finite() && rows <= MAX_SAMPLES as f64) {
-        return Err(Invalid::message(
-            "simulation",
-            "output_interval",
-            None,
-            dt_out,
-            format!(
-                "the trace would have {rows:.3e} rows (the duration over the output interval); at most {MAX_SAMPLES:.0e}: raise the interval"
-            ),
-        )
-        .into());
-    }
-    Ok(rows as usize)
 }
 
 /// The ends of the integration segments: the drive's breakpoints inside (0, duration), then the

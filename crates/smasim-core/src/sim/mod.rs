@@ -571,3 +571,23 @@ impl OdeSystem<N> for System {
         s
     }
 }
+
+/// The trace's rows after the first, the duration over the output interval; refused above
+/// [`MAX_SAMPLES`] (at `output_interval`).
+pub(crate) fn trace_rows(s: &crate::scenario::SimulationSettings) -> Result<usize> {
+    let (duration, dt_out) = (s.duration, s.output_interval);
+    let rows = (duration / dt_out * (1.0 + 1e-12)).floor();
+    if !(rows.is_finite() && rows <= MAX_SAMPLES as f64) {
+        return Err(Invalid::message(
+            "simulation",
+            "output_interval",
+            None,
+            dt_out,
+            format!(
+                "the trace would have {rows:.3e} rows (the duration over the output interval); at most {MAX_SAMPLES:.0e}: raise the interval"
+            ),
+        )
+        .into());
+    }
+    Ok(rows as usize)
+}

@@ -6,7 +6,7 @@
 use super::dopri::{integrate, DenseStep, Stats, Tolerances};
 use super::state::{frac, strain, temp, ENERGY_IN, HEAT_LOST, LENGTH, UNITS, VELOCITY};
 use super::summary::{self, Probe};
-use super::{Sample, System, MAX_SAMPLES, N};
+use super::{Sample, System, N};
 use crate::error::{Error, Invalid, Result, Setting};
 use crate::model::constitutive::StressStrainLaw;
 use crate::model::drive::{Drive, Source, Supply};
@@ -157,33 +157,21 @@ impl Simulation {
             .map(|u| u.fibers * u.segment_mass * sys.material.specific_heat)
             .sum();
         let tol = tolerances(sc, energy_scale);
-        let rows = (duration / dt_out * (1.0 + 1e-12)).floor();
-        if !(rows.is_finite() && rows <= MAX_SAMPLES as f64) {
-            return Err(Invalid::message(
-                "simulation",
-                "output_interval",
-                None,
-                dt_out,
-                format!(
-                    "the trace would have {rows:.3e} rows (the duration over the output interval); at most {MAX_SAMPLES:.0e}: raise the interval"
-                ),
-            )
-            .into());
-        }
+        let rows = super::trace_rows(&sc.simulation)?;
         let l0 = sys.equilibrium(y0[frac(0)], y0[frac(1)])?.length;
         let probe = Probe::new(sc, &sys, duration);
         let mut run = Simulation {
             tol,
             duration,
             output_interval: dt_out,
-            rows: rows as usize,
+            rows,
             next_row: 1,
             t: 0.0,
             y: y0,
             y0,
             l0,
             breakpoints: Vec::new(),
-            samples: Vec::with_capacity(rows as usize + 2),
+            samples: Vec::with_capacity(rows + 2),
             probe,
             stats: Stats::default(),
             resistances: [0.0; 2],
