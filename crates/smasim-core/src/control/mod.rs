@@ -27,7 +27,7 @@ mod tests;
 pub use law::{Controller, Law, Pid};
 pub use profile::Profile;
 pub use sensing::{calibrate, Calibrate, Calibration};
-pub use tune::{tune, Tuned};
+pub use tune::{tune, tune_and_run, Tuned};
 
 use crate::error::{Invalid, Result};
 use crate::model::drive::{Drive, Source, Supply};

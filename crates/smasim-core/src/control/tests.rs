@@ -317,13 +317,17 @@ fn gains_tuned_on_the_averaged_plant_beat_the_hand_gains_on_the_pwm_plant() {
             .sum::<f64>()
     };
     let hand = iae(&run(&sc, &spec).unwrap());
-    let tuned = tune(&sc, &spec, 3).unwrap();
+    let (tuned, carried) = tune_and_run(&sc, &spec, 3).unwrap();
     assert_eq!(tuned.searched_on, Plant::PowerAveraged);
-    // the reported IAE is the PWM plant's at the chosen gains
+    // the reported IAE is the PWM plant's at the chosen gains, and the run the tuner hands back
+    // (the one `simulate --tune` reports) is a fresh run of the PWM plant at them, tick for tick
     let mut at = spec.clone();
     at.kind = Law::Pid(tuned.pid);
-    let full = iae(&run(&sc, &at).unwrap());
+    let fresh = run(&sc, &at).unwrap();
+    let full = iae(&fresh);
     assert_eq!(tuned.iae, full);
+    assert_eq!(carried.records, fresh.records);
+    assert_eq!(carried.outcome.samples.len(), fresh.outcome.samples.len());
     assert!(
         full <= hand,
         "tuned {:?}: IAE {full} m·s on the PWM plant, the hand gains' {hand} m·s",

@@ -7,7 +7,7 @@
 //! edge is a breakpoint, about 7× fewer steps on the wire example), and the chosen gains' figures
 //! come from one run of the PWM plant itself.
 
-use super::{run_on, ControlSpec, Law, Output, Pid, Plant};
+use super::{run_on, ClosedLoop, ControlSpec, Law, Output, Pid, Plant};
 use crate::error::{Error, Invalid, Result};
 use crate::fit::{least_squares, Bound, Options};
 use crate::scenario::Scenario;
@@ -95,6 +95,16 @@ pub fn bounds(sc: &Scenario, spec: &ControlSpec) -> Result<[Bound; 3]> {
 /// Chooses PID gains for `spec` (whose kind must be "pid"; its gains, clamped into the box, are
 /// the first start, or a tenth of the box in K_p and K_i when they are all 0) on the scenario.
 pub fn tune(sc: &Scenario, spec: &ControlSpec, starts: usize) -> Result<Tuned> {
+    tune_and_run(sc, spec, starts).map(|(tuned, _)| tuned)
+}
+
+/// [`tune`], with the closed loop on the full plant at the chosen gains that its `iae` is measured
+/// on: the run `simulate --tune` reports, so that it is not run twice.
+pub fn tune_and_run(
+    sc: &Scenario,
+    spec: &ControlSpec,
+    starts: usize,
+) -> Result<(Tuned, ClosedLoop)> {
     let (p0, untuned) = given_gains(sc, spec)?;
     let b = bounds(sc, spec)?;
     let dt = 1.0 / spec.rate;
@@ -143,19 +153,17 @@ pub fn tune(sc: &Scenario, spec: &ControlSpec, starts: usize) -> Result<Tuned> {
     let sol = least_squares(&residuals, ticks, &x0, &b, &opts)
         .map_err(|e| Error::Run(format!("--tune: the optimiser failed: {e}")))?;
     let pid = gains(&sol.x);
-    let full = match plant {
-        Plant::Full => sol.sum_squares,
-        Plant::PowerAveraged => iae(&run_on(sc, &with(&sol.x), Plant::Full)?, dt),
-    };
-    Ok(Tuned {
+    let run = run_on(sc, &with(&sol.x), Plant::Full)?;
+    let tuned = Tuned {
         pid,
-        iae: full,
+        iae: iae(&run, dt),
         searched_on: plant,
         search_iae: sol.sum_squares,
         bounds: b,
         evaluations: sol.evaluations,
         converged: sol.converged,
-    })
+    };
+    Ok((tuned, run))
 }
 
 /// The spec's PID gains and whether they are all 0 (how a configuration asks for tuning), after

@@ -79,7 +79,7 @@ pub fn scenario(
 /// simulator's fixed point, four passes), with the oriented share of martensite formed under σ on
 /// the transformation-strain law [PHYSICS §1, §2.6, §3.6].
 pub fn cold_fiber_resistance(m: &Material, spec: &ActuatorSpec, speed: &Speed) -> f64 {
-    use crate::model::constitutive::{Constitutive, Sublayers};
+    use crate::model::constitutive::{Constitutive, StressStrainLaw};
     let law = Constitutive::with_sublayers(m, speed.model.sublayers);
     let kin = crate::model::phase::Kinetics::new(speed.model.kinetics, m);
     let rest = spec.geometry.rest_length();
@@ -90,7 +90,7 @@ pub fn cold_fiber_resistance(m: &Material, spec: &ActuatorSpec, speed: &Speed) -
         sigma = spec.mechanics(&law, rest, xi).stress;
         xi = kin.cooling_branch(m.effective_temperatures(speed.ambient, sigma).1);
     }
-    let share = if speed.model.sublayers == Sublayers::Transformation {
+    let share = if speed.model.sublayers.carries_transformation_strain() {
         law.orientation_share(sigma, xi, law.formed_strain(sigma, xi))
     } else {
         0.0

@@ -35,7 +35,7 @@
 use super::speed::default_current;
 use crate::error::{Error, Result};
 use crate::model::actuator::ActuatorSpec;
-use crate::model::constitutive::{Constitutive, Sublayers};
+use crate::model::constitutive::{Constitutive, StressStrainLaw};
 use crate::model::drive::{Drive, Source, Supply};
 use crate::model::geometry::{Geometry, Memory, Wire};
 use crate::model::load::Load;
@@ -900,7 +900,7 @@ fn pwm(w: f64, period: f64, duty: f64) -> Drive {
 /// Largest resistivity over both phases at T∞ and A_f + 30 K, Ω·m; with the transformation-strain
 /// law the martensite twinned or fully detwinned [PHYSICS §1].
 fn max_resistivity(m: &Material, req: &WireRequirement) -> f64 {
-    let oriented: &[f64] = if req.model.sublayers == Sublayers::Transformation {
+    let oriented: &[f64] = if req.model.sublayers.carries_transformation_strain() {
         &[0.0, 1.0]
     } else {
         &[0.0]
@@ -980,7 +980,7 @@ fn terminals(
     let sp = spec(c, paths).map_err(|_| Reject::Length(length))?;
     let law = Constitutive::with_sublayers(m, req.model.sublayers);
     let xi_c = cold_fraction(m, req, &Kinetics::new(req.model.kinetics, m), c.rest_stress);
-    let share = if req.model.sublayers == Sublayers::Transformation {
+    let share = if req.model.sublayers.carries_transformation_strain() {
         let eps_t = law.formed_strain(c.rest_stress, xi_c);
         law.orientation_share(c.rest_stress, xi_c, eps_t)
     } else {

@@ -18,7 +18,7 @@ use super::summary::{drive_onsets, has_stroke, Summary};
 use super::{trace_rows, Sample};
 use crate::error::{Error, Invalid, Result, Setting};
 use crate::model::actuator::ActuatorSpec;
-use crate::model::constitutive::{Constitutive, Sublayers};
+use crate::model::constitutive::{Constitutive, StressStrainLaw};
 use crate::model::drive::{Drive, Supply};
 use crate::model::geometry::Geometry;
 use crate::model::load::Load;
@@ -227,7 +227,7 @@ impl Axial {
             stress,
             fibers: sc.actuator.geometry.fiber_count() as f64,
             mcp,
-            transformation: sc.simulation.sublayers == Sublayers::Transformation,
+            transformation: sc.simulation.sublayers.carries_transformation_strain(),
             memory: Vec::new(),
             segment: (0.0, f64::INFINITY),
             material,

@@ -50,8 +50,11 @@ pub fn simulate(
     warn_all(&loaded.warnings);
     let sc = &loaded.scenario;
     let mut spec = ctl.resolve(sc).map_err(|e| at_key(loaded, e))?;
-    let tuned = choose_gains(loaded, ctl, &mut spec, tune)?;
-    let cl = smasim::control::run(sc, &spec)?;
+    // the tuner's closed loop at its gains is the run to report: it is not run again
+    let (tuned, cl) = match choose_gains(loaded, ctl, &mut spec, tune)? {
+        Some((t, run)) => (Some(t), run),
+        None => (None, smasim::control::run(sc, &spec)?),
+    };
     let set = smasim::output::OutputSet::begin(out)?;
     let dir = set.dir().to_path_buf();
     let antagonist = sc.antagonist.is_some();
@@ -92,21 +95,23 @@ pub fn simulate(
 }
 
 /// The PID gains the run uses: with `tune`, the tuner's (put into `spec`, warning when one ends
-/// on the search box's upper edge); without, the configuration's, refused at `kp` when all are 0.
+/// on the search box's upper edge) with its closed loop at them; without, the configuration's,
+/// refused at `kp` when all are 0.
 fn choose_gains(
     loaded: &Loaded,
     ctl: &ControlConfig,
     spec: &mut ControlSpec,
     tune: bool,
-) -> anyhow::Result<Option<smasim::control::Tuned>> {
+) -> anyhow::Result<Option<(smasim::control::Tuned, ClosedLoop)>> {
     if tune {
         eprintln!("tuning the PID gains (each evaluation is a closed-loop run) …");
-        let t = smasim::control::tune(&loaded.scenario, spec, 3).map_err(|e| at_key(loaded, e))?;
+        let (t, run) = smasim::control::tune_and_run(&loaded.scenario, spec, 3)
+            .map_err(|e| at_key(loaded, e))?;
         if let Some(w) = t.edge_warning() {
             warn_all(std::slice::from_ref(&w));
         }
         spec.kind = Law::Pid(t.pid);
-        Ok(Some(t))
+        Ok(Some((t, run)))
     } else {
         if ctl.untuned {
             let e: smasim::Error = loaded
