@@ -9,8 +9,11 @@ use super::{Moduli, StrainRates, StressState, StressStrainLaw};
 /// stress), and a detwinned wire keeps ξ (D(σ) − O(5 w)) on unloading.
 pub const DETWINNING_WIDTH: f64 = 1e-5;
 
-/// An argument beyond which e^−x underflows to 0 in f64 (e^−745.2 is below the least subnormal).
-const UNDERFLOW: f64 = 746.0;
+/// An argument beyond which e^−x no longer moves the rounded maximum or its weight in f64:
+/// e^−50 = 1.9e-22 is far below half an ulp of 1 (1.1e-16), so beyond it sp(x) = x and θ = 1
+/// exactly, and on the far side w sp(−x) < 1.9e-22 w is below half an ulp of the ε_t it is added
+/// to (at least 50 w there) and θ < 1.9e-22 leaves 1 − θ = 1 (the transcendentals are skipped).
+const UNDERFLOW: f64 = 50.0;
 
 /// smax(a, b) = a + w sp((b − a)/w) − w sp(−a/w) for a ≥ 0, sp(x) = ln(1 + eˣ), and its weight
 /// θ = ∂/∂b ∈ (0, 1): the maximum rounded over w, exactly a where b = 0 (no detwinning strain adds
@@ -20,7 +23,7 @@ fn soft_max(a: f64, b: f64, w: f64) -> (f64, f64) {
     if w <= 0.0 {
         return if b > a { (b, 1.0) } else { (a, 0.0) };
     }
-    // beyond |x| = UNDERFLOW, e^−|x| is 0 in f64: the same values without the transcendentals
+    // beyond |x| = UNDERFLOW, e^−|x| is lost in f64 rounding: the values without the transcendentals
     let sp = |x: f64| {
         if x > UNDERFLOW {
             x
