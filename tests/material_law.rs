@@ -117,18 +117,23 @@ fn martensite_formed_under_stress_carries_h_of_sigma() {
 fn twinned_martensite_loaded_follows_the_trilinear_curve_and_keeps_its_strain_unloaded() {
     let m = flexinol();
     let law = Constitutive::with_sublayers(&m, Sublayers::Transformation);
-    // twinned martensite (ε_t = 0, ξ = 1) loaded to σ: ε = ε_M(σ), LGH97's martensite curve, to the
-    // rounding of the switch to detwinning (within w ln 2 of strain on the plateau's slope)
-    let w = smasim::model::constitutive::DETWINNING_WIDTH;
+    // twinned martensite (ε_t = 0, ξ = 1) loaded to σ: ε = ε_M(σ), LGH97's martensite curve (the
+    // exact maximum); rounded over w, within w ln 2 of strain on the plateau's slope
     for sigma in [30e6, 60e6, 80e6, 150e6, 300e6] {
         let eps = trilinear(&m, sigma);
         let s = law.stress_with(eps, 1.0, 0.0).stress;
+        assert!((s - sigma).abs() < 1e-6, "σ = {sigma}: {s}");
+        let w = 1e-5;
+        let rounded = law
+            .with_detwinning_width(w)
+            .stress_with(eps, 1.0, 0.0)
+            .stress;
         let tol = if sigma <= m.detwinning_stress {
             1e-6
         } else {
             m.martensite_modulus * w
         };
-        assert!((s - sigma).abs() < tol, "σ = {sigma}: {s}");
+        assert!((rounded - sigma).abs() < tol, "σ = {sigma}: {rounded}");
     }
     // loaded to 150 MPa, it carries ε_t = D(150 MPa); unloaded, it keeps that strain (pseudo-
     // plasticity): zero stress at ε = ε_t, elastic E_M above it up to the stress it saw

@@ -86,6 +86,9 @@ pub struct SimulationSettings {
     pub sublayers: crate::model::constitutive::Sublayers,
     /// The wire's ends: insulated (lumped) or clamped (an axial profile).
     pub ends: Ends,
+    /// Rounding width w of the transformation-strain law's max(ε_t, ξ D(σ)), –: 0 (the default)
+    /// is the exact maximum with its sliding mode [PHYSICS §3.6]; > 0 rounds it (a reference).
+    pub detwinning_width: f64,
 }
 
 impl Default for SimulationSettings {
@@ -103,6 +106,7 @@ impl Default for SimulationSettings {
             },
             sublayers: crate::model::constitutive::Sublayers::Parallel,
             ends: Ends::Insulated,
+            detwinning_width: 0.0,
         }
     }
 }
@@ -201,6 +205,18 @@ impl SimulationSettings {
                 "an integer >= 1",
             ));
         }
+        check::non_negative(
+            P,
+            "detwinning_width",
+            self.detwinning_width,
+            D::Dimensionless,
+        )?;
+        check::finite(
+            P,
+            "detwinning_width",
+            self.detwinning_width,
+            D::Dimensionless,
+        )?;
         if let KineticsKind::Ikuta { kappa } = self.kinetics {
             check::positive(P, "kappa", kappa, D::Dimensionless)?;
             check::finite(P, "kappa", kappa, D::Dimensionless)?;

@@ -393,6 +393,8 @@ keys! {
         doc "Ikuta only: steepness κ of the logistic law (> 0); 6.2 (the default, and lgh97's) puts 4.3 %/95.7 % on the start/finish temperatures; a smaller κ spreads the transformation wider than A_f − A_s (5–95 % over 5.9/κ (A_f − A_s)): the Flexinol presets default to 3, a 20 K spread as measured wire shows.";
     sublayers => Text(SUBLAYERS), default "from preset",
         doc "The stress–strain law: parallel sublayers (iso-strain, Ikuta's; stresses add by fraction), series sublayers (iso-stress; strains add by fraction), or transformation (a transformation strain H(σ) carried by martensite formed under stress, detwinning, kept on unloading; PHYSICS §3.6). By default the preset's: parallel for lgh97 (the paper's model), transformation for the Flexinol presets.";
+    detwinning_width => Quantity(D::Dimensionless), default "0", within(0.0, 1e-3),
+        doc "The transformation-strain law's switch to detwinning, max(ε_t, ξ D(σ)): 0 (the default) is the exact maximum, which the integrator follows as a sliding mode on ε_t = ξ D(σ); a width w > 0 rounds it over ξ w instead, as a reference for the w → 0 limit (a stiff layer: slower, and w = 1e-5 moves the prototype's trace by 0.5 %; PHYSICS §3.6).";
     axial_nodes => Integer, default "24", within(4.0, 64.0),
         doc "With actuator.ends = \"clamped\": nodes on the wire's half-length (4 to 64), on a grid graded toward the ends (the end spacing at most an eighth of √(k d / 4h)); the default's steady profile matches the fin solution within 0.1 % (PHYSICS §1.9).";
 

@@ -16,7 +16,7 @@ mod transformation;
 
 pub use parallel::Parallel;
 pub use series::Series;
-pub use transformation::{Transformation, DETWINNING_WIDTH};
+pub use transformation::Transformation;
 
 /// Fibre stress and its partial derivatives at one (ε, ξ).
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -57,6 +57,35 @@ pub struct StrainRates {
     pub detwinning: f64,
 }
 
+/// The rates of ε_t about the detwinning manifold ε_t = ξ D(σ) at one state (ξ̇, σ̇ given)
+/// [PHYSICS §3.6], s⁻¹; the gap x = ξ D(σ) − ε_t, –. On the manifold (ε_t/ξ = D) the law below it
+/// (ε_t holds) moves ε_t at `below` = H ξ̇₊ + D ξ̇₋, the law above it (detwinning) at `above` =
+/// `below` + ξ D′ σ̇₊, and the manifold itself moves at `along` = d(ξD)/dt = D ξ̇ + ξ D′ σ̇.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Manifold {
+    pub gap: f64,
+    pub below: f64,
+    pub above: f64,
+    pub along: f64,
+}
+
+impl Manifold {
+    /// Filippov's sliding condition [Filippov 1988]: both sides carry the state onto the manifold,
+    /// below < along ≤ above, with a margin of 1e-9 of the rates; then the martensite detwins in
+    /// step with it (ε̇_t = `along`) and the gap holds.
+    pub fn attracts(&self) -> bool {
+        let margin = 1e-9 * (self.below.abs() + self.above.abs() + self.along.abs());
+        self.below + margin < self.along && self.along <= self.above + margin
+    }
+
+    /// Whether either side carries the state off the manifold (along < below: ε_t holds while ξD
+    /// falls, an unloading; along > above: ε_t outruns ξD, martensite formed with H > D).
+    pub fn releases(&self) -> bool {
+        let margin = 1e-9 * (self.below.abs() + self.above.abs() + self.along.abs());
+        self.along < self.below - margin || self.along > self.above + margin
+    }
+}
+
 /// The phases' curves that every stress–strain law is built from, SI: linear austenite, trilinear
 /// martensite, Lagoudas' H(σ) and the detwinning strain D(σ) of a material.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -77,6 +106,11 @@ pub struct Moduli {
     pub h_sat: f64,
     /// Orientation stress σ_H, Pa.
     pub sigma_h: f64,
+    /// Rounding width w of the transformation-strain law's max(ε_t, ξ D(σ)) per unit martensite, –:
+    /// 0 (the default) is the exact maximum, whose switch to detwinning the simulator follows as a
+    /// sliding mode [PHYSICS §3.6]; a width > 0 rounds it over ξ w instead (a reference for the
+    /// w → 0 limit: the rounding's layer is stiff, about θ(1 − θ) D′ σ̇ / w).
+    pub width: f64,
 }
 
 impl Moduli {
@@ -91,6 +125,7 @@ impl Moduli {
             e_d: m.detwinned_modulus,
             h_sat: m.transformation_strain_max,
             sigma_h: m.orientation_stress,
+            width: 0.0,
         }
     }
 
@@ -297,6 +332,13 @@ impl Constitutive {
         }
     }
 
+    /// The law with the transformation-strain law's maximum rounded over ξ w (0: exact, the
+    /// default; [`Moduli::width`]).
+    pub fn with_detwinning_width(mut self, width: f64) -> Self {
+        self.moduli.width = width;
+        self
+    }
+
     /// The law's kind.
     pub fn sublayers(&self) -> Sublayers {
         self.sublayers
@@ -362,6 +404,12 @@ impl Constitutive {
     /// ξ D(σ) while twinned martensite detwins.
     pub fn strain_rates(&self, sigma: f64, xi: f64, eps_t: f64) -> StrainRates {
         transformation::strain_rates(&self.moduli, sigma, xi, eps_t)
+    }
+
+    /// The rates of ε_t about the detwinning manifold at a state moving at (ξ̇, σ̇) (1/s, Pa/s)
+    /// [PHYSICS §3.6] ([`Manifold`]).
+    pub fn manifold(&self, sigma: f64, xi: f64, eps_t: f64, dxi: f64, dsigma: f64) -> Manifold {
+        transformation::manifold(&self.moduli, sigma, xi, eps_t, dxi, dsigma)
     }
 
     /// The orientation of the martensite at a state, (τ/ξ)/H_sat ∈ [0, 1] with τ = smax(ε_t, ξ D(σ)):

@@ -185,7 +185,8 @@ impl Axial {
             .into());
         };
         let material = sc.material.clone();
-        let law = Constitutive::with_sublayers(&material, sc.simulation.sublayers);
+        let law = Constitutive::with_sublayers(&material, sc.simulation.sublayers)
+            .with_detwinning_width(sc.simulation.detwinning_width);
         let kinetics = Kinetics::new(sc.simulation.kinetics, &material);
         let spec = sc.actuator.clone();
         let la = w.memorized_length;

@@ -39,6 +39,14 @@ pub trait OdeSystem<const N: usize> {
         None
     }
 
+    /// After a trial step from y0 that passed the error test and whose last evaluation was at its
+    /// end y1: the fraction f ∈ (0, 1) of the step at which the right-hand side has a kink the
+    /// step straddles (a switch of the model's law), if any. The step is then retried to end just
+    /// past it, so that no step straddles it by more than a sliver. Default: none.
+    fn kink_fraction(&mut self, _y0: &[f64; N], _y1: &[f64; N]) -> Option<f64> {
+        None
+    }
+
     /// Called after every accepted step with its end (t, y) and y'(t), before the step is reported:
     /// the place to update history variables (a hysteresis memory). Returns true if that changed the
     /// right-hand side, so that y'(t) is evaluated afresh for the next step. Default: nothing.
@@ -229,6 +237,18 @@ pub fn integrate<const N: usize, S: OdeSystem<N>>(
                 continue;
             }
         };
+        // a kink inside a step near enough the solution to place it (error within 100 tolerances;
+        // further out the trial's end is no guide): retry it to end just past the kink, 2 % of the
+        // part before, so that no step straddles the kink by more than a sliver
+        if tol.fixed_step.is_none() && err <= 100.0 {
+            if let Some(f) = sys.kink_fraction(&y, &y_new) {
+                if f < 0.9 && h * f > min_step * 100.0 {
+                    stats.rejected += 1;
+                    h *= 1.02 * f;
+                    continue;
+                }
+            }
+        }
         if tol.fixed_step.is_some() || err <= 1.0 {
             let step = DenseStep {
                 t0: t,

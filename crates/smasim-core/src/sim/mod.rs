@@ -20,7 +20,7 @@ mod summary;
 
 use crate::error::{Invalid, Result};
 use crate::model::actuator::{ActuatorSpec, Mechanics};
-use crate::model::constitutive::Constitutive;
+use crate::model::constitutive::{Constitutive, Manifold};
 use crate::model::drive::{Drive, Source, Supply};
 use crate::model::load::{Inertia, Load};
 use crate::model::material::Material;
@@ -124,6 +124,15 @@ pub struct System {
     pub(crate) memory: Vec<ReturnMemory>,
     /// The state of the last evaluation and each unit's (u_A, u_M) there (K), for the memory update.
     pub(crate) probe: ([f64; N], [(f64, f64); 2]),
+    /// Whether each unit's martensite is on the detwinning manifold ε_t = ξ D(σ), detwinning in
+    /// step with it (the exact maximum's sliding mode, PHYSICS §3.6); updated after accepted steps.
+    pub(crate) sliding: [bool; 2],
+    /// Each unit's rates about the manifold at the probe's state, and its gap at the last accepted
+    /// step (for the sliding mode's entry).
+    pub(crate) manifold: [Option<Manifold>; 2],
+    pub(crate) last_gap: [f64; 2],
+    /// The gap above the manifold within which a unit joins it, ten of ε_t's absolute tolerances.
+    pub(crate) sliding_band: f64,
 }
 
 impl System {
@@ -151,7 +160,8 @@ impl System {
         let total_length = units.iter().map(|u| u.rest_length).sum();
         let guess = units[0].rest_length;
         Ok(System {
-            law: Constitutive::with_sublayers(&material, sc.simulation.sublayers),
+            law: Constitutive::with_sublayers(&material, sc.simulation.sublayers)
+                .with_detwinning_width(sc.simulation.detwinning_width),
             kinetics: Kinetics::new(sc.simulation.kinetics, &material),
             material,
             units,
@@ -170,6 +180,10 @@ impl System {
             },
             memory: Vec::new(),
             probe: ([f64::NAN; N], [(f64::NAN, f64::NAN); 2]),
+            sliding: [false; 2],
+            manifold: [None; 2],
+            last_gap: [f64::NAN; 2],
+            sliding_band: 10.0 * run::strain_atol(&sc.simulation),
         })
     }
 
@@ -320,6 +334,10 @@ impl System {
         let eq = self.equilibrium(xi[0], xi[1])?;
         let length = eq.length;
         // each unit arrived at its state on the major cooling branch: nothing remembered yet
+        // no unit starts on the detwinning manifold: the first accepted step finds it
+        self.sliding = [false; 2];
+        self.manifold = [None; 2];
+        self.last_gap = [f64::NAN; 2];
         self.memory = (0..self.units.len())
             .map(|k| {
                 let s = eq.unit(k).map(|m| m.stress).unwrap_or(0.0);
@@ -337,6 +355,12 @@ impl System {
     /// The balance (quasi-static) or the mechanics at the state's length (with a mass on the output).
     fn state_mechanics(&mut self, y: &[f64; N]) -> Result<Equilibrium> {
         self.eps_t = [y[strain(0)], y[strain(1)]];
+        for k in 0..state::UNITS {
+            if self.sliding[k] {
+                // on the manifold τ = ξ D(σ): max(0, ξ D) is that, whatever ε_t has drifted to
+                self.eps_t[k] = 0.0;
+            }
+        }
         let (xi1, xi2) = (y[frac(0)].clamp(0.0, 1.0), y[frac(1)].clamp(0.0, 1.0));
         if self.inertia.is_some() {
             self.mechanics_at(y[LENGTH], xi1, xi2)
@@ -388,12 +412,7 @@ impl System {
             dy[temp(k)] = a0[k] + latent[k] * dxi[k];
             dy[frac(k)] = dxi[k];
             if self.transformation_law() {
-                // ε̇_t = H ξ̇₊ + (τ/ξ) ξ̇₋ + ξ D′ σ̇₊ [PHYSICS §3.6]
-                let m = mech[k].expect("unit solved");
-                let r = self.law.strain_rates(m.stress, xi[k], y[strain(k)]);
-                dy[strain(k)] = r.forming * dxi[k].max(0.0)
-                    + r.reverting * dxi[k].min(0.0)
-                    + r.detwinning * dsigma[k].max(0.0);
+                dy[strain(k)] = self.strain_rate(k, &mech, xi[k], y[strain(k)], dxi[k], dsigma[k]);
             }
             dy[ENERGY_IN] += self.units[k].fibers * heat[k].joule;
             dy[HEAT_LOST] += self.units[k].fibers * heat[k].loss;
@@ -404,6 +423,55 @@ impl System {
             dy[VELOCITY] = (-eq.residual - inertia.damping * y[VELOCITY]) / inertia.mass;
         }
         Ok(dy)
+    }
+
+    /// dε_t/dt of unit k moving at (ξ̇, σ̇) [PHYSICS §3.6]: off the detwinning manifold
+    /// H ξ̇₊ + (ε_t/ξ) ξ̇₋ + θ ξ D′ σ̇₊ (θ the weight of the maximum, 0 or 1 when exact); on it
+    /// d(ξD)/dt = D ξ̇ + ξ D′ σ̇, so that ε_t keeps to ξ D(σ). Leaves the manifold's rates for the
+    /// sliding mode's update after the step.
+    fn strain_rate(
+        &mut self,
+        k: usize,
+        mech: &[Option<Mechanics>; 2],
+        xi: f64,
+        eps_t: f64,
+        dxi: f64,
+        dsigma: f64,
+    ) -> f64 {
+        let m = mech[k].expect("unit solved");
+        let on = self.law.manifold(m.stress, xi, eps_t, dxi, dsigma);
+        self.manifold[k] = Some(on);
+        if self.sliding[k] {
+            return on.along;
+        }
+        let r = self.law.strain_rates(m.stress, xi, eps_t);
+        r.forming * dxi.max(0.0) + r.reverting * dxi.min(0.0) + r.detwinning * dsigma.max(0.0)
+    }
+
+    /// The sliding mode's update after an accepted step [PHYSICS §3.6]: a unit joins the manifold
+    /// when its gap ξD − ε_t has reached it from below (or lies within `band` above it) and both
+    /// sides carry the state onto it (Filippov's condition); it leaves when either side carries the
+    /// state off. Only with the exact maximum (a rounded one has no manifold to slide on). Returns
+    /// whether a unit changed mode (the right-hand side changed).
+    fn update_sliding(&mut self, band: f64) -> bool {
+        if !self.transformation_law() || self.law.moduli().width > 0.0 {
+            return false;
+        }
+        let mut changed = false;
+        for k in 0..self.units.len() {
+            let Some(on) = self.manifold[k] else { continue };
+            let was = self.sliding[k];
+            if was {
+                self.sliding[k] = !on.releases();
+            } else {
+                let arrived = self.last_gap[k] < 0.0 && on.gap >= 0.0;
+                let near = (0.0..=band).contains(&on.gap);
+                self.sliding[k] = (arrived || near) && on.attracts();
+            }
+            self.last_gap[k] = on.gap;
+            changed |= self.sliding[k] != was;
+        }
+        changed
     }
 
     /// Terminal resistance of unit k at y, Ω.
@@ -481,6 +549,23 @@ impl OdeSystem<N> for System {
         Ok(dy)
     }
 
+    /// The switch to detwinning inside a step: a unit off the manifold whose gap ξD − ε_t went
+    /// from below 0 at the step's start to above it at its end (the last evaluation), at the
+    /// fraction where the gap, linear over the step, crosses 0 (the stress–strain stiffness drops
+    /// about 25-fold there, PHYSICS §3.6).
+    fn kink_fraction(&mut self, _y0: &[f64; N], y1: &[f64; N]) -> Option<f64> {
+        if self.probe.0 != *y1 {
+            return None;
+        }
+        (0..self.units.len())
+            .filter(|&k| !self.sliding[k])
+            .filter_map(|k| {
+                let (g0, g1) = (self.last_gap[k], self.manifold[k]?.gap);
+                (g0 < 0.0 && g1 > 0.0).then(|| g0 / (g0 - g1))
+            })
+            .reduce(f64::min)
+    }
+
     /// Feeds the accepted state to each unit's return-point memory (PHYSICS §2).
     fn accepted(&mut self, t: f64, y: &[f64; N], _dy: &[f64; N]) -> bool {
         // the integrator's last evaluation is normally at this very state; otherwise evaluate it
@@ -493,6 +578,7 @@ impl OdeSystem<N> for System {
             let xi = y[frac(k)].clamp(0.0, 1.0);
             changed |= self.memory[k].observe(&self.kinetics, u_a, u_m, xi);
         }
+        changed |= self.update_sliding(self.sliding_band);
         changed
     }
 

@@ -21,6 +21,12 @@ pub struct Outcome {
     pub stats: Stats,
 }
 
+/// Absolute tolerance of the transformation strain ε_t, –: ε_t ≈ H ξ with H ≈ 5 %, so 5 % of the
+/// fraction's (atol_T / 100 K).
+pub(crate) fn strain_atol(s: &crate::scenario::SimulationSettings) -> f64 {
+    0.05 * (s.atol_temperature / 100.0)
+}
+
 /// Tolerances for the state vector from the simulation settings.
 fn tolerances(sc: &Scenario, energy_scale: f64) -> Tolerances<N> {
     let s = &sc.simulation;
@@ -33,8 +39,12 @@ fn tolerances(sc: &Scenario, energy_scale: f64) -> Tolerances<N> {
     for k in 0..UNITS {
         atol[temp(k)] = at;
         atol[frac(k)] = ax;
-        // ε_t ≈ H ξ with H ≈ 5 %; a frozen ε_t (the sublayer laws) is left out of the error norm
-        atol[strain(k)] = if integrated { 0.05 * ax } else { f64::INFINITY };
+        // a frozen ε_t (the sublayer laws) is left out of the error norm
+        atol[strain(k)] = if integrated {
+            strain_atol(s)
+        } else {
+            f64::INFINITY
+        };
     }
     for i in [ENERGY_IN, HEAT_LOST] {
         atol[i] = energy_scale * ax;

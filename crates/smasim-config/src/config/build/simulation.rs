@@ -28,8 +28,10 @@ impl B<'_> {
         let kinetics = self.kinetics()?;
         let sublayers = self.sublayers()?;
         let ends = self.ends()?;
+        let detwinning_width = self.q_def(&key::simulation::detwinning_width)?;
         let settings = SimulationSettings {
             ends,
+            detwinning_width,
             duration,
             output_interval,
             rtol,

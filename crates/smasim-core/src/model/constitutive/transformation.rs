@@ -2,12 +2,7 @@
 //! with the state ε_t formed at H(σ) = H_sat (1 − exp(−σ/σ_H)) [Lagoudas 2012] and the detwinning
 //! strain D(σ) of the trilinear curve [PHYSICS §3.6], Pa.
 
-use super::{Moduli, StrainRates, StressState, StressStrainLaw};
-
-/// Rounding width w of the transformation-strain law's max(ε_t, ξ D(σ)) per unit martensite (the
-/// rounding is ξ w), –: the switch to detwinning spreads over about 10 w of strain (0.2 MPa of
-/// stress), and a detwinned wire keeps ξ (D(σ) − O(5 w)) on unloading.
-pub const DETWINNING_WIDTH: f64 = 1e-5;
+use super::{Manifold, Moduli, StrainRates, StressState, StressStrainLaw};
 
 /// An argument beyond which e^−x no longer moves the rounded maximum or its weight in f64:
 /// e^−50 = 1.9e-22 is far below half an ulp of 1 (1.1e-16), so beyond it sp(x) = x and θ = 1
@@ -17,7 +12,7 @@ const UNDERFLOW: f64 = 50.0;
 
 /// smax(a, b) = a + w sp((b − a)/w) − w sp(−a/w) for a ≥ 0, sp(x) = ln(1 + eˣ), and its weight
 /// θ = ∂/∂b ∈ (0, 1): the maximum rounded over w, exactly a where b = 0 (no detwinning strain adds
-/// nothing), within w ln 2 of max(a, b) elsewhere.
+/// nothing), within w ln 2 of max(a, b) elsewhere; w = 0 is the exact maximum (θ = 1 where b > a).
 #[inline]
 fn soft_max(a: f64, b: f64, w: f64) -> (f64, f64) {
     if w <= 0.0 {
@@ -90,7 +85,7 @@ impl StressStrainLaw for Transformation {
         }
         let eps_t = eps_t.clamp(0.0, xi.max(0.0) * orientation_bound(m));
         let (d, _) = m.detwinning(sigma);
-        let (tau, _) = soft_max(eps_t, xi * d, xi * DETWINNING_WIDTH);
+        let (tau, _) = soft_max(eps_t, xi * d, xi * m.width);
         compliance(m, xi) * sigma + tau
     }
 
@@ -169,8 +164,8 @@ fn solve(
 }
 
 /// The law at a state (ε, ξ, ε_t) [PHYSICS §3.6]: ε = c(ξ) σ + τ with τ = smax(ε_t, ξ D(σ)), the
-/// maximum rounded over ξ w (w = [`DETWINNING_WIDTH`]) so that the switch to detwinning is smooth
-/// (no chattering of the integrator on it). With θ = ∂τ/∂(ξD) ∈ (0, 1): ∂σ/∂ε = 1/(c + θ ξ D′),
+/// maximum exact (w = [`Moduli::width`] = 0, the default: the simulator follows the switch to
+/// detwinning as a sliding mode) or rounded over ξ w. With θ = ∂τ/∂(ξD) ∈ (0, 1): ∂σ/∂ε = 1/(c + θ ξ D′),
 /// ∂σ/∂ξ at fixed ε_t = −(σ c′ + θ D)/(c + θ ξ D′), ∂σ/∂ε_t = −(1 − θ)/(c + θ ξ D′); forming
 /// martensite (ε̇_t = H ξ̇) adds ∂σ/∂ε_t H, reverting martensite (ε̇_t = (ε_t/ξ) ξ̇) adds
 /// ∂σ/∂ε_t ε_t/ξ.
@@ -179,7 +174,7 @@ pub(super) fn stress_at(m: &Moduli, eps: f64, xi: f64, eps_t: f64) -> StressStat
     let eps_t = eps_t.clamp(0.0, xi.max(0.0) * orientation_bound(m));
     let tau = |s: f64| {
         let (d, dd) = m.detwinning(s);
-        let (mx, theta) = soft_max(eps_t, xi * d, xi * DETWINNING_WIDTH);
+        let (mx, theta) = soft_max(eps_t, xi * d, xi * m.width);
         (mx, theta * xi * dd, theta)
     };
     let c = compliance(m, xi);
@@ -224,7 +219,7 @@ pub(super) fn strain_rates(m: &Moduli, sigma: f64, xi: f64, eps_t: f64) -> Strai
     let eps_t = eps_t.clamp(0.0, xi.max(0.0) * orientation_bound(m));
     let (h, _) = m.orientation(sigma);
     let (d, dd) = m.detwinning(sigma);
-    let (_, theta) = soft_max(eps_t, xi * d, xi * DETWINNING_WIDTH);
+    let (_, theta) = soft_max(eps_t, xi * d, xi * m.width);
     StrainRates {
         forming: h,
         reverting: recovered_per_fraction(m, xi, eps_t),
@@ -240,6 +235,28 @@ pub(super) fn orientation_share(m: &Moduli, sigma: f64, xi: f64, eps_t: f64) -> 
     }
     let eps_t = eps_t.clamp(0.0, xi * orientation_bound(m));
     let (d, _) = m.detwinning(sigma);
-    let (tau, _) = soft_max(eps_t, xi * d, xi * DETWINNING_WIDTH);
+    let (tau, _) = soft_max(eps_t, xi * d, xi * m.width);
     (tau / xi / m.h_sat).clamp(0.0, 1.0)
+}
+
+/// The rates about the detwinning manifold ε_t = ξ D(σ) of a state (ε, ξ, ε_t) carrying σ and
+/// moving at (ξ̇, σ̇) [PHYSICS §3.6]: gap x = ξ D − ε_t, below = H ξ̇₊ + D ξ̇₋ (ε_t holds, reverting
+/// martensite giving back D per unit), above = below + ξ D′ σ̇₊, along = D ξ̇ + ξ D′ σ̇.
+pub(super) fn manifold(
+    m: &Moduli,
+    sigma: f64,
+    xi: f64,
+    eps_t: f64,
+    dxi: f64,
+    dsigma: f64,
+) -> Manifold {
+    let (h, _) = m.orientation(sigma);
+    let (d, dd) = m.detwinning(sigma);
+    let below = h * dxi.max(0.0) + d * dxi.min(0.0);
+    Manifold {
+        gap: xi * d - eps_t,
+        below,
+        above: below + xi * dd * dsigma.max(0.0),
+        along: d * dxi + xi * dd * dsigma,
+    }
 }
