@@ -400,8 +400,8 @@ impl Constitutive {
     }
 
     /// The rates of ε_t at a state (ε, ξ, ε_t) carrying stress σ [PHYSICS §3.6]: ε̇_t = H(σ) ξ̇₊ +
-    /// (ε_t/ξ) ξ̇₋ + θ ξ D′(σ) σ̇₊, θ the detwinning weight of the rounded maximum, so that ε_t follows
-    /// ξ D(σ) while twinned martensite detwins.
+    /// (ε_t/ξ) ξ̇₋ + θ ξ D′(σ) σ̇₊ off the detwinning manifold, θ the weight of the maximum (0 or 1 when
+    /// exact; on the manifold the simulator moves ε_t with it instead, [`Manifold`]).
     pub fn strain_rates(&self, sigma: f64, xi: f64, eps_t: f64) -> StrainRates {
         transformation::strain_rates(&self.moduli, sigma, xi, eps_t)
     }

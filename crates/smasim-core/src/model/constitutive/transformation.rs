@@ -213,8 +213,8 @@ fn orientation_bound(m: &Moduli) -> f64 {
 }
 
 /// The rates of ε_t at a state (ε, ξ, ε_t) carrying stress σ [PHYSICS §3.6]: ε̇_t = H(σ) ξ̇₊ +
-/// (ε_t/ξ) ξ̇₋ + θ ξ D′(σ) σ̇₊, θ the detwinning weight of the rounded maximum, so that ε_t follows
-/// ξ D(σ) while twinned martensite detwins.
+/// (ε_t/ξ) ξ̇₋ + θ ξ D′(σ) σ̇₊ off the detwinning manifold, θ the weight of the maximum (0 or 1 when
+/// exact; on the manifold the simulator moves ε_t with it instead, [`Manifold`]).
 pub(super) fn strain_rates(m: &Moduli, sigma: f64, xi: f64, eps_t: f64) -> StrainRates {
     let eps_t = eps_t.clamp(0.0, xi.max(0.0) * orientation_bound(m));
     let (h, _) = m.orientation(sigma);
