@@ -79,6 +79,7 @@ fn filippovs_condition_by_hand() {
             below,
             above: below + xi * dd * dsigma.max(0.0),
             along: d * dxi + xi * dd * dsigma,
+            off: f64::NAN,
         }
     };
     // reverting (ξ̇ = −10 /s) under a rising pull (σ̇ = 1 GPa/s): below −0.2 /s, along and above

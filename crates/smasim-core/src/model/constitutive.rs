@@ -60,13 +60,15 @@ pub struct StrainRates {
 /// The rates of ε_t about the detwinning manifold ε_t = ξ D(σ) at one state (ξ̇, σ̇ given)
 /// [PHYSICS §3.6], s⁻¹; the gap x = ξ D(σ) − ε_t, –. On the manifold (ε_t/ξ = D) the law below it
 /// (ε_t holds) moves ε_t at `below` = H ξ̇₊ + D ξ̇₋, the law above it (detwinning) at `above` =
-/// `below` + ξ D′ σ̇₊, and the manifold itself moves at `along` = d(ξD)/dt = D ξ̇ + ξ D′ σ̇.
+/// `below` + ξ D′ σ̇₊, and the manifold itself moves at `along` = d(ξD)/dt = D ξ̇ + ξ D′ σ̇; off
+/// it, ε_t moves at `off` = H ξ̇₊ + (ε_t/ξ) ξ̇₋ + θ ξ D′ σ̇₊ ([`StrainRates`]).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Manifold {
     pub gap: f64,
     pub below: f64,
     pub above: f64,
     pub along: f64,
+    pub off: f64,
 }
 
 impl Manifold {
@@ -74,15 +76,20 @@ impl Manifold {
     /// below < along ≤ above, with a margin of 1e-9 of the rates; then the martensite detwins in
     /// step with it (ε̇_t = `along`) and the gap holds.
     pub fn attracts(&self) -> bool {
-        let margin = 1e-9 * (self.below.abs() + self.above.abs() + self.along.abs());
+        let margin = self.margin();
         self.below + margin < self.along && self.along <= self.above + margin
     }
 
     /// Whether either side carries the state off the manifold (along < below: ε_t holds while ξD
     /// falls, an unloading; along > above: ε_t outruns ξD, martensite formed with H > D).
     pub fn releases(&self) -> bool {
-        let margin = 1e-9 * (self.below.abs() + self.above.abs() + self.along.abs());
+        let margin = self.margin();
         self.along < self.below - margin || self.along > self.above + margin
+    }
+
+    /// The margin of both tests, 1e-9 of the rates (1/s).
+    fn margin(&self) -> f64 {
+        1e-9 * (self.below.abs() + self.above.abs() + self.along.abs())
     }
 }
 

@@ -442,10 +442,10 @@ impl System {
         let on = self.law.manifold(m.stress, xi, eps_t, dxi, dsigma);
         self.manifold[k] = Some(on);
         if self.sliding[k] {
-            return on.along;
+            on.along
+        } else {
+            on.off
         }
-        let r = self.law.strain_rates(m.stress, xi, eps_t);
-        r.forming * dxi.max(0.0) + r.reverting * dxi.min(0.0) + r.detwinning * dsigma.max(0.0)
     }
 
     /// The sliding mode's update after an accepted step [PHYSICS §3.6]: a unit joins the manifold

@@ -241,7 +241,8 @@ pub(super) fn orientation_share(m: &Moduli, sigma: f64, xi: f64, eps_t: f64) -> 
 
 /// The rates about the detwinning manifold ε_t = ξ D(σ) of a state (ε, ξ, ε_t) carrying σ and
 /// moving at (ξ̇, σ̇) [PHYSICS §3.6]: gap x = ξ D − ε_t, below = H ξ̇₊ + D ξ̇₋ (ε_t holds, reverting
-/// martensite giving back D per unit), above = below + ξ D′ σ̇₊, along = D ξ̇ + ξ D′ σ̇.
+/// martensite giving back D per unit), above = below + ξ D′ σ̇₊, along = D ξ̇ + ξ D′ σ̇, and the
+/// rate off it, H ξ̇₊ + (ε_t/ξ) ξ̇₋ + θ ξ D′ σ̇₊ ([`strain_rates`]), from one evaluation of the curves.
 pub(super) fn manifold(
     m: &Moduli,
     sigma: f64,
@@ -250,13 +251,18 @@ pub(super) fn manifold(
     dxi: f64,
     dsigma: f64,
 ) -> Manifold {
+    let held = eps_t.clamp(0.0, xi.max(0.0) * orientation_bound(m));
     let (h, _) = m.orientation(sigma);
     let (d, dd) = m.detwinning(sigma);
+    let (_, theta) = soft_max(held, xi * d, xi * m.width);
     let below = h * dxi.max(0.0) + d * dxi.min(0.0);
     Manifold {
         gap: xi * d - eps_t,
         below,
         above: below + xi * dd * dsigma.max(0.0),
         along: d * dxi + xi * dd * dsigma,
+        off: h * dxi.max(0.0)
+            + recovered_per_fraction(m, xi, held) * dxi.min(0.0)
+            + theta * xi * dd * dsigma.max(0.0),
     }
 }
