@@ -45,23 +45,21 @@ impl StressState {
     }
 }
 
-/// How the transformation strain ε_t of the transformation-strain law moves at one state
-/// [PHYSICS §3.6]: ε̇_t = H ξ̇₊ + r ξ̇₋ + d σ̇₊.
+/// What forming and reverting martensite carry at one state of the transformation-strain law
+/// [PHYSICS §3.6]: ε̇_t = H ξ̇₊ + r ξ̇₋ without detwinning ([`Manifold`] has the lumped engine's whole rate).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct StrainRates {
     /// H(σ), the transformation strain that martensite formed now carries, –.
     pub forming: f64,
-    /// r = τ/ξ, the strain per unit martensite that reverting martensite gives back, –.
+    /// r = ε_t/ξ, the strain per unit martensite that reverting martensite gives back, –.
     pub reverting: f64,
-    /// d = ξ D′(σ) while twinned martensite detwins (0 otherwise), 1/Pa.
-    pub detwinning: f64,
 }
 
 /// The rates of ε_t about the detwinning manifold ε_t = ξ D(σ) at one state (ξ̇, σ̇ given)
 /// [PHYSICS §3.6], s⁻¹; the gap x = ξ D(σ) − ε_t, –. On the manifold (ε_t/ξ = D) the law below it
 /// (ε_t holds) moves ε_t at `below` = H ξ̇₊ + D ξ̇₋, the law above it (detwinning) at `above` =
 /// `below` + ξ D′ σ̇₊, and the manifold itself moves at `along` = d(ξD)/dt = D ξ̇ + ξ D′ σ̇; off
-/// it, ε_t moves at `off` = H ξ̇₊ + (ε_t/ξ) ξ̇₋ + θ ξ D′ σ̇₊ ([`StrainRates`]).
+/// it, ε_t moves at `off` = H ξ̇₊ + (ε_t/ξ) ξ̇₋ + θ ξ D′ σ̇₊, θ the weight of the maximum.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Manifold {
     pub gap: f64,
@@ -406,9 +404,8 @@ impl Constitutive {
         transformation::stress_at(&self.moduli, eps, xi, eps_t)
     }
 
-    /// The rates of ε_t at a state (ε, ξ, ε_t) carrying stress σ [PHYSICS §3.6]: ε̇_t = H(σ) ξ̇₊ +
-    /// (ε_t/ξ) ξ̇₋ + θ ξ D′(σ) σ̇₊ off the detwinning manifold, θ the weight of the maximum (0 or 1 when
-    /// exact; on the manifold the simulator moves ε_t with it instead, [`Manifold`]).
+    /// What forming and reverting martensite carry at a state (ε, ξ, ε_t) carrying stress σ
+    /// [PHYSICS §3.6]: H(σ) and ε_t/ξ ([`StrainRates`]; with detwinning, [`Constitutive::manifold`]).
     pub fn strain_rates(&self, sigma: f64, xi: f64, eps_t: f64) -> StrainRates {
         transformation::strain_rates(&self.moduli, sigma, xi, eps_t)
     }

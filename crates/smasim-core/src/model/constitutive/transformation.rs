@@ -212,18 +212,16 @@ fn orientation_bound(m: &Moduli) -> f64 {
     m.h_sat.max(2.0 * m.eps_l)
 }
 
-/// The rates of ε_t at a state (ε, ξ, ε_t) carrying stress σ [PHYSICS §3.6]: ε̇_t = H(σ) ξ̇₊ +
-/// (ε_t/ξ) ξ̇₋ + θ ξ D′(σ) σ̇₊ off the detwinning manifold, θ the weight of the maximum (0 or 1 when
-/// exact; on the manifold the simulator moves ε_t with it instead, [`Manifold`]).
+/// What reverting and forming martensite carry at a state (ε, ξ, ε_t) carrying stress σ
+/// [PHYSICS §3.6]: H(σ) for martensite formed now, ε_t/ξ given back by martensite reverting (the
+/// terms of ε̇_t = H ξ̇₊ + (ε_t/ξ) ξ̇₋ that the clamped engine integrates; the lumped one adds
+/// detwinning through [`manifold`]).
 pub(super) fn strain_rates(m: &Moduli, sigma: f64, xi: f64, eps_t: f64) -> StrainRates {
     let eps_t = eps_t.clamp(0.0, xi.max(0.0) * orientation_bound(m));
     let (h, _) = m.orientation(sigma);
-    let (d, dd) = m.detwinning(sigma);
-    let (_, theta) = soft_max(eps_t, xi * d, xi * m.width);
     StrainRates {
         forming: h,
         reverting: recovered_per_fraction(m, xi, eps_t),
-        detwinning: theta * xi * dd,
     }
 }
 
