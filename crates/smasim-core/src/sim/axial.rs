@@ -446,7 +446,7 @@ impl Axial {
     }
 
     /// The integrator's tolerances: `atol_temperature` on the node temperatures, a hundredth of it
-    /// on the fractions (a twentieth of that on the transformation sublayer), that fraction of
+    /// on the fractions (ε_t's own, `strain_atol`, on the transformation strain), that fraction of
     /// the heat capacity `energy_scale` (J/K) on the energy integrals; the rest frozen.
     fn tolerances(&self, s: &SimulationSettings, energy_scale: f64) -> Tolerances<M> {
         let at = s.atol_temperature;
@@ -457,7 +457,7 @@ impl Axial {
             atol[t_(i)] = at;
             atol[x_(i)] = ax;
             if self.transformation {
-                atol[e_(i)] = 0.05 * ax;
+                atol[e_(i)] = super::run::strain_atol(s);
             }
         }
         for i in [E_IN, Q_LOST] {
